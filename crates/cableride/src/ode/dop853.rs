@@ -73,21 +73,33 @@ const BHH: [f64; 3] = [
     0.220588235294117647058823529412e-1,
 ];
 
+/// Σ_j row[j] k_j[i] over j < `upto`, skipping zero coefficients. Inlined with a constant
+/// row the loop unrolls and the zero terms vanish at compile time (the compiler may not drop
+/// `0.0 * k` by itself: it is NaN for an infinite k); the nonzero terms are summed in the
+/// same order as a plain loop would, so the result is the same.
 #[inline(always)]
-fn stage<const N: usize>(
-    y: &[f64; N],
-    h: f64,
-    row: &[f64; 16],
-    k: &[[f64; N]; 16],
-    upto: usize,
-) -> [f64; N] {
-    core::array::from_fn(|i| {
-        let mut s = 0.0;
-        for j in 0..upto {
+fn weighted_sum<const N: usize>(row: &[f64], k: &[[f64; N]; 16], upto: usize, i: usize) -> f64 {
+    let mut s = 0.0;
+    for j in 0..upto {
+        if row[j] != 0.0 {
             s += row[j] * k[j][i];
         }
-        y[i] + h * s
-    })
+    }
+    s
+}
+
+/// The state of stage `S`: y + h Σ_{j<S} A[S][j] k_j.
+#[inline(always)]
+fn stage<const N: usize, const S: usize>(y: &[f64; N], h: f64, k: &[[f64; N]; 16]) -> [f64; N] {
+    core::array::from_fn(|i| y[i] + h * weighted_sum(&A[S], k, S, i))
+}
+
+/// Evaluates the listed stages in order, k_S = f(t + C[S] h, stage S), each with its own
+/// constant S so that [`stage`] unrolls.
+macro_rules! stages {
+    ($system:ident, $t:ident, $y:ident, $h:ident, $k:ident; $($s:literal)*) => {
+        $( $k[$s] = $system.derivative($t + C[$s] * $h, &stage::<N, $s>($y, $h, &$k)); )*
+    };
 }
 
 /// One DOP853 step from (t, y) with k0 = f(t, y). Returns y_new (8th order), the stages
@@ -104,26 +116,13 @@ pub(super) fn step<const N: usize, S: System<N>>(
 ) -> ([f64; N], [[f64; N]; 16], [f64; N], [f64; N]) {
     let mut k = [[0.0; N]; 16];
     k[0] = *k0;
-    for s in 1..12 {
-        let ys = stage(y, h, &A[s], &k, s);
-        k[s] = system.derivative(t + C[s] * h, &ys);
-    }
-    let y_new = stage(y, h, &A[12], &k, 12);
+    stages!(system, t, y, h, k; 1 2 3 4 5 6 7 8 9 10 11);
+    let y_new = stage::<N, 12>(y, h, &k);
     k[12] = system.derivative(t + h, &y_new);
-    let err5: [f64; N] = core::array::from_fn(|i| {
-        let mut e = 0.0;
-        for j in 0..13 {
-            e += E5[j] * k[j][i];
-        }
-        e
-    });
+    let err5: [f64; N] = core::array::from_fn(|i| weighted_sum(&E5, &k, 13, i));
     // e3 = b − bhh: the 8th-order weights minus the 3rd-order ones.
     let err3: [f64; N] = core::array::from_fn(|i| {
-        let mut e = 0.0;
-        for j in 0..12 {
-            e += A[12][j] * k[j][i];
-        }
-        e - BHH[0] * k[0][i] - BHH[1] * k[8][i] - BHH[2] * k[11][i]
+        weighted_sum(&A[12], &k, 12, i) - BHH[0] * k[0][i] - BHH[1] * k[8][i] - BHH[2] * k[11][i]
     });
     (y_new, k, err5, err3)
 }
@@ -139,23 +138,14 @@ pub(super) fn dense<const N: usize, S: System<N>>(
     h: f64,
 ) -> [[f64; N]; 7] {
     let mut k = *stages;
-    for s in 13..16 {
-        let ys = stage(y0, h, &A[s], &k, s);
-        k[s] = system.derivative(t + C[s] * h, &ys);
-    }
+    stages!(system, t, y0, h, k; 13 14 15);
     let dy: [f64; N] = core::array::from_fn(|i| y1[i] - y0[i]);
     let mut rows = [[0.0; N]; 7];
     rows[0] = dy;
     rows[1] = axpy(&core::array::from_fn(|i| -dy[i]), h, &[(1.0, &k[0])]);
     rows[2] = core::array::from_fn(|i| 2.0 * dy[i] - h * (k[12][i] + k[0][i]));
     for r in 0..4 {
-        rows[3 + r] = core::array::from_fn(|i| {
-            let mut s = 0.0;
-            for j in 0..16 {
-                s += D[r][j] * k[j][i];
-            }
-            h * s
-        });
+        rows[3 + r] = core::array::from_fn(|i| h * weighted_sum(&D[r], &k, 16, i));
     }
     rows
 }
