@@ -484,8 +484,10 @@ pub fn integrate<const N: usize, S: System<N>>(
             }
             .min(max_step);
             let mut last_rejected = false;
-            // Previous accepted error norm, for the PI step-size controller.
-            let mut previous_error: f64 = 1e-4;
+            // ln of the previous accepted error norm, for the PI step-size controller.
+            // (Floored at 1e-4, Hairer's facold floor.)
+            const LN_MIN_ERROR: f64 = -9.210340371976182; // ln 1e-4
+            let mut ln_previous_error = LN_MIN_ERROR;
             loop {
                 if budget_used(&run.statistics) {
                     return Err(OdeError::TooManySteps {
@@ -535,15 +537,17 @@ pub fn integrate<const N: usize, S: System<N>>(
                 // factor = 0.9 err^(exponent + 0.75 β) err_prev^β, limited. β = 0.04 damps the
                 // accept/reject oscillation of the plain controller on oscillatory solutions.
                 const BETA: f64 = 0.04;
+                // As one exp of a sum of logs: two `powf` cost twice as much.
+                let ln_error = error_norm.ln();
                 let factor = if error_norm == 0.0 {
                     max_factor
                 } else {
-                    (0.9 * error_norm.powf(exponent + 0.75 * BETA) * previous_error.powf(BETA))
+                    (0.9 * ((exponent + 0.75 * BETA) * ln_error + BETA * ln_previous_error).exp())
                         .clamp(min_factor, max_factor)
                 };
                 if error_norm <= 1.0 {
                     run.statistics.accepted_steps += 1;
-                    previous_error = error_norm.max(1e-4);
+                    ln_previous_error = ln_error.max(LN_MIN_ERROR);
                     let t_next = if last { t_end } else { t + hh };
                     let extra_evaluations = core::cell::Cell::new(0u64);
                     let make = || match &stages {
