@@ -776,7 +776,7 @@ pub fn linear_response(
     for s in steps.iter().take_while(|s| s.time_s <= t) {
         let tau = t - s.time_s;
         let decay = (-zw * tau).exp();
-        let (sn, cs) = (wd * tau).sin_cos();
+        let (sn, cs) = cableride_shaping::math::sin_cos(wd * tau);
         // Unit-step response: δ = −(1/g)[1 − e^{−ζωτ}(cos ω_d τ + (ζω/ω_d) sin ω_d τ)],
         // δ' = −(1/g) e^{−ζωτ} (ω²/ω_d) sin ω_d τ.
         d -= s.delta_acceleration * (1.0 - decay * (cs + zw / wd * sn));
@@ -824,7 +824,7 @@ pub fn linear_transient_peak(
             // ωt − arg Z = mπ.
             let (mut re, mut im) = (0.0, 0.0);
             for s in &steps[..=k] {
-                let (sn, cs) = (omega * s.time_s).sin_cos();
+                let (sn, cs) = cableride_shaping::math::sin_cos(omega * s.time_s);
                 re += s.delta_acceleration * cs;
                 im += s.delta_acceleration * sn;
             }

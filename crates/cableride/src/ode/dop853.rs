@@ -73,16 +73,19 @@ const BHH: [f64; 3] = [
     0.220588235294117647058823529412e-1,
 ];
 
-/// Σ_j row[j] k_j[i] over j < `upto`, skipping zero coefficients. Inlined with a constant
-/// row the loop unrolls and the zero terms vanish at compile time (the compiler may not drop
-/// `0.0 * k` by itself: it is NaN for an infinite k); the nonzero terms are summed in the
-/// same order as a plain loop would, so the result is the same.
+/// Σ_j row[j] k_j over j < `upto` (all components), skipping zero coefficients. Inlined with
+/// a constant row the loop unrolls and the zero terms vanish at compile time (the compiler
+/// may not drop `0.0 * k` by itself: it is NaN for an infinite k); the nonzero terms are
+/// summed in the same order as a plain loop would, so the result is the same. Components
+/// innermost, so that the compiler can pair them in SIMD registers.
 #[inline(always)]
-fn weighted_sum<const N: usize>(row: &[f64], k: &[[f64; N]; 16], upto: usize, i: usize) -> f64 {
-    let mut s = 0.0;
+fn weighted_sum<const N: usize>(row: &[f64], k: &[[f64; N]; 16], upto: usize) -> [f64; N] {
+    let mut s = [0.0; N];
     for j in 0..upto {
         if row[j] != 0.0 {
-            s += row[j] * k[j][i];
+            for i in 0..N {
+                s[i] += row[j] * k[j][i];
+            }
         }
     }
     s
@@ -91,7 +94,8 @@ fn weighted_sum<const N: usize>(row: &[f64], k: &[[f64; N]; 16], upto: usize, i:
 /// The state of stage `S`: y + h Σ_{j<S} A[S][j] k_j.
 #[inline(always)]
 fn stage<const N: usize, const S: usize>(y: &[f64; N], h: f64, k: &[[f64; N]; 16]) -> [f64; N] {
-    core::array::from_fn(|i| y[i] + h * weighted_sum(&A[S], k, S, i))
+    let s = weighted_sum(&A[S], k, S);
+    core::array::from_fn(|i| y[i] + h * s[i])
 }
 
 /// Evaluates the listed stages in order, k_S = f(t + C[S] h, stage S), each with its own
@@ -119,11 +123,11 @@ pub(super) fn step<const N: usize, S: System<N>>(
     stages!(system, t, y, h, k; 1 2 3 4 5 6 7 8 9 10 11);
     let y_new = stage::<N, 12>(y, h, &k);
     k[12] = system.derivative(t + h, &y_new);
-    let err5: [f64; N] = core::array::from_fn(|i| weighted_sum(&E5, &k, 13, i));
+    let err5 = weighted_sum(&E5, &k, 13);
     // e3 = b − bhh: the 8th-order weights minus the 3rd-order ones.
-    let err3: [f64; N] = core::array::from_fn(|i| {
-        weighted_sum(&A[12], &k, 12, i) - BHH[0] * k[0][i] - BHH[1] * k[8][i] - BHH[2] * k[11][i]
-    });
+    let b = weighted_sum(&A[12], &k, 12);
+    let err3: [f64; N] =
+        core::array::from_fn(|i| b[i] - BHH[0] * k[0][i] - BHH[1] * k[8][i] - BHH[2] * k[11][i]);
     (y_new, k, err5, err3)
 }
 
@@ -145,7 +149,8 @@ pub(super) fn dense<const N: usize, S: System<N>>(
     rows[1] = axpy(&core::array::from_fn(|i| -dy[i]), h, &[(1.0, &k[0])]);
     rows[2] = core::array::from_fn(|i| 2.0 * dy[i] - h * (k[12][i] + k[0][i]));
     for r in 0..4 {
-        rows[3 + r] = core::array::from_fn(|i| h * weighted_sum(&D[r], &k, 16, i));
+        let s = weighted_sum(&D[r], &k, 16);
+        rows[3 + r] = core::array::from_fn(|i| h * s[i]);
     }
     rows
 }
