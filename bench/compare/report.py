@@ -124,7 +124,8 @@ def main():
         same = configs.get(("RK45", rust["none"]["rtol"]))
         if same:
             cpu = both(same)
-            summary.append(["per ride, 1 core, same Dormand–Prince 5(4) pair and tolerance",
+            summary.append(["per ride, 1 core: SciPy's default method (RK45) at our default "
+                            "tolerance vs our default",
                             f"scipy RK45 {rust['none']['rtol']:g}", fmt_time(cpu / 2),
                             fmt_time(rust_cpu / 2), f"{cpu / rust_cpu:.0f}×", "(info)", ""])
 

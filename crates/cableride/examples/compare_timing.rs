@@ -113,8 +113,9 @@ fn ride(reps: usize, tolerances: &[f64]) {
             cableride::ode::Method::Dop853 => "dop853",
         };
         for (name, ride) in &rides {
-            // Batches long enough (~0.1 s) that the clock's resolution does not matter.
-            let batch = 1000;
+            // Batches long enough (~0.2 s) that the CPU clock's 4 ms accounting granularity
+            // stays below 2 %.
+            let batch = 5000;
             let (best, cpu, out) = best_of(reps, thread_cpu_s, || {
                 let mut out = None;
                 for _ in 0..batch {
