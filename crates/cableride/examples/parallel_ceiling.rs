@@ -8,10 +8,15 @@
 //! data, nothing but one core's FPU) and (b) the default rocking ride (thesis Table 7,
 //! unshaped, default solver). If the cores were independent both would run at full speed on
 //! 2 threads (throughput 2.0×). On the 2-vCPU KVM machine of docs/performance.md each thread
-//! of (a) runs ~12 % slower when the other core is busy, so no program reaches 2.0× there.
+//! of (a) runs ~12–17 % slower when the other core is busy, so no program reaches 2.0× there.
+//!
+//! The third column runs the 1-thread case beside a busy neighbour (a thread spinning on the
+//! same FP chain), which takes that penalty out: 2 × (that time) / (2-thread time) is the
+//! parallel efficiency of the work itself.
 use cableride::rocking::simulate_ride;
 use cableride::scenario::Scenario;
 use std::hint::black_box;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 /// `iterations` steps of one dependent multiply-add chain.
@@ -36,19 +41,33 @@ fn rides(count: u32) -> f64 {
     sum
 }
 
-/// Wall time of `work` on 1 thread and of the same `work` on each of 2 threads at once, s.
-fn one_and_two(work: impl Fn() -> f64 + Sync) -> (f64, f64) {
+/// Wall time (s) of `work` on 1 thread, on 1 thread beside a busy neighbour, and of the same
+/// `work` on each of 2 threads at once.
+fn timings(work: impl Fn() -> f64 + Sync) -> (f64, f64, f64) {
     black_box(work()); // warm-up
     let t = Instant::now();
     black_box(work());
     let one = t.elapsed().as_secs_f64();
+    let stop = AtomicBool::new(false);
+    let beside_busy = std::thread::scope(|s| {
+        s.spawn(|| {
+            while !stop.load(Ordering::Relaxed) {
+                black_box(chain(1_000_000));
+            }
+        });
+        let t = Instant::now();
+        black_box(work());
+        let elapsed = t.elapsed().as_secs_f64();
+        stop.store(true, Ordering::Relaxed);
+        elapsed
+    });
     let t = Instant::now();
     std::thread::scope(|s| {
         let a = s.spawn(&work);
         let b = s.spawn(&work);
         black_box((a.join().expect("thread"), b.join().expect("thread")));
     });
-    (one, t.elapsed().as_secs_f64())
+    (one, beside_busy, t.elapsed().as_secs_f64())
 }
 
 fn main() {
@@ -58,11 +77,18 @@ fn main() {
     // About 2.5 ns per chain iteration and 40 µs per ride on the reference machine.
     let iterations = (seconds * 4e8) as u64;
     let ride_count = (seconds / 40e-6) as u32;
-    println!("case, 1 thread (s), 2 threads (s), throughput speed-up (2 x t1 / t2)");
-    for (name, (one, two)) in [
-        ("dependent FP chain", one_and_two(|| chain(iterations))),
-        ("default ride", one_and_two(|| rides(ride_count))),
+    println!(
+        "case, 1 thread (s), 1 thread beside a busy core (s), 2 threads (s), \
+         speed-up 2 t1 / t2, efficiency 2 t1_busy / t2"
+    );
+    for (name, (one, busy, two)) in [
+        ("dependent FP chain", timings(|| chain(iterations))),
+        ("default ride", timings(|| rides(ride_count))),
     ] {
-        println!("{name}, {one:.3}, {two:.3}, {:.3}", 2.0 * one / two);
+        println!(
+            "{name}, {one:.3}, {busy:.3}, {two:.3}, {:.3}, {:.3}",
+            2.0 * one / two,
+            2.0 * busy / two
+        );
     }
 }
