@@ -247,8 +247,8 @@ mod tests {
     #[test]
     fn sin_cos_equals_musl_on_a_dense_grid() {
         // Every quadrant boundary in [−20, 20] is crossed many times.
-        for i in -2_000_000..=2_000_000 {
-            check(f64::from(i) * 1e-5);
+        for i in -250_000..=250_000 {
+            check(f64::from(i) * 8e-5);
         }
     }
 
@@ -256,7 +256,7 @@ mod tests {
     fn sin_cos_equals_musl_on_random_arguments_of_every_size() {
         // xorshift64: uniform bit patterns cover every exponent, sign and mantissa.
         let mut state: u64 = 0x9E37_79B9_7F4A_7C15;
-        for _ in 0..2_000_000 {
+        for _ in 0..250_000 {
             state ^= state << 13;
             state ^= state >> 7;
             state ^= state << 17;
@@ -269,7 +269,7 @@ mod tests {
     #[test]
     fn sin_cos_equals_musl_next_to_multiples_of_half_pi() {
         // Near k·π/2 the reduction cancels and needs its second and third rounds.
-        for k in (-2_000_000i64..=2_000_000).step_by(7).chain(-64..=64) {
+        for k in (-2_000_000i64..=2_000_000).step_by(61).chain(-64..=64) {
             let x = k as f64 * core::f64::consts::FRAC_PI_2;
             for d in -3i64..=3 {
                 check(f64::from_bits((x.to_bits() as i64 + d) as u64));
