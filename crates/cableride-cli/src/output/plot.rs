@@ -159,6 +159,8 @@ impl Drawable for LinePlot {
             .configure_mesh()
             .x_desc(&self.x_label)
             .y_desc(&self.y_label)
+            .x_label_formatter(&|v| tick_label(*v))
+            .y_label_formatter(&|v| tick_label(*v))
             .label_style((FAMILY, 15))
             .axis_desc_style((FAMILY, 18))
             .light_line_style(RGBColor(235, 235, 235))
@@ -186,12 +188,104 @@ impl Drawable for LinePlot {
                 .label_font((FAMILY, 15))
                 .background_style(WHITE.mix(0.85))
                 .border_style(BLACK.mix(0.4))
-                .position(SeriesLabelPosition::UpperRight)
+                .position(self.legend_corner().position())
                 .draw()
                 .map_err(err)?;
         }
         Ok(())
     }
+}
+
+/// A corner of the plotting area, for the legend.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Corner {
+    /// Top right (the default when the data leave every corner free).
+    UpperRight,
+    /// Top left.
+    UpperLeft,
+    /// Bottom right.
+    LowerRight,
+    /// Bottom left.
+    LowerLeft,
+}
+
+impl Corner {
+    fn position(self) -> SeriesLabelPosition {
+        match self {
+            Corner::UpperRight => SeriesLabelPosition::UpperRight,
+            Corner::UpperLeft => SeriesLabelPosition::UpperLeft,
+            Corner::LowerRight => SeriesLabelPosition::LowerRight,
+            Corner::LowerLeft => SeriesLabelPosition::LowerLeft,
+        }
+    }
+}
+
+impl LinePlot {
+    /// The corner whose legend-sized box covers the least of the drawn lines: each segment is
+    /// sampled at 32 points in axis-fraction coordinates and the samples inside a corner's
+    /// box are counted (ties go to the earlier corner in [`Corner`]'s order).
+    pub fn legend_corner(&self) -> Corner {
+        let (xr, yr) = self.ranges();
+        let labelled: Vec<&Series> = self.series.iter().filter(|s| !s.label.is_empty()).collect();
+        let longest = labelled
+            .iter()
+            .map(|s| s.label.chars().count())
+            .max()
+            .unwrap_or(0);
+        // Legend box in axis fractions: ~8.5 px per character plus the line sample and
+        // padding, 22 px per entry, on a plotting area of about 880 × 520 px.
+        let w = ((longest as f64 * 8.5 + 60.0) / 880.0).min(1.0);
+        let h = ((labelled.len() as f64 * 22.0 + 16.0) / 520.0).min(1.0);
+        let corners = [
+            (Corner::UpperRight, 1.0 - w, 1.0, 1.0 - h, 1.0),
+            (Corner::UpperLeft, 0.0, w, 1.0 - h, 1.0),
+            (Corner::LowerRight, 1.0 - w, 1.0, 0.0, h),
+            (Corner::LowerLeft, 0.0, w, 0.0, h),
+        ];
+        let mut counts = [0usize; 4];
+        let fx = |x: f64| (x - xr.start) / (xr.end - xr.start);
+        let fy = |y: f64| (y - yr.start) / (yr.end - yr.start);
+        for s in &self.series {
+            for run in finite_runs(&s.x, &s.y) {
+                let samples = run.windows(2).flat_map(|p| {
+                    (0..32).map(move |k| {
+                        let t = k as f64 / 32.0;
+                        (
+                            p[0].0 + t * (p[1].0 - p[0].0),
+                            p[0].1 + t * (p[1].1 - p[0].1),
+                        )
+                    })
+                });
+                for (x, y) in samples.chain(run.last().copied()) {
+                    let (u, v) = (fx(x), fy(y));
+                    for (count, &(_, u0, u1, v0, v1)) in counts.iter_mut().zip(&corners) {
+                        if u >= u0 && u <= u1 && v >= v0 && v <= v1 {
+                            *count += 1;
+                        }
+                    }
+                }
+            }
+        }
+        let best = (0..4).min_by_key(|&i| counts[i]).unwrap_or(0);
+        corners[best].0
+    }
+}
+
+/// An axis tick label: integers without a trailing ".0", round-off (0.30000000000000004)
+/// trimmed, scientific notation outside [1e-3, 1e6).
+pub fn tick_label(v: f64) -> String {
+    if v == 0.0 {
+        return "0".to_string();
+    }
+    let a = v.abs();
+    if !(1e-3..1e6).contains(&a) {
+        let s = format!("{v:.3e}");
+        let (mantissa, exponent) = s.split_once('e').unwrap_or((&s, "0"));
+        let mantissa = mantissa.trim_end_matches('0').trim_end_matches('.');
+        return format!("{mantissa}e{exponent}");
+    }
+    let s = format!("{v:.6}");
+    s.trim_end_matches('0').trim_end_matches('.').to_string()
 }
 
 /// Maximal runs of consecutive points where both coordinates are finite.
@@ -284,6 +378,58 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let err = sample().render(&dir.path().join("p.jpg")).unwrap_err();
         assert!(format!("{err:#}").contains(".svg or .png"));
+    }
+
+    fn line(label: &str, points: &[(f64, f64)]) -> Series {
+        Series {
+            label: label.into(),
+            x: points.iter().map(|p| p.0).collect(),
+            y: points.iter().map(|p| p.1).collect(),
+        }
+    }
+
+    fn plot_of(series: Vec<Series>) -> LinePlot {
+        LinePlot {
+            title: "t".into(),
+            x_label: "x".into(),
+            y_label: "y".into(),
+            series,
+        }
+    }
+
+    #[test]
+    fn legend_goes_to_the_emptiest_corner() {
+        // Rising lines through the lower left and upper right: the upper-left corner is free.
+        let rising = plot_of(vec![
+            line("1 thread", &[(0.0, 0.0), (9000.0, 0.65)]),
+            line("2 threads", &[(0.0, 0.0), (9000.0, 0.39)]),
+        ]);
+        assert_eq!(rising.legend_corner(), Corner::UpperLeft);
+        // Falling lines leave the upper right free (the default).
+        let falling = plot_of(vec![line("a", &[(0.0, 1.0), (1.0, 0.0)])]);
+        assert_eq!(falling.legend_corner(), Corner::UpperRight);
+        // Along the top and down the right edge: only the lower left is free.
+        let hook = plot_of(vec![line("hook", &[(0.0, 1.0), (1.0, 1.0), (1.0, 0.0)])]);
+        assert_eq!(hook.legend_corner(), Corner::LowerLeft);
+        // No data at all: the default corner.
+        assert_eq!(plot_of(vec![]).legend_corner(), Corner::UpperRight);
+    }
+
+    #[test]
+    fn tick_labels_are_short() {
+        for (v, want) in [
+            (0.0, "0"),
+            (1000.0, "1000"),
+            (-2.0, "-2"),
+            (0.30000000000000004, "0.3"),
+            (2.5, "2.5"),
+            (0.001, "0.001"),
+            (1e-5, "1e-5"),
+            (2.5e-7, "2.5e-7"),
+            (3e6, "3e6"),
+        ] {
+            assert_eq!(tick_label(v), want, "tick {v:e}");
+        }
     }
 
     #[test]
@@ -394,6 +540,8 @@ impl Drawable for Heatmap {
             .disable_mesh()
             .x_desc(&self.x_label)
             .y_desc(&self.y_label)
+            .x_label_formatter(&|v| tick_label(*v))
+            .y_label_formatter(&|v| tick_label(*v))
             .label_style((FAMILY, 15))
             .axis_desc_style((FAMILY, 18))
             .draw()
@@ -425,6 +573,7 @@ impl Drawable for Heatmap {
             .disable_mesh()
             .disable_x_axis()
             .y_desc(&self.z_label)
+            .y_label_formatter(&|v| tick_label(*v))
             .label_style((FAMILY, 13))
             .axis_desc_style((FAMILY, 15))
             .draw()
