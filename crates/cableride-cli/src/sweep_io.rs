@@ -307,19 +307,63 @@ fn write_rows<'a>(
     })
 }
 
+/// Whether `path` names a Parquet table (by its extension; anything else is CSV).
+fn is_parquet(path: &Path) -> bool {
+    path.extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| e.eq_ignore_ascii_case("parquet"))
+}
+
+/// A whole table as (header, rows of text cells), CSV or Parquet by extension.
+fn read_table(path: &Path) -> anyhow::Result<(Vec<String>, Vec<Vec<String>>)> {
+    if is_parquet(path) {
+        #[cfg(feature = "parquet")]
+        return crate::output::parquet::read_parquet(path);
+        #[cfg(not(feature = "parquet"))]
+        bail!(
+            "{} is a Parquet table: reading it needs a build with the parquet feature \
+             (cargo build --release --features parquet)",
+            path.display()
+        );
+    }
+    let mut reader =
+        csv::Reader::from_path(path).with_context(|| format!("cannot read {}", path.display()))?;
+    let header = reader
+        .headers()
+        .with_context(|| format!("cannot read {}", path.display()))?
+        .iter()
+        .map(str::to_owned)
+        .collect();
+    let rows = reader
+        .records()
+        .map(|r| {
+            r.map(|rec| rec.iter().map(str::to_owned).collect())
+                .with_context(|| format!("cannot read {}", path.display()))
+        })
+        .collect::<anyhow::Result<_>>()?;
+    Ok((header, rows))
+}
+
 /// Joins shard tables (any order) into the table an unsharded run writes: same header, rows
-/// ordered by `point`, each point exactly once, no gaps.
+/// ordered by `point`, each point exactly once, no gaps. Inputs and output may each be CSV
+/// or Parquet (by extension; Parquet needs the `parquet` feature), so Parquet shards merge
+/// into the same file `--format parquet` writes unsharded.
 pub fn merge(inputs: &[PathBuf], out: &Path) -> anyhow::Result<usize> {
     ensure!(
         !inputs.is_empty(),
         "sweep merge needs at least one shard table"
     );
-    let mut header: Option<csv::StringRecord> = None;
-    let mut rows: BTreeMap<usize, Vec<csv::StringRecord>> = BTreeMap::new();
+    #[cfg(not(feature = "parquet"))]
+    ensure!(
+        !is_parquet(out),
+        "--out {}: writing Parquet needs a build with the parquet feature \
+         (cargo build --release --features parquet)",
+        out.display()
+    );
+    let mut header: Option<Vec<String>> = None;
+    let mut rows: BTreeMap<usize, Vec<Vec<String>>> = BTreeMap::new();
     for input in inputs {
-        let mut reader = csv::Reader::from_path(input)
-            .with_context(|| format!("cannot read {}", input.display()))?;
-        let h = reader.headers()?.clone();
+        let (h, records) = read_table(input)?;
         match &header {
             None => header = Some(h.clone()),
             Some(first) => ensure!(
@@ -330,15 +374,14 @@ pub fn merge(inputs: &[PathBuf], out: &Path) -> anyhow::Result<usize> {
             ),
         }
         ensure!(
-            h.get(0) == Some("point"),
+            h.first().map(String::as_str) == Some("point"),
             "{} is not a sweep table (no point column)",
             input.display()
         );
         let mut seen_here = std::collections::BTreeSet::new();
-        for rec in reader.records() {
-            let rec = rec.with_context(|| format!("cannot read {}", input.display()))?;
+        for rec in records {
             let point: usize = rec
-                .get(0)
+                .first()
                 .and_then(|p| p.parse().ok())
                 .with_context(|| format!("{}: bad point index", input.display()))?;
             ensure!(
@@ -359,15 +402,15 @@ pub fn merge(inputs: &[PathBuf], out: &Path) -> anyhow::Result<usize> {
         );
     }
     let header = header.unwrap_or_default();
-    write_atomic(out, |w| {
-        let mut csv = csv::Writer::from_writer(w);
-        csv.write_record(&header)?;
-        for rec in rows.values().flatten() {
-            csv.write_record(rec)?;
+    if is_parquet(out) {
+        #[cfg(feature = "parquet")]
+        {
+            let all: Vec<&Vec<String>> = rows.values().flatten().collect();
+            crate::output::parquet::write_parquet(out, &header, &all)?;
         }
-        csv.flush()?;
-        Ok(())
-    })?;
+    } else {
+        write_rows(out, &header, rows.values().flatten())?;
+    }
     Ok(total)
 }
 
@@ -560,5 +603,52 @@ mod tests {
             }
             assert_eq!(status.value(i), &rec[5]);
         }
+    }
+
+    #[cfg(feature = "parquet")]
+    #[test]
+    fn parquet_shards_merge_into_the_unsharded_parquet_and_csv_tables() {
+        let dir = tempfile::tempdir().unwrap();
+        let s = sweep();
+        let mut o = options(dir.path(), 2);
+        o.format = TableFormat::Parquet;
+        let whole = run_to_disk(&Toy, &s, "toy", &o).unwrap();
+        let whole_csv = run_to_disk(&Toy, &s, "toy", &options(dir.path(), 2)).unwrap();
+        let mut shards = Vec::new();
+        for k in [2, 1] {
+            let mut o = options(dir.path(), 1);
+            o.format = TableFormat::Parquet;
+            o.shard = Some((k, 2));
+            shards.push(run_to_disk(&Toy, &s, "toy", &o).unwrap().table);
+        }
+        // Parquet → Parquet: the same cells (and types) as the unsharded Parquet table.
+        let merged = dir.path().join("merged.parquet");
+        assert_eq!(merge(&shards, &merged).unwrap(), 30);
+        assert_eq!(
+            crate::output::parquet::read_parquet(&merged).unwrap(),
+            crate::output::parquet::read_parquet(&whole.table).unwrap()
+        );
+        // Parquet → CSV: byte for byte the unsharded CSV table.
+        let merged_csv = dir.path().join("merged.csv");
+        merge(&shards, &merged_csv).unwrap();
+        assert_eq!(
+            fs::read(&merged_csv).unwrap(),
+            fs::read(&whole_csv.table).unwrap()
+        );
+    }
+
+    #[cfg(not(feature = "parquet"))]
+    #[test]
+    fn parquet_merge_without_the_feature_says_so() {
+        let dir = tempfile::tempdir().unwrap();
+        let shard = dir.path().join("sweep-shard-1-of-1.parquet");
+        fs::write(&shard, b"PAR1").unwrap();
+        let err = merge(&[shard], &dir.path().join("m.csv")).unwrap_err();
+        assert!(err.to_string().contains("parquet feature"), "{err}");
+        let csv = run_to_disk(&Toy, &sweep(), "toy", &options(dir.path(), 1)).unwrap();
+        let out = dir.path().join("m.parquet");
+        let err = merge(&[csv.table], &out).unwrap_err();
+        assert!(err.to_string().contains("parquet feature"), "{err}");
+        assert!(!out.exists());
     }
 }

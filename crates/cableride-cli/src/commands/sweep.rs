@@ -70,10 +70,10 @@ pub struct Args {
 enum MergeCommand {
     /// Join shard tables into the table an unsharded run writes.
     Merge {
-        /// Shard tables (sweep-shard-K-of-N.csv), in any order.
+        /// Shard tables (sweep-shard-K-of-N.csv or .parquet), in any order.
         #[arg(required = true)]
         inputs: Vec<PathBuf>,
-        /// Merged table to write.
+        /// Merged table to write: .csv, or .parquet (in builds with the parquet feature).
         #[arg(long, default_value = "sweep.csv")]
         out: PathBuf,
     },

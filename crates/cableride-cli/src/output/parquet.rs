@@ -2,11 +2,13 @@
 //!
 //! Column types are inferred from the cells: `point` as UInt64, a column whose non-empty cells
 //! all parse as numbers as Float64 (empty cells become nulls), anything else as Utf8. pandas
-//! (`read_parquet`), polars and DuckDB read the file directly.
+//! (`read_parquet`), polars and DuckDB read the file directly. [`read_parquet`] turns such a
+//! file back into the same text cells (for `sweep merge`).
 
 use crate::output::atomic::write_atomic;
-use anyhow::Context;
-use arrow_array::{ArrayRef, Float64Array, RecordBatch, StringArray, UInt64Array};
+use crate::output::table::format_float;
+use anyhow::{Context, bail};
+use arrow_array::{Array, ArrayRef, Float64Array, RecordBatch, StringArray, UInt64Array};
 use arrow_schema::{DataType, Field, Schema};
 use parquet::arrow::ArrowWriter;
 use std::path::Path;
@@ -71,4 +73,55 @@ pub fn write_parquet(path: &Path, header: &[String], rows: &[&Vec<String>]) -> a
         writer.close()?;
     }
     write_atomic(path, |w| Ok(w.write_all(&bytes)?))
+}
+
+/// The text of row `i` of `column` as [`write_parquet`]'s input had it: integers and strings
+/// verbatim, floats in the CSV's shortest round-trip form, nulls as empty cells.
+fn cell_text(column: &ArrayRef, i: usize, name: &str, path: &Path) -> anyhow::Result<String> {
+    if column.is_null(i) {
+        return Ok(String::new());
+    }
+    let any = column.as_any();
+    if let Some(a) = any.downcast_ref::<UInt64Array>() {
+        Ok(a.value(i).to_string())
+    } else if let Some(a) = any.downcast_ref::<Float64Array>() {
+        Ok(format_float(a.value(i)))
+    } else if let Some(a) = any.downcast_ref::<StringArray>() {
+        Ok(a.value(i).to_owned())
+    } else {
+        bail!(
+            "{}: column {name} has type {}, not one a sweep table uses (UInt64, Float64, Utf8)",
+            path.display(),
+            column.data_type()
+        )
+    }
+}
+
+/// Reads a Parquet table written by [`write_parquet`] back as (header, rows of text cells).
+pub fn read_parquet(path: &Path) -> anyhow::Result<(Vec<String>, Vec<Vec<String>>)> {
+    use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
+    let file =
+        std::fs::File::open(path).with_context(|| format!("cannot read {}", path.display()))?;
+    let builder = ParquetRecordBatchReaderBuilder::try_new(file)
+        .with_context(|| format!("{} is not a Parquet file", path.display()))?;
+    let header: Vec<String> = builder
+        .schema()
+        .fields()
+        .iter()
+        .map(|f| f.name().clone())
+        .collect();
+    let mut rows = Vec::new();
+    for batch in builder.build()? {
+        let batch = batch.with_context(|| format!("cannot read {}", path.display()))?;
+        for i in 0..batch.num_rows() {
+            let row = batch
+                .columns()
+                .iter()
+                .zip(&header)
+                .map(|(column, name)| cell_text(column, i, name, path))
+                .collect::<anyhow::Result<Vec<String>>>()?;
+            rows.push(row);
+        }
+    }
+    Ok((header, rows))
 }
