@@ -1,24 +1,8 @@
 //! CLI tests of the reference cable: `cableride cable static|modes` and
 //! `cable response --model lumped-mass`: JSON keys, exit codes and error messages.
 
-use std::process::{Command, Output};
-
-fn cableride(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_cableride"))
-        .args(args)
-        .output()
-        .expect("run cableride")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-fn json(args: &[&str]) -> serde_json::Value {
-    let o = cableride(args);
-    assert!(o.status.success(), "{args:?}: {}", stderr(&o));
-    serde_json::from_slice(&o.stdout).expect("valid JSON")
-}
+mod common;
+use common::{cableride, json, stderr};
 
 #[test]
 fn static_reports_deflection_and_tension() {

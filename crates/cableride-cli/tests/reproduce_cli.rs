@@ -1,13 +1,7 @@
 //! `cableride reproduce`: files, report entries and `--only` selection.
 
-use std::process::Command;
-
-fn cableride(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_cableride"))
-        .args(args)
-        .output()
-        .unwrap()
-}
+mod common;
+use common::cableride;
 
 #[test]
 fn reproduces_a_family_with_data_plots_and_report() {

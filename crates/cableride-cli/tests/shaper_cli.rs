@@ -1,17 +1,7 @@
 //! CLI tests of `cableride shaper`: JSON keys, files, exit codes and error messages.
 
-use std::process::{Command, Output};
-
-fn cableride(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_cableride"))
-        .args(args)
-        .output()
-        .expect("run cableride")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
+mod common;
+use common::{cableride, stderr};
 
 #[test]
 fn every_kind_prints_the_documented_json() {

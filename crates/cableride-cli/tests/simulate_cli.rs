@@ -1,23 +1,7 @@
 //! CLI tests of `cableride simulate`: default comparison, JSON keys, overrides, files, errors.
 
-use std::process::{Command, Output};
-
-fn cableride(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_cableride"))
-        .args(args)
-        .output()
-        .expect("run cableride")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-fn json(args: &[&str]) -> serde_json::Value {
-    let o = cableride(args);
-    assert!(o.status.success(), "{}", stderr(&o));
-    serde_json::from_slice(&o.stdout).unwrap()
-}
+mod common;
+use common::{cableride, json, stderr};
 
 #[test]
 fn default_run_compares_unshaped_and_zv() {
