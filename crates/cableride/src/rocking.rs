@@ -775,7 +775,8 @@ pub fn linear_response(
     let (mut d, mut d_dot) = (0.0, 0.0);
     for s in steps.iter().take_while(|s| s.time_s <= t) {
         let tau = t - s.time_s;
-        let decay = (-zw * tau).exp();
+        // Undamped (the default): e^0 = 1 exactly, without the call.
+        let decay = if zw == 0.0 { 1.0 } else { (-zw * tau).exp() };
         let (sn, cs) = cableride_shaping::math::sin_cos(wd * tau);
         // Unit-step response: δ = −(1/g)[1 − e^{−ζωτ}(cos ω_d τ + (ζω/ω_d) sin ω_d τ)],
         // δ' = −(1/g) e^{−ζωτ} (ω²/ω_d) sin ω_d τ.
