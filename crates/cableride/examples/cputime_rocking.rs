@@ -84,7 +84,8 @@ fn main() {
             let run = |r: &Ride| {
                 black_box(simulate_ride(black_box(r), options).unwrap());
             };
-            let cpu = time_per_call(500, || run(ride));
+            // ≥ 0.1 s per case: the CPU clock advances in 4 ms ticks.
+            let cpu = time_per_call(5000, || run(ride));
             println!(
                 "| {name} | {label} | {:.1e} | {:.1e} | {} | {} |",
                 (out.metrics.residual_amplitude - reference)
