@@ -148,7 +148,17 @@ impl Drawable for LinePlot {
         let err = drawing_error::<DB::ErrorType>;
         root.fill(&WHITE).map_err(err)?;
         let (x_range, y_range) = self.ranges();
-        let mut chart = ChartBuilder::on(root)
+        let (x_span, y_span) = (x_range.end - x_range.start, y_range.end - y_range.start);
+        let placement = self.legend_placement();
+        // An outside legend gets a panel on the right; the chart takes the rest.
+        let (chart_area, legend_area) = match placement {
+            LegendPlacement::Outside => {
+                let (a, b) = root.split_horizontally(SIZE.0 - self.legend_width_px());
+                (a, Some(b))
+            }
+            LegendPlacement::Inside(_) => (root.clone(), None),
+        };
+        let mut chart = ChartBuilder::on(&chart_area)
             .caption(&self.title, (FAMILY, 24))
             .margin(16)
             .x_label_area_size(56)
@@ -159,8 +169,8 @@ impl Drawable for LinePlot {
             .configure_mesh()
             .x_desc(&self.x_label)
             .y_desc(&self.y_label)
-            .x_label_formatter(&|v| tick_label(*v))
-            .y_label_formatter(&|v| tick_label(*v))
+            .x_label_formatter(&|v| tick_label(*v, x_span))
+            .y_label_formatter(&|v| tick_label(*v, y_span))
             .label_style((FAMILY, 15))
             .axis_desc_style((FAMILY, 18))
             .light_line_style(RGBColor(235, 235, 235))
@@ -182,15 +192,43 @@ impl Drawable for LinePlot {
                 }
             }
         }
-        if self.series.iter().any(|s| !s.label.is_empty()) {
-            chart
-                .configure_series_labels()
-                .label_font((FAMILY, 15))
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK.mix(0.4))
-                .position(self.legend_corner().position())
-                .draw()
-                .map_err(err)?;
+        match (placement, legend_area) {
+            (LegendPlacement::Inside(corner), _) if self.has_labels() => {
+                chart
+                    .configure_series_labels()
+                    .label_font((FAMILY, 15))
+                    .background_style(WHITE.mix(0.85))
+                    .border_style(BLACK.mix(0.4))
+                    .position(corner.position())
+                    .draw()
+                    .map_err(err)?;
+            }
+            (LegendPlacement::Outside, Some(panel)) => {
+                // Entries from the top of the plotting area down, as the inside legend has.
+                let labelled = self
+                    .series
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, s)| !s.label.is_empty());
+                for (row, (k, s)) in labelled.enumerate() {
+                    let color = PALETTE[k % PALETTE.len()];
+                    let y = 60 + 22 * row as i32;
+                    panel
+                        .draw(&PathElement::new(
+                            vec![(4, y), (28, y)],
+                            color.stroke_width(3),
+                        ))
+                        .map_err(err)?;
+                    panel
+                        .draw(&Text::new(
+                            s.label.clone(),
+                            (36, y - 8),
+                            (FAMILY, 15).into_font().color(&BLACK),
+                        ))
+                        .map_err(err)?;
+                }
+            }
+            _ => {}
         }
         Ok(())
     }
@@ -220,22 +258,42 @@ impl Corner {
     }
 }
 
+/// Where a line plot's legend goes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LegendPlacement {
+    /// In this corner of the plotting area, which it leaves (almost) free of lines.
+    Inside(Corner),
+    /// In a panel right of the plot, because every corner would hide part of a line.
+    Outside,
+}
+
 impl LinePlot {
-    /// The corner whose legend-sized box covers the least of the drawn lines: each segment is
-    /// sampled at 32 points in axis-fraction coordinates and the samples inside a corner's
-    /// box are counted (ties go to the earlier corner in [`Corner`]'s order).
-    pub fn legend_corner(&self) -> Corner {
-        let (xr, yr) = self.ranges();
-        let labelled: Vec<&Series> = self.series.iter().filter(|s| !s.label.is_empty()).collect();
-        let longest = labelled
+    fn has_labels(&self) -> bool {
+        self.series.iter().any(|s| !s.label.is_empty())
+    }
+
+    /// Width of the outside legend panel, px: the longest label plus the line sample.
+    fn legend_width_px(&self) -> u32 {
+        let longest = self
+            .series
             .iter()
             .map(|s| s.label.chars().count())
             .max()
             .unwrap_or(0);
-        // Legend box in axis fractions: ~8.5 px per character plus the line sample and
-        // padding, 22 px per entry, on a plotting area of about 880 × 520 px.
-        let w = ((longest as f64 * 8.5 + 60.0) / 880.0).min(1.0);
-        let h = ((labelled.len() as f64 * 22.0 + 16.0) / 520.0).min(1.0);
+        ((longest as f64 * 8.5 + 56.0) as u32).clamp(120, 360)
+    }
+
+    /// The corner whose legend-sized box covers the least of the drawn lines (each segment
+    /// sampled at 32 points in axis-fraction coordinates; ties go to the earlier corner in
+    /// [`Corner`]'s order), or [`LegendPlacement::Outside`] when even that corner would hide
+    /// more than 0.2 % of the samples.
+    pub fn legend_placement(&self) -> LegendPlacement {
+        let (xr, yr) = self.ranges();
+        let labelled = self.series.iter().filter(|s| !s.label.is_empty()).count();
+        // Legend box in axis fractions: its width (see legend_width_px) and 22 px per entry
+        // plus padding, on a plotting area of about 880 × 520 px.
+        let w = (f64::from(self.legend_width_px()) / 880.0).min(1.0);
+        let h = ((labelled as f64 * 22.0 + 16.0) / 520.0).min(1.0);
         let corners = [
             (Corner::UpperRight, 1.0 - w, 1.0, 1.0 - h, 1.0),
             (Corner::UpperLeft, 0.0, w, 1.0 - h, 1.0),
@@ -243,6 +301,7 @@ impl LinePlot {
             (Corner::LowerLeft, 0.0, w, 0.0, h),
         ];
         let mut counts = [0usize; 4];
+        let mut total = 0usize;
         let fx = |x: f64| (x - xr.start) / (xr.end - xr.start);
         let fy = |y: f64| (y - yr.start) / (yr.end - yr.start);
         for s in &self.series {
@@ -257,6 +316,7 @@ impl LinePlot {
                     })
                 });
                 for (x, y) in samples.chain(run.last().copied()) {
+                    total += 1;
                     let (u, v) = (fx(x), fy(y));
                     for (count, &(_, u0, u1, v0, v1)) in counts.iter_mut().zip(&corners) {
                         if u >= u0 && u <= u1 && v >= v0 && v <= v1 {
@@ -267,14 +327,19 @@ impl LinePlot {
             }
         }
         let best = (0..4).min_by_key(|&i| counts[i]).unwrap_or(0);
-        corners[best].0
+        if counts[best] * 500 > total {
+            LegendPlacement::Outside
+        } else {
+            LegendPlacement::Inside(corners[best].0)
+        }
     }
 }
 
-/// An axis tick label: integers without a trailing ".0", round-off (0.30000000000000004)
-/// trimmed, scientific notation outside [1e-3, 1e6).
-pub fn tick_label(v: f64) -> String {
-    if v == 0.0 {
+/// An axis tick label on an axis spanning `span`: integers without a trailing ".0",
+/// round-off trimmed (0.30000000000000004 → 0.3, and a tick within 1e-9 of the span from
+/// zero, such as −2.2e-16, → 0), scientific notation outside [1e-3, 1e6).
+pub fn tick_label(v: f64, span: f64) -> String {
+    if v.abs() <= 1e-9 * span.abs() || v == 0.0 {
         return "0".to_string();
     }
     let a = v.abs();
@@ -404,15 +469,39 @@ mod tests {
             line("1 thread", &[(0.0, 0.0), (9000.0, 0.65)]),
             line("2 threads", &[(0.0, 0.0), (9000.0, 0.39)]),
         ]);
-        assert_eq!(rising.legend_corner(), Corner::UpperLeft);
+        assert_eq!(
+            rising.legend_placement(),
+            LegendPlacement::Inside(Corner::UpperLeft)
+        );
         // Falling lines leave the upper right free (the default).
         let falling = plot_of(vec![line("a", &[(0.0, 1.0), (1.0, 0.0)])]);
-        assert_eq!(falling.legend_corner(), Corner::UpperRight);
+        assert_eq!(
+            falling.legend_placement(),
+            LegendPlacement::Inside(Corner::UpperRight)
+        );
         // Along the top and down the right edge: only the lower left is free.
         let hook = plot_of(vec![line("hook", &[(0.0, 1.0), (1.0, 1.0), (1.0, 0.0)])]);
-        assert_eq!(hook.legend_corner(), Corner::LowerLeft);
+        assert_eq!(
+            hook.legend_placement(),
+            LegendPlacement::Inside(Corner::LowerLeft)
+        );
         // No data at all: the default corner.
-        assert_eq!(plot_of(vec![]).legend_corner(), Corner::UpperRight);
+        assert_eq!(
+            plot_of(vec![]).legend_placement(),
+            LegendPlacement::Inside(Corner::UpperRight)
+        );
+        // Eight flat lines from the bottom to the top (like fig. 68): no corner is free, so
+        // the legend goes beside the plot, and the plot still renders.
+        let crowded = plot_of(
+            (0..8)
+                .map(|k| line(&format!("series {k}"), &[(1.0, k as f64), (7.0, k as f64)]))
+                .collect(),
+        );
+        assert_eq!(crowded.legend_placement(), LegendPlacement::Outside);
+        let dir = tempfile::tempdir().unwrap();
+        let svg = dir.path().join("crowded.svg");
+        crowded.render(&svg).unwrap();
+        assert!(std::fs::read_to_string(&svg).unwrap().contains("series 7"));
     }
 
     #[test]
@@ -428,8 +517,11 @@ mod tests {
             (2.5e-7, "2.5e-7"),
             (3e6, "3e6"),
         ] {
-            assert_eq!(tick_label(v), want, "tick {v:e}");
+            assert_eq!(tick_label(v, 1.0), want, "tick {v:e}");
         }
+        // Round-off at a zero tick reads 0; a genuinely small axis keeps its values.
+        assert_eq!(tick_label(-2.220446049250313e-16, 2.0), "0");
+        assert_eq!(tick_label(2e-7, 1e-6), "2e-7");
     }
 
     #[test]
@@ -528,6 +620,7 @@ impl Drawable for Heatmap {
             }
         };
         let unit = |v: f64| (v - z_lo) / (z_hi - z_lo);
+        let (x_span, y_span) = (xe[xe.len() - 1] - xe[0], ye[ye.len() - 1] - ye[0]);
         let mut chart = ChartBuilder::on(&main)
             .caption(&self.title, (FAMILY, 22))
             .margin(16)
@@ -540,8 +633,8 @@ impl Drawable for Heatmap {
             .disable_mesh()
             .x_desc(&self.x_label)
             .y_desc(&self.y_label)
-            .x_label_formatter(&|v| tick_label(*v))
-            .y_label_formatter(&|v| tick_label(*v))
+            .x_label_formatter(&|v| tick_label(*v, x_span))
+            .y_label_formatter(&|v| tick_label(*v, y_span))
             .label_style((FAMILY, 15))
             .axis_desc_style((FAMILY, 18))
             .draw()
@@ -573,7 +666,7 @@ impl Drawable for Heatmap {
             .disable_mesh()
             .disable_x_axis()
             .y_desc(&self.z_label)
-            .y_label_formatter(&|v| tick_label(*v))
+            .y_label_formatter(&|v| tick_label(*v, z_hi - z_lo))
             .label_style((FAMILY, 13))
             .axis_desc_style((FAMILY, 15))
             .draw()
