@@ -177,13 +177,16 @@ pub fn run_to_disk<M: SweepModel>(
     }
     let resumed = done.len();
 
-    let journal = Mutex::new(
+    // The journal file, and the text rows of the points finished in this run (formatted once,
+    // for the journal line and the final table).
+    let journal = Mutex::new((
         OpenOptions::new()
             .create(true)
             .append(true)
             .open(&journal_path)
             .with_context(|| format!("cannot open {}", journal_path.display()))?,
-    );
+        BTreeMap::<usize, Vec<Vec<String>>>::new(),
+    ));
     let bar = progress_bar(points.len() as u64, options.progress);
     bar.inc(resumed as u64);
     let write_error: Mutex<Option<anyhow::Error>> = Mutex::new(None);
@@ -201,18 +204,21 @@ pub fn run_to_disk<M: SweepModel>(
                 // One write of one whole line per point: a kill can only tear the last line.
                 let mut line = serde_json::to_string(&entry).unwrap_or_default();
                 line.push('\n');
-                let mut file = journal.lock().unwrap_or_else(|e| e.into_inner());
+                let mut guard = journal.lock().unwrap_or_else(|e| e.into_inner());
+                let (file, finished) = &mut *guard;
                 if let Err(e) = file.write_all(line.as_bytes()).and_then(|()| file.flush()) {
                     write_error
                         .lock()
                         .unwrap_or_else(|e| e.into_inner())
                         .get_or_insert(anyhow::Error::new(e).context("writing the sweep journal"));
                 }
+                finished.insert(entry.point, entry.rows);
                 bar.inc(1);
             },
         )
     };
-    let results = match options.threads {
+    // The results are also in the journal's map, already as text.
+    match options.threads {
         Some(t) => rayon::ThreadPoolBuilder::new()
             .num_threads(t)
             .build()
@@ -224,9 +230,8 @@ pub fn run_to_disk<M: SweepModel>(
     if let Some(e) = write_error.into_inner().unwrap_or_else(|e| e.into_inner()) {
         return Err(e);
     }
-    for r in &results {
-        done.insert(r.point, point_rows(r));
-    }
+    let (_, finished) = journal.into_inner().unwrap_or_else(|e| e.into_inner());
+    done.extend(finished);
     // The status column is the second to last.
     let failed = done
         .values()
