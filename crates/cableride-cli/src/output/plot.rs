@@ -284,12 +284,16 @@ impl LinePlot {
     }
 
     /// The corner whose legend-sized box covers the least of the drawn lines (each segment
-    /// sampled at 32 points in axis-fraction coordinates; ties go to the earlier corner in
+    /// sampled at up to 32 points in axis-fraction coordinates; ties go to the earlier corner in
     /// [`Corner`]'s order), or [`LegendPlacement::Outside`] when even that corner would hide
     /// more than 0.2 % of the samples.
     pub fn legend_placement(&self) -> LegendPlacement {
         let (xr, yr) = self.ranges();
         let labelled = self.series.iter().filter(|s| !s.label.is_empty()).count();
+        if labelled == 0 {
+            // No legend to place: never give up plot width for it.
+            return LegendPlacement::Inside(Corner::UpperRight);
+        }
         // Legend box in axis fractions: its width (see legend_width_px) and 22 px per entry
         // plus padding, on a plotting area of about 880 × 520 px.
         let w = (f64::from(self.legend_width_px()) / 880.0).min(1.0);
@@ -306,9 +310,11 @@ impl LinePlot {
         let fy = |y: f64| (y - yr.start) / (yr.end - yr.start);
         for s in &self.series {
             for run in finite_runs(&s.x, &s.y) {
-                let samples = run.windows(2).flat_map(|p| {
-                    (0..32).map(move |k| {
-                        let t = k as f64 / 32.0;
+                // Up to 32 samples per segment on short runs, fewer on long ones (≥ 1).
+                let per = (2048 / run.len()).clamp(1, 32);
+                let samples = run.windows(2).flat_map(move |p| {
+                    (0..per).map(move |k| {
+                        let t = k as f64 / per as f64;
                         (
                             p[0].0 + t * (p[1].0 - p[0].0),
                             p[0].1 + t * (p[1].1 - p[0].1),
