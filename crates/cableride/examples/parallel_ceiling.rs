@@ -10,9 +10,9 @@
 //! 2 threads (throughput 2.0×). On the 2-vCPU KVM machine of docs/performance.md each thread
 //! of (a) runs ~12–17 % slower when the other core is busy, so no program reaches 2.0× there.
 //!
-//! The third column runs the 1-thread case beside a busy neighbour (a thread spinning on the
-//! same FP chain), which takes that penalty out: 2 × (that time) / (2-thread time) is the
-//! parallel efficiency of the work itself.
+//! It also runs the 1-thread case beside a busy neighbour (a thread spinning on the same FP
+//! chain), so that the penalty is in both numbers: 2 × (that time) / (2-thread time) is the
+//! speed-up of the work itself (2.0 = perfect scaling).
 use cableride::rocking::simulate_ride;
 use cableride::scenario::Scenario;
 use std::hint::black_box;
@@ -79,7 +79,7 @@ fn main() {
     let ride_count = (seconds / 40e-6) as u32;
     println!(
         "case, 1 thread (s), 1 thread beside a busy core (s), 2 threads (s), \
-         speed-up 2 t1 / t2, efficiency 2 t1_busy / t2"
+         speed-up 2 t1 / t2, speed-up 2 t1_busy / t2"
     );
     for (name, (one, busy, two)) in [
         ("dependent FP chain", timings(|| chain(iterations))),
