@@ -554,7 +554,7 @@ pub struct Heatmap {
     pub x: Vec<f64>,
     /// Grid values along y (increasing).
     pub y: Vec<f64>,
-    /// z[j][i] at (x[i], y[j]); NaN cells are left white.
+    /// `z[j][i]` at (`x[i]`, `y[j]`); NaN cells are left white.
     pub z: Vec<Vec<f64>>,
 }
 
