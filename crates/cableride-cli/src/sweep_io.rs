@@ -6,8 +6,9 @@
 //! `sweep-shard-K-of-N`):
 //! - `NAME.journal.jsonl`: one JSON line per finished point, appended and flushed as points
 //!   finish. A line torn by a kill is ignored on resume (that point simply runs again).
-//! - `NAME.csv`: the final table, written atomically when every point is done; the journal
-//!   is then removed.
+//! - `NAME.csv` (or `.parquet`): the final table, written atomically from the journal in point
+//!   order when every point is done; the journal is then removed. Finished rows are not kept
+//!   in memory, so a sweep of millions of points needs only a small index (16 bytes per point).
 //!
 //! Table columns: `point` (index in the full sweep), one per axis (named by its key), the
 //! model's columns, `status` (`ok`/`error`) and `message`. Cells are stored in the journal as
@@ -144,6 +145,10 @@ pub fn table_name(shard: Option<(usize, usize)>) -> String {
 
 /// Runs `sweep` with `model`, journalling each finished point, and writes the final table.
 /// `fingerprint` identifies the sweep definition (e.g. its resolved scenario and axes).
+///
+/// Memory stays small in the number of points: finished rows live only in the journal (plus
+/// 16 bytes of index per point), and the CSV table is written from it in point order. A
+/// Parquet table is assembled in memory before it is written.
 pub fn run_to_disk<M: SweepModel>(
     model: &M,
     sweep: &Sweep<M::Scenario>,
@@ -164,7 +169,8 @@ pub fn run_to_disk<M: SweepModel>(
     let journal_path = options.out_dir.join(format!("{name}.journal.jsonl"));
     let points = sweep.shard_points(k, n);
 
-    let mut done: BTreeMap<usize, Vec<Vec<String>>> = BTreeMap::new();
+    let mut resumed = 0;
+    let mut done = vec![false; points.len()];
     if journal_path.exists() {
         if !options.resume {
             bail!(
@@ -172,29 +178,31 @@ pub fn run_to_disk<M: SweepModel>(
                 journal_path.display()
             );
         }
-        done = read_journal(&journal_path, fingerprint)?;
-        done.retain(|p, _| points.contains(p));
+        for (d, line) in done
+            .iter_mut()
+            .zip(index_journal(&journal_path, fingerprint, &points)?)
+        {
+            *d = line.is_some();
+            resumed += usize::from(*d);
+        }
+        terminate_torn_line(&journal_path)?;
     }
-    let resumed = done.len();
 
-    // The journal file, and the text rows of the points finished in this run (formatted once,
-    // for the journal line and the final table).
-    let journal = Mutex::new((
+    let journal = Mutex::new(
         OpenOptions::new()
             .create(true)
             .append(true)
             .open(&journal_path)
             .with_context(|| format!("cannot open {}", journal_path.display()))?,
-        BTreeMap::<usize, Vec<Vec<String>>>::new(),
-    ));
+    );
     let bar = progress_bar(points.len() as u64, options.progress);
     bar.inc(resumed as u64);
     let write_error: Mutex<Option<anyhow::Error>> = Mutex::new(None);
     let run = || {
-        sweep.run(
+        sweep.run_each(
             model,
             points.clone(),
-            |p| done.contains_key(&p),
+            |p| done[p - points.start],
             |r| {
                 let entry = JournalEntry {
                     sweep: fingerprint.to_owned(),
@@ -204,20 +212,17 @@ pub fn run_to_disk<M: SweepModel>(
                 // One write of one whole line per point: a kill can only tear the last line.
                 let mut line = serde_json::to_string(&entry).unwrap_or_default();
                 line.push('\n');
-                let mut guard = journal.lock().unwrap_or_else(|e| e.into_inner());
-                let (file, finished) = &mut *guard;
+                let mut file = journal.lock().unwrap_or_else(|e| e.into_inner());
                 if let Err(e) = file.write_all(line.as_bytes()).and_then(|()| file.flush()) {
                     write_error
                         .lock()
                         .unwrap_or_else(|e| e.into_inner())
                         .get_or_insert(anyhow::Error::new(e).context("writing the sweep journal"));
                 }
-                finished.insert(entry.point, entry.rows);
                 bar.inc(1);
             },
         )
     };
-    // The results are also in the journal's map, already as text.
     match options.threads {
         Some(t) => rayon::ThreadPoolBuilder::new()
             .num_threads(t)
@@ -225,28 +230,57 @@ pub fn run_to_disk<M: SweepModel>(
             .context("cannot start the worker threads")?
             .install(run),
         None => run(),
-    };
+    }
     bar.finish_and_clear();
     if let Some(e) = write_error.into_inner().unwrap_or_else(|e| e.into_inner()) {
         return Err(e);
     }
-    let (_, finished) = journal.into_inner().unwrap_or_else(|e| e.into_inner());
-    done.extend(finished);
-    // The status column is the second to last.
-    let failed = done
-        .values()
-        .filter(|rows| {
-            rows.first()
-                .is_some_and(|row| row.len() >= 2 && row[row.len() - 2] == "error")
-        })
-        .count();
+    drop(journal);
+
+    let index = index_journal(&journal_path, fingerprint, &points)?;
+    let missing = index.iter().filter(|l| l.is_none()).count();
+    ensure!(
+        missing == 0,
+        "{}: {missing} of {} points are missing after the run",
+        journal_path.display(),
+        points.len()
+    );
     let header = header(model, sweep);
+    let mut failed = 0;
+    // The status column is the second to last.
+    let mut count_failed = |rows: &[Vec<String>]| {
+        if rows
+            .first()
+            .is_some_and(|row| row.len() >= 2 && row[row.len() - 2] == "error")
+        {
+            failed += 1;
+        }
+    };
+    let mut reader = JournalReader::open(&journal_path)?;
     match options.format {
-        TableFormat::Csv => write_rows(&table, &header, done.values().flatten())?,
+        TableFormat::Csv => write_atomic(&table, |w| {
+            let mut csv = csv::Writer::from_writer(w);
+            csv.write_record(&header)?;
+            for &line in index.iter().flatten() {
+                let rows = reader.rows_at(line)?;
+                count_failed(&rows);
+                for row in &rows {
+                    csv.write_record(row)?;
+                }
+            }
+            csv.flush()?;
+            Ok(())
+        })?,
         #[cfg(feature = "parquet")]
         TableFormat::Parquet => {
-            let rows: Vec<&Vec<String>> = done.values().flatten().collect();
-            crate::output::parquet::write_parquet(&table, &header, &rows)?;
+            let mut all = Vec::new();
+            for &line in index.iter().flatten() {
+                let rows = reader.rows_at(line)?;
+                count_failed(&rows);
+                all.extend(rows);
+            }
+            let refs: Vec<&Vec<String>> = all.iter().collect();
+            crate::output::parquet::write_parquet(&table, &header, &refs)?;
         }
         #[cfg(not(feature = "parquet"))]
         TableFormat::Parquet => bail!("this build has no parquet support"),
@@ -274,16 +308,35 @@ fn progress_bar(len: u64, show: bool) -> indicatif::ProgressBar {
     bar
 }
 
-fn read_journal(
+/// Where one journal line is: byte offset and length (without its newline).
+type LineSpan = (u64, u32);
+
+/// For each point of `points`, the journal line that holds it (the last one, if several), or
+/// None. Only complete lines count: a line torn by a kill (no newline, or not valid JSON) is
+/// skipped and its point runs again. Errors if the journal belongs to another sweep.
+fn index_journal(
     path: &Path,
     fingerprint: &str,
-) -> anyhow::Result<BTreeMap<usize, Vec<Vec<String>>>> {
+    points: &std::ops::Range<usize>,
+) -> anyhow::Result<Vec<Option<LineSpan>>> {
     let file = fs::File::open(path).with_context(|| format!("cannot read {}", path.display()))?;
-    let mut done = BTreeMap::new();
-    for line in std::io::BufReader::new(file).lines() {
-        let line = line.with_context(|| format!("cannot read {}", path.display()))?;
-        // A torn last line (killed mid-write) does not parse: that point runs again.
-        let Ok(entry) = serde_json::from_str::<JournalEntry>(&line) else {
+    let mut reader = std::io::BufReader::new(file);
+    let mut index = vec![None; points.len()];
+    let (mut offset, mut buf) = (0u64, Vec::new());
+    loop {
+        buf.clear();
+        let n = reader
+            .read_until(b'\n', &mut buf)
+            .with_context(|| format!("cannot read {}", path.display()))?;
+        if n == 0 {
+            break;
+        }
+        let start = offset;
+        offset += n as u64;
+        if buf.last() != Some(&b'\n') {
+            break; // a torn last line
+        }
+        let Ok(entry) = serde_json::from_slice::<JournalEntry>(&buf[..n - 1]) else {
             continue;
         };
         ensure!(
@@ -291,9 +344,74 @@ fn read_journal(
             "{} belongs to a different sweep definition; remove it to start afresh",
             path.display()
         );
-        done.insert(entry.point, entry.rows);
+        if points.contains(&entry.point) {
+            let len = u32::try_from(n - 1).context("journal line longer than 4 GB")?;
+            index[entry.point - points.start] = Some((start, len));
+        }
     }
-    Ok(done)
+    Ok(index)
+}
+
+/// Ends a journal whose last line was torn by a kill with a newline, so that lines appended
+/// on resume start on their own line (the torn text stays an unparsable line of its own).
+fn terminate_torn_line(path: &Path) -> anyhow::Result<()> {
+    use std::io::{Read, Seek, SeekFrom};
+    let mut file = OpenOptions::new()
+        .read(true)
+        .append(true)
+        .open(path)
+        .with_context(|| format!("cannot open {}", path.display()))?;
+    let len = file.metadata()?.len();
+    if len == 0 {
+        return Ok(());
+    }
+    let mut last = [0u8];
+    file.seek(SeekFrom::Start(len - 1))?;
+    file.read_exact(&mut last)?;
+    if last[0] != b'\n' {
+        file.write_all(b"\n")
+            .with_context(|| format!("cannot write {}", path.display()))?;
+    }
+    Ok(())
+}
+
+/// Reads journal lines back by their [`LineSpan`].
+struct JournalReader {
+    reader: std::io::BufReader<fs::File>,
+    position: u64,
+    path: PathBuf,
+    buf: Vec<u8>,
+}
+
+impl JournalReader {
+    fn open(path: &Path) -> anyhow::Result<Self> {
+        let file =
+            fs::File::open(path).with_context(|| format!("cannot read {}", path.display()))?;
+        Ok(Self {
+            reader: std::io::BufReader::new(file),
+            position: 0,
+            path: path.to_owned(),
+            buf: Vec::new(),
+        })
+    }
+
+    /// The rows of the journal line at `span`.
+    fn rows_at(&mut self, (offset, len): LineSpan) -> anyhow::Result<Vec<Vec<String>>> {
+        use std::io::{Read, Seek, SeekFrom};
+        // Points mostly finish in order, so most lines follow the previous one: seek (which
+        // empties the read buffer) only when they do not.
+        if offset != self.position {
+            self.reader.seek(SeekFrom::Start(offset))?;
+        }
+        self.buf.resize(len as usize + 1, 0);
+        self.reader
+            .read_exact(&mut self.buf)
+            .with_context(|| format!("cannot read {}", self.path.display()))?;
+        self.position = offset + u64::from(len) + 1;
+        let entry: JournalEntry = serde_json::from_slice(&self.buf[..len as usize])
+            .with_context(|| format!("{}: a journal line changed", self.path.display()))?;
+        Ok(entry.rows)
+    }
 }
 
 fn write_rows<'a>(
@@ -486,6 +604,24 @@ mod tests {
         assert!(text.starts_with("point,x,a,run,y_m,status,message\n"));
         assert_eq!(text.lines().count(), 1 + 26 * 2 + 4);
         assert!(!d1.path().join("sweep.journal.jsonl").exists());
+    }
+
+    #[test]
+    fn table_from_the_journal_equals_the_table_from_memory() {
+        // The final table is read back from the journal; it must be what formatting the
+        // engine's in-memory results in point order gives.
+        let dir = tempfile::tempdir().unwrap();
+        let s = sweep();
+        let out = run_to_disk(&Toy, &s, "toy", &options(dir.path(), 2)).unwrap();
+        let rows: Vec<Vec<String>> = s
+            .run(&Toy, 0..s.len(), |_| false, |_| {})
+            .iter()
+            .flat_map(point_rows)
+            .collect();
+        let expected = dir.path().join("expected.csv");
+        write_rows(&expected, &header(&Toy, &s), rows.iter()).unwrap();
+        assert_eq!(fs::read(&out.table).unwrap(), fs::read(&expected).unwrap());
+        assert!(!dir.path().join("sweep.journal.jsonl").exists());
     }
 
     #[test]

@@ -416,9 +416,7 @@ impl<S: Clone + Send + Sync> Sweep<S> {
         skip: impl Fn(usize) -> bool + Sync,
         on_done: impl Fn(&PointResult) + Sync,
     ) -> Vec<PointResult> {
-        // Batches of up to 64 points (~6 ms of rides) keep rayon's splitting and stealing
-        // overhead small, while leaving ≥ 32 batches per thread for load balance.
-        let min_len = (points.len() / (32 * rayon::current_num_threads())).clamp(1, 64);
+        let min_len = batch_len(points.len());
         let mut results: Vec<PointResult> = points
             .into_par_iter()
             .with_min_len(min_len)
@@ -432,6 +430,31 @@ impl<S: Clone + Send + Sync> Sweep<S> {
         results.sort_by_key(|r| r.point);
         results
     }
+
+    /// Runs the points like [`Sweep::run`] but keeps nothing: each result goes to `on_done`
+    /// (in completion order, from worker threads) and is dropped, so memory does not grow
+    /// with the number of points.
+    pub fn run_each<M: SweepModel<Scenario = S>>(
+        &self,
+        model: &M,
+        points: std::ops::Range<usize>,
+        skip: impl Fn(usize) -> bool + Sync,
+        on_done: impl Fn(&PointResult) + Sync,
+    ) {
+        let min_len = batch_len(points.len());
+        points
+            .into_par_iter()
+            .with_min_len(min_len)
+            .filter(|&i| !skip(i))
+            .for_each(|i| on_done(&self.run_point(model, i)));
+    }
+}
+
+/// Smallest batch rayon may hand one thread: up to 64 points (~4 ms of rides) keep its
+/// splitting and stealing overhead small, while leaving ≥ 32 batches per thread for load
+/// balance.
+fn batch_len(points: usize) -> usize {
+    (points / (32 * rayon::current_num_threads())).clamp(1, 64)
 }
 
 #[cfg(test)]
