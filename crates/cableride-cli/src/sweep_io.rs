@@ -9,6 +9,7 @@
 //! - `NAME.csv` (or `.parquet`): the final table, written atomically from the journal in point
 //!   order when every point is done; the journal is then removed. Finished rows are not kept
 //!   in memory, so a sweep of millions of points needs only a small index (16 bytes per point).
+//!   (`sweep merge` does hold all the shards' rows in memory.)
 //!
 //! Table columns: `point` (index in the full sweep), one per axis (named by its key), the
 //! model's columns, `status` (`ok`/`error`) and `message`. Cells are stored in the journal as
@@ -147,8 +148,8 @@ pub fn table_name(shard: Option<(usize, usize)>) -> String {
 /// `fingerprint` identifies the sweep definition (e.g. its resolved scenario and axes).
 ///
 /// Memory stays small in the number of points: finished rows live only in the journal (plus
-/// 16 bytes of index per point), and the CSV table is written from it in point order. A
-/// Parquet table is assembled in memory before it is written.
+/// 16 bytes of index per point), and the table is written from it in point order (Parquet in
+/// batches, after a first pass for the column types).
 pub fn run_to_disk<M: SweepModel>(
     model: &M,
     sweep: &Sweep<M::Scenario>,
@@ -273,14 +274,23 @@ pub fn run_to_disk<M: SweepModel>(
         })?,
         #[cfg(feature = "parquet")]
         TableFormat::Parquet => {
-            let mut all = Vec::new();
+            // Two passes over the journal: the column types, then the rows in batches.
+            let mut types = crate::output::parquet::ColumnTypes::new(&header);
             for &line in index.iter().flatten() {
-                let rows = reader.rows_at(line)?;
-                count_failed(&rows);
-                all.extend(rows);
+                for row in reader.rows_at(line)? {
+                    types.observe(&row);
+                }
             }
-            let refs: Vec<&Vec<String>> = all.iter().collect();
-            crate::output::parquet::write_parquet(&table, &header, &refs)?;
+            crate::output::parquet::write_parquet_streaming(&table, &types, |sink| {
+                for &line in index.iter().flatten() {
+                    let rows = reader.rows_at(line)?;
+                    count_failed(&rows);
+                    for row in rows {
+                        sink.push(row)?;
+                    }
+                }
+                Ok(())
+            })?;
         }
         #[cfg(not(feature = "parquet"))]
         TableFormat::Parquet => bail!("this build has no parquet support"),

@@ -5,7 +5,7 @@
 //! (`read_parquet`), polars and DuckDB read the file directly. [`read_parquet`] turns such a
 //! file back into the same text cells (for `sweep merge`).
 
-use crate::output::atomic::write_atomic;
+use crate::output::atomic::finish_atomic;
 use crate::output::table::format_float;
 use anyhow::{Context, bail};
 use arrow_array::{Array, ArrayRef, Float64Array, RecordBatch, StringArray, UInt64Array};
@@ -14,65 +14,159 @@ use parquet::arrow::ArrowWriter;
 use std::path::Path;
 use std::sync::Arc;
 
-fn column(name: &str, cells: Vec<&str>) -> (Field, ArrayRef) {
-    if name == "point" {
-        if let Ok(v) = cells
-            .iter()
-            .map(|c| c.parse::<u64>())
-            .collect::<Result<Vec<_>, _>>()
-        {
-            return (
-                Field::new(name, DataType::UInt64, false),
-                Arc::new(UInt64Array::from(v)),
-            );
+/// Column types inferred from text cells (see the module docs), one row at a time, so that a
+/// table can be typed in one pass and written in another without holding it in memory.
+#[derive(Debug, Clone)]
+pub struct ColumnTypes {
+    names: Vec<String>,
+    /// Per column: every cell so far parses as u64 (only tracked for `point`).
+    all_unsigned: Vec<bool>,
+    /// Per column: every cell so far is empty or parses as f64.
+    all_numbers: Vec<bool>,
+    /// Per column: some cell so far is not empty.
+    any_value: Vec<bool>,
+}
+
+impl ColumnTypes {
+    /// No rows seen yet.
+    pub fn new(header: &[String]) -> Self {
+        let n = header.len();
+        Self {
+            names: header.to_vec(),
+            all_unsigned: header.iter().map(|h| h == "point").collect(),
+            all_numbers: vec![true; n],
+            any_value: vec![false; n],
         }
     }
-    let numbers: Option<Vec<Option<f64>>> = cells
-        .iter()
-        .map(|c| {
-            if c.is_empty() {
-                Some(None)
-            } else {
-                c.parse::<f64>().ok().map(Some)
+
+    /// Takes one row's cells into account (missing cells count as empty).
+    pub fn observe(&mut self, row: &[String]) {
+        for i in 0..self.names.len() {
+            let cell = row.get(i).map_or("", String::as_str);
+            if self.all_unsigned[i] && cell.parse::<u64>().is_err() {
+                self.all_unsigned[i] = false;
             }
-        })
-        .collect();
-    match numbers {
-        Some(v) if cells.iter().any(|c| !c.is_empty()) => (
-            Field::new(name, DataType::Float64, true),
-            Arc::new(Float64Array::from(v)),
-        ),
-        _ => (
-            Field::new(name, DataType::Utf8, false),
-            Arc::new(StringArray::from(cells)),
-        ),
+            if !cell.is_empty() {
+                self.any_value[i] = true;
+                if self.all_numbers[i] && cell.parse::<f64>().is_err() {
+                    self.all_numbers[i] = false;
+                }
+            }
+        }
     }
+
+    fn data_type(&self, i: usize) -> DataType {
+        if self.all_unsigned[i] {
+            DataType::UInt64
+        } else if self.all_numbers[i] && self.any_value[i] {
+            DataType::Float64
+        } else {
+            DataType::Utf8
+        }
+    }
+
+    fn schema(&self) -> Arc<Schema> {
+        Arc::new(Schema::new(
+            (0..self.names.len())
+                .map(|i| {
+                    let t = self.data_type(i);
+                    let nullable = t == DataType::Float64;
+                    Field::new(&self.names[i], t, nullable)
+                })
+                .collect::<Vec<_>>(),
+        ))
+    }
+
+    /// One column of `rows` as an Arrow array of its inferred type.
+    fn array(&self, i: usize, rows: &[Vec<String>]) -> ArrayRef {
+        let cells = rows.iter().map(|r| r.get(i).map_or("", String::as_str));
+        match self.data_type(i) {
+            DataType::UInt64 => Arc::new(UInt64Array::from_iter_values(
+                cells.map(|c| c.parse::<u64>().unwrap_or_default()),
+            )),
+            DataType::Float64 => Arc::new(Float64Array::from_iter(
+                cells.map(|c| c.parse::<f64>().ok()),
+            )),
+            _ => Arc::new(StringArray::from_iter_values(cells)),
+        }
+    }
+}
+
+/// Rows handed to a streaming Parquet write, written in batches.
+pub struct ParquetSink<'a> {
+    writer: ArrowWriter<std::fs::File>,
+    types: &'a ColumnTypes,
+    schema: Arc<Schema>,
+    batch: Vec<Vec<String>>,
+}
+
+/// Rows per record batch of a streaming write.
+const BATCH_ROWS: usize = 65_536;
+
+impl ParquetSink<'_> {
+    /// Appends one row (text cells in header order, of the types the rows were typed with).
+    pub fn push(&mut self, row: Vec<String>) -> anyhow::Result<()> {
+        self.batch.push(row);
+        if self.batch.len() >= BATCH_ROWS {
+            self.flush_batch()?;
+        }
+        Ok(())
+    }
+
+    fn flush_batch(&mut self) -> anyhow::Result<()> {
+        if self.batch.is_empty() {
+            return Ok(());
+        }
+        let arrays: Vec<ArrayRef> = (0..self.types.names.len())
+            .map(|i| self.types.array(i, &self.batch))
+            .collect();
+        let batch = RecordBatch::try_new(self.schema.clone(), arrays)
+            .context("building the Parquet table")?;
+        self.writer.write(&batch)?;
+        self.batch.clear();
+        Ok(())
+    }
+}
+
+/// Writes a Parquet table of the given column types atomically: `fill` pushes the rows,
+/// which go to disk in batches of 65 536 (memory does not grow with the table).
+pub fn write_parquet_streaming(
+    path: &Path,
+    types: &ColumnTypes,
+    fill: impl FnOnce(&mut ParquetSink<'_>) -> anyhow::Result<()>,
+) -> anyhow::Result<()> {
+    finish_atomic(path, |tmp| {
+        let file = std::fs::File::create(tmp)
+            .with_context(|| format!("cannot create {}", tmp.display()))?;
+        let schema = types.schema();
+        let mut sink = ParquetSink {
+            writer: ArrowWriter::try_new(file, schema.clone(), None)?,
+            types,
+            schema,
+            batch: Vec::new(),
+        };
+        fill(&mut sink)?;
+        sink.flush_batch()?;
+        let file = sink.writer.into_inner()?;
+        file.sync_all()
+            .with_context(|| format!("cannot write {}", tmp.display()))?;
+        Ok(())
+    })
+    .with_context(|| format!("writing {}", path.display()))
 }
 
 /// Writes `rows` (text cells, one per header column) as a Parquet file, atomically.
 pub fn write_parquet(path: &Path, header: &[String], rows: &[&Vec<String>]) -> anyhow::Result<()> {
-    let (fields, arrays): (Vec<Field>, Vec<ArrayRef>) = header
-        .iter()
-        .enumerate()
-        .map(|(i, name)| {
-            column(
-                name,
-                rows.iter()
-                    .map(|r| r.get(i).map_or("", String::as_str))
-                    .collect(),
-            )
-        })
-        .unzip();
-    let schema = Arc::new(Schema::new(fields));
-    let batch =
-        RecordBatch::try_new(schema.clone(), arrays).context("building the Parquet table")?;
-    let mut bytes = Vec::new();
-    {
-        let mut writer = ArrowWriter::try_new(&mut bytes, schema, None)?;
-        writer.write(&batch)?;
-        writer.close()?;
+    let mut types = ColumnTypes::new(header);
+    for row in rows {
+        types.observe(row);
     }
-    write_atomic(path, |w| Ok(w.write_all(&bytes)?))
+    write_parquet_streaming(path, &types, |sink| {
+        for row in rows {
+            sink.push((*row).clone())?;
+        }
+        Ok(())
+    })
 }
 
 /// The text of row `i` of `column` as [`write_parquet`]'s input had it: integers and strings
@@ -124,4 +218,43 @@ pub fn read_parquet(path: &Path) -> anyhow::Result<(Vec<String>, Vec<Vec<String>
         }
     }
     Ok((header, rows))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tables_longer_than_a_batch_round_trip_cell_for_cell() {
+        // 70 000 rows: two record batches. Numbers written as the CSV writes them, some empty
+        // (→ null), a text column and the point index.
+        let header: Vec<String> = ["point", "x", "y", "status"]
+            .iter()
+            .map(|s| s.to_string())
+            .collect();
+        let rows: Vec<Vec<String>> = (0..70_000u64)
+            .map(|p| {
+                let x = p as f64 * 0.1;
+                vec![
+                    p.to_string(),
+                    format_float(x),
+                    if p % 7 == 0 {
+                        String::new()
+                    } else {
+                        format_float((x * 1.3).sin())
+                    },
+                    if p % 7 == 0 { "error" } else { "ok" }.to_string(),
+                ]
+            })
+            .collect();
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("t.parquet");
+        let refs: Vec<&Vec<String>> = rows.iter().collect();
+        write_parquet(&path, &header, &refs).unwrap();
+        let (h, back) = read_parquet(&path).unwrap();
+        assert_eq!(h, header);
+        assert_eq!(back, rows);
+        // Only the table: no temporary file left behind.
+        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+    }
 }
