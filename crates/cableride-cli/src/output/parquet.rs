@@ -11,6 +11,7 @@ use anyhow::{Context, bail};
 use arrow_array::{Array, ArrayRef, Float64Array, RecordBatch, StringArray, UInt64Array};
 use arrow_schema::{DataType, Field, Schema};
 use parquet::arrow::ArrowWriter;
+use parquet::file::properties::WriterProperties;
 use std::path::Path;
 use std::sync::Arc;
 
@@ -140,7 +141,16 @@ pub fn write_parquet_streaming(
             .with_context(|| format!("cannot create {}", tmp.display()))?;
         let schema = types.schema();
         let mut sink = ParquetSink {
-            writer: ArrowWriter::try_new(file, schema.clone(), None)?,
+            // One row group per batch, so the encoder holds at most one batch either.
+            writer: ArrowWriter::try_new(
+                file,
+                schema.clone(),
+                Some(
+                    WriterProperties::builder()
+                        .set_max_row_group_row_count(Some(BATCH_ROWS))
+                        .build(),
+                ),
+            )?,
             types,
             schema,
             batch: Vec::new(),
