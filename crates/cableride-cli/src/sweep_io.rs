@@ -9,7 +9,6 @@
 //! - `NAME.csv` (or `.parquet`): the final table, written atomically from the journal in point
 //!   order when every point is done; the journal is then removed. Finished rows are not kept
 //!   in memory, so a sweep of millions of points needs only a small index (16 bytes per point).
-//!   (`sweep merge` does hold all the shards' rows in memory.)
 //!
 //! Table columns: `point` (index in the full sweep), one per axis (named by its key), the
 //! model's columns, `status` (`ok`/`error`) and `message`. Cells are stored in the journal as
@@ -20,7 +19,6 @@ use crate::output::table::format_float;
 use anyhow::{Context, bail, ensure};
 use cableride::sweep::{AxisValue, Cell, PointResult, Sweep, SweepModel};
 use serde::{Deserialize, Serialize};
-use std::collections::BTreeMap;
 use std::fs::{self, OpenOptions};
 use std::io::{BufRead, Write};
 use std::path::{Path, PathBuf};
@@ -424,22 +422,6 @@ impl JournalReader {
     }
 }
 
-fn write_rows<'a>(
-    path: &Path,
-    header: &[String],
-    rows: impl Iterator<Item = &'a Vec<String>>,
-) -> anyhow::Result<()> {
-    write_atomic(path, |w| {
-        let mut csv = csv::Writer::from_writer(w);
-        csv.write_record(header)?;
-        for row in rows {
-            csv.write_record(row)?;
-        }
-        csv.flush()?;
-        Ok(())
-    })
-}
-
 /// Whether `path` names a Parquet table (by its extension; anything else is CSV).
 fn is_parquet(path: &Path) -> bool {
     path.extension()
@@ -447,11 +429,14 @@ fn is_parquet(path: &Path) -> bool {
         .is_some_and(|e| e.eq_ignore_ascii_case("parquet"))
 }
 
-/// A whole table as (header, rows of text cells), CSV or Parquet by extension.
-fn read_table(path: &Path) -> anyhow::Result<(Vec<String>, Vec<Vec<String>>)> {
+/// The rows of a table as text cells, read one at a time.
+type Rows = Box<dyn Iterator<Item = anyhow::Result<Vec<String>>>>;
+
+/// A table's header and a reader of its rows, CSV or Parquet by extension.
+fn open_table(path: &Path) -> anyhow::Result<(Vec<String>, Rows)> {
     if is_parquet(path) {
         #[cfg(feature = "parquet")]
-        return crate::output::parquet::read_parquet(path);
+        return crate::output::parquet::parquet_rows(path);
         #[cfg(not(feature = "parquet"))]
         bail!(
             "{} is a Parquet table: reading it needs a build with the parquet feature \
@@ -467,20 +452,63 @@ fn read_table(path: &Path) -> anyhow::Result<(Vec<String>, Vec<Vec<String>>)> {
         .iter()
         .map(str::to_owned)
         .collect();
-    let rows = reader
-        .records()
-        .map(|r| {
-            r.map(|rec| rec.iter().map(str::to_owned).collect())
-                .with_context(|| format!("cannot read {}", path.display()))
-        })
-        .collect::<anyhow::Result<_>>()?;
-    Ok((header, rows))
+    let shown = path.display().to_string();
+    let rows = reader.into_records().map(move |r| {
+        r.map(|rec| rec.iter().map(str::to_owned).collect())
+            .with_context(|| format!("cannot read {shown}"))
+    });
+    Ok((header, Box::new(rows)))
+}
+
+/// The `point` cell of a sweep-table row.
+fn point_of(row: &[String], path: &Path) -> anyhow::Result<usize> {
+    row.first()
+        .and_then(|p| p.parse().ok())
+        .with_context(|| format!("{}: bad point index", path.display()))
+}
+
+/// Streams the rows of `shards` (already in order of their first point) to `emit`, checking
+/// that the points run 0, 1, 2, … with neither gaps nor repeats; returns the number of points.
+fn stream_shards(
+    shards: &[&PathBuf],
+    mut emit: impl FnMut(Vec<String>) -> anyhow::Result<()>,
+) -> anyhow::Result<usize> {
+    let mut next = 0;
+    for input in shards {
+        let (_, rows) = open_table(input)?;
+        let mut current = None;
+        for row in rows {
+            let row = row?;
+            let point = point_of(&row, input)?;
+            // A point's rows (unshaped, shaped, …) are consecutive within its shard.
+            if current != Some(point) {
+                ensure!(
+                    point >= next,
+                    "point {point} appears in more than one shard (again in {})",
+                    input.display()
+                );
+                ensure!(
+                    point == next,
+                    "points {next}..={} are missing: no shard holds them (the next one, \
+                     {point}, is in {})",
+                    point - 1,
+                    input.display()
+                );
+                next = point + 1;
+                current = Some(point);
+            }
+            emit(row)?;
+        }
+    }
+    Ok(next)
 }
 
 /// Joins shard tables (any order) into the table an unsharded run writes: same header, rows
 /// ordered by `point`, each point exactly once, no gaps. Inputs and output may each be CSV
 /// or Parquet (by extension; Parquet needs the `parquet` feature), so Parquet shards merge
-/// into the same file `--format parquet` writes unsharded.
+/// into the same file `--format parquet` writes unsharded. Each shard holds a contiguous run
+/// of points, so the shards are ordered by their first point and streamed one after the other:
+/// memory does not grow with the table.
 pub fn merge(inputs: &[PathBuf], out: &Path) -> anyhow::Result<usize> {
     ensure!(
         !inputs.is_empty(),
@@ -494,9 +522,9 @@ pub fn merge(inputs: &[PathBuf], out: &Path) -> anyhow::Result<usize> {
         out.display()
     );
     let mut header: Option<Vec<String>> = None;
-    let mut rows: BTreeMap<usize, Vec<Vec<String>>> = BTreeMap::new();
+    let mut shards = Vec::with_capacity(inputs.len());
     for input in inputs {
-        let (h, records) = read_table(input)?;
+        let (h, mut rows) = open_table(input)?;
         match &header {
             None => header = Some(h.clone()),
             Some(first) => ensure!(
@@ -511,45 +539,76 @@ pub fn merge(inputs: &[PathBuf], out: &Path) -> anyhow::Result<usize> {
             "{} is not a sweep table (no point column)",
             input.display()
         );
-        let mut seen_here = std::collections::BTreeSet::new();
-        for rec in records {
-            let point: usize = rec
-                .first()
-                .and_then(|p| p.parse().ok())
-                .with_context(|| format!("{}: bad point index", input.display()))?;
+        let first_point = match rows.next() {
+            Some(row) => Some(point_of(&row?, input)?),
+            None => None,
+        };
+        shards.push((first_point, input));
+    }
+    shards.sort_by_key(|&(first, _)| first);
+    // The same shard given twice (or two shards starting alike): say so before any gap is
+    // reported. Other overlaps are caught while streaming.
+    for pair in shards.windows(2) {
+        if let ((Some(a), first), (Some(b), again)) = (pair[0], pair[1]) {
             ensure!(
-                seen_here.contains(&point) || !rows.contains_key(&point),
-                "point {point} appears in more than one shard (again in {})",
-                input.display()
+                a != b,
+                "point {a} appears in more than one shard ({} and {})",
+                first.display(),
+                again.display()
             );
-            seen_here.insert(point);
-            rows.entry(point).or_default().push(rec);
         }
     }
-    let total = rows.len();
-    if let (Some((&first, _)), Some((&last, _))) = (rows.first_key_value(), rows.last_key_value()) {
-        ensure!(
-            first == 0 && last + 1 == total,
-            "the shards hold {total} of the points 0..={last}: {} missing",
-            last + 1 - total
-        );
-    }
+    let shards: Vec<&PathBuf> = shards.into_iter().map(|(_, p)| p).collect();
     let header = header.unwrap_or_default();
     if is_parquet(out) {
         #[cfg(feature = "parquet")]
         {
-            let all: Vec<&Vec<String>> = rows.values().flatten().collect();
-            crate::output::parquet::write_parquet(out, &header, &all)?;
+            // Two passes: the column types, then the rows in batches.
+            let mut types = crate::output::parquet::ColumnTypes::new(&header);
+            stream_shards(&shards, |row| {
+                types.observe(&row);
+                Ok(())
+            })?;
+            let mut total = 0;
+            crate::output::parquet::write_parquet_streaming(out, &types, |sink| {
+                total = stream_shards(&shards, |row| sink.push(row))?;
+                Ok(())
+            })?;
+            return Ok(total);
         }
-    } else {
-        write_rows(out, &header, rows.values().flatten())?;
     }
+    let mut total = 0;
+    write_atomic(out, |w| {
+        let mut csv = csv::Writer::from_writer(w);
+        csv.write_record(&header)?;
+        total = stream_shards(&shards, |row| Ok(csv.write_record(&row)?))?;
+        csv.flush()?;
+        Ok(())
+    })?;
     Ok(total)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Writes a CSV table the plain way, from rows in memory (the reference for the tables
+    /// written from the journal).
+    fn write_rows<'a>(
+        path: &Path,
+        header: &[String],
+        rows: impl Iterator<Item = &'a Vec<String>>,
+    ) -> anyhow::Result<()> {
+        write_atomic(path, |w| {
+            let mut csv = csv::Writer::from_writer(w);
+            csv.write_record(header)?;
+            for row in rows {
+                csv.write_record(row)?;
+            }
+            csv.flush()?;
+            Ok(())
+        })
+    }
     use cableride::sweep::Axis;
 
     /// Toy model: y = a·x², fails for x < 0; two rows per point (like unshaped + shaped).
@@ -712,6 +771,13 @@ mod tests {
             &dir.path().join("d.csv"),
         );
         assert!(dup.unwrap_err().to_string().contains("more than one shard"));
+        // Without the first shard the table would not start at point 0.
+        let late = merge(&shards[..1], &dir.path().join("late.csv")).unwrap_err();
+        assert!(
+            late.to_string().contains("points 0..=19 are missing"),
+            "{late}"
+        );
+        assert!(!dir.path().join("late.csv").exists());
     }
 
     #[cfg(feature = "parquet")]

@@ -201,8 +201,15 @@ fn cell_text(column: &ArrayRef, i: usize, name: &str, path: &Path) -> anyhow::Re
     }
 }
 
-/// Reads a Parquet table written by [`write_parquet`] back as (header, rows of text cells).
-pub fn read_parquet(path: &Path) -> anyhow::Result<(Vec<String>, Vec<Vec<String>>)> {
+/// A Parquet table written by [`write_parquet`]: its header and a reader of its rows as
+/// text cells, one record batch in memory at a time.
+#[allow(clippy::type_complexity)]
+pub fn parquet_rows(
+    path: &Path,
+) -> anyhow::Result<(
+    Vec<String>,
+    Box<dyn Iterator<Item = anyhow::Result<Vec<String>>>>,
+)> {
     use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
     let file =
         std::fs::File::open(path).with_context(|| format!("cannot read {}", path.display()))?;
@@ -214,20 +221,33 @@ pub fn read_parquet(path: &Path) -> anyhow::Result<(Vec<String>, Vec<Vec<String>
         .iter()
         .map(|f| f.name().clone())
         .collect();
-    let mut rows = Vec::new();
-    for batch in builder.build()? {
-        let batch = batch.with_context(|| format!("cannot read {}", path.display()))?;
-        for i in 0..batch.num_rows() {
-            let row = batch
-                .columns()
-                .iter()
-                .zip(&header)
-                .map(|(column, name)| cell_text(column, i, name, path))
-                .collect::<anyhow::Result<Vec<String>>>()?;
-            rows.push(row);
-        }
-    }
-    Ok((header, rows))
+    let names = header.clone();
+    let path = path.to_owned();
+    let rows = builder.build()?.flat_map(move |batch| {
+        let rows: Vec<anyhow::Result<Vec<String>>> = match batch {
+            Err(e) => vec![Err(
+                anyhow::Error::new(e).context(format!("cannot read {}", path.display()))
+            )],
+            Ok(batch) => (0..batch.num_rows())
+                .map(|i| {
+                    batch
+                        .columns()
+                        .iter()
+                        .zip(&names)
+                        .map(|(column, name)| cell_text(column, i, name, &path))
+                        .collect()
+                })
+                .collect(),
+        };
+        rows
+    });
+    Ok((header, Box::new(rows)))
+}
+
+/// Reads a Parquet table written by [`write_parquet`] back as (header, rows of text cells).
+pub fn read_parquet(path: &Path) -> anyhow::Result<(Vec<String>, Vec<Vec<String>>)> {
+    let (header, rows) = parquet_rows(path)?;
+    Ok((header, rows.collect::<anyhow::Result<_>>()?))
 }
 
 #[cfg(test)]
