@@ -85,7 +85,7 @@ impl TableFormat {
 /// What a finished sweep run produced.
 #[derive(Debug, Clone)]
 pub struct RunSummary {
-    /// The final CSV table.
+    /// The final table (CSV or Parquet).
     pub table: PathBuf,
     /// Points in this run's part of the sweep.
     pub points: usize,
@@ -206,7 +206,7 @@ pub fn run_to_disk<M: SweepModel>(
                 let entry = JournalEntry {
                     sweep: fingerprint.to_owned(),
                     point: r.point,
-                    rows: point_rows(r),
+                    rows: point_rows(&r),
                 };
                 // One write of one whole line per point: a kill can only tear the last line.
                 let mut line = serde_json::to_string(&entry).unwrap_or_default();

@@ -416,37 +416,32 @@ impl<S: Clone + Send + Sync> Sweep<S> {
         skip: impl Fn(usize) -> bool + Sync,
         on_done: impl Fn(&PointResult) + Sync,
     ) -> Vec<PointResult> {
-        let min_len = batch_len(points.len());
-        let mut results: Vec<PointResult> = points
-            .into_par_iter()
-            .with_min_len(min_len)
-            .filter(|&i| !skip(i))
-            .map(|i| {
-                let r = self.run_point(model, i);
-                on_done(&r);
-                r
-            })
-            .collect();
+        let results = std::sync::Mutex::new(Vec::new());
+        self.run_each(model, points, skip, |r| {
+            on_done(&r);
+            results.lock().unwrap_or_else(|e| e.into_inner()).push(r);
+        });
+        let mut results = results.into_inner().unwrap_or_else(|e| e.into_inner());
         results.sort_by_key(|r| r.point);
         results
     }
 
-    /// Runs the points like [`Sweep::run`] but keeps nothing: each result goes to `on_done`
-    /// (in completion order, from worker threads) and is dropped, so memory does not grow
-    /// with the number of points.
+    /// Runs the points like [`Sweep::run`] but keeps nothing: each result is handed to
+    /// `on_done` (in completion order, from worker threads), so memory does not grow with the
+    /// number of points.
     pub fn run_each<M: SweepModel<Scenario = S>>(
         &self,
         model: &M,
         points: std::ops::Range<usize>,
         skip: impl Fn(usize) -> bool + Sync,
-        on_done: impl Fn(&PointResult) + Sync,
+        on_done: impl Fn(PointResult) + Sync,
     ) {
         let min_len = batch_len(points.len());
         points
             .into_par_iter()
             .with_min_len(min_len)
             .filter(|&i| !skip(i))
-            .for_each(|i| on_done(&self.run_point(model, i)));
+            .for_each(|i| on_done(self.run_point(model, i)));
     }
 }
 

@@ -165,21 +165,7 @@ pub fn write_parquet_streaming(
     .with_context(|| format!("writing {}", path.display()))
 }
 
-/// Writes `rows` (text cells, one per header column) as a Parquet file, atomically.
-pub fn write_parquet(path: &Path, header: &[String], rows: &[&Vec<String>]) -> anyhow::Result<()> {
-    let mut types = ColumnTypes::new(header);
-    for row in rows {
-        types.observe(row);
-    }
-    write_parquet_streaming(path, &types, |sink| {
-        for row in rows {
-            sink.push((*row).clone())?;
-        }
-        Ok(())
-    })
-}
-
-/// The text of row `i` of `column` as [`write_parquet`]'s input had it: integers and strings
+/// The text of row `i` of `column` as [`write_parquet_streaming`]'s input had it: integers and strings
 /// verbatim, floats in the CSV's shortest round-trip form, nulls as empty cells.
 fn cell_text(column: &ArrayRef, i: usize, name: &str, path: &Path) -> anyhow::Result<String> {
     if column.is_null(i) {
@@ -201,7 +187,7 @@ fn cell_text(column: &ArrayRef, i: usize, name: &str, path: &Path) -> anyhow::Re
     }
 }
 
-/// A Parquet table written by [`write_parquet`]: its header and a reader of its rows as
+/// A Parquet table written by [`write_parquet_streaming`]: its header and a reader of its rows as
 /// text cells, one record batch in memory at a time.
 #[allow(clippy::type_complexity)]
 pub fn parquet_rows(
@@ -244,7 +230,7 @@ pub fn parquet_rows(
     Ok((header, Box::new(rows)))
 }
 
-/// Reads a Parquet table written by [`write_parquet`] back as (header, rows of text cells).
+/// Reads a Parquet table written by [`write_parquet_streaming`] back as (header, rows of text cells).
 pub fn read_parquet(path: &Path) -> anyhow::Result<(Vec<String>, Vec<Vec<String>>)> {
     let (header, rows) = parquet_rows(path)?;
     Ok((header, rows.collect::<anyhow::Result<_>>()?))
@@ -279,8 +265,17 @@ mod tests {
             .collect();
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("t.parquet");
-        let refs: Vec<&Vec<String>> = rows.iter().collect();
-        write_parquet(&path, &header, &refs).unwrap();
+        let mut types = ColumnTypes::new(&header);
+        for row in &rows {
+            types.observe(row);
+        }
+        write_parquet_streaming(&path, &types, |sink| {
+            for row in &rows {
+                sink.push(row.clone())?;
+            }
+            Ok(())
+        })
+        .unwrap();
         let (h, back) = read_parquet(&path).unwrap();
         assert_eq!(h, header);
         assert_eq!(back, rows);
