@@ -19,7 +19,7 @@ pub mod rocking;
 pub mod scenario;
 pub mod sweep;
 
-pub use error::ParameterError;
+pub use error::{Error, ParameterError, Result};
 
 /// Standard gravity used as the default g, m/s².
 pub const STANDARD_GRAVITY: f64 = 9.81;
