@@ -36,6 +36,8 @@
 //! # Ok::<(), cableride_shaping::ShapingError>(())
 //! ```
 #![cfg_attr(not(feature = "std"), no_std)]
+// A library never prints: results go to the caller.
+#![deny(clippy::print_stdout, clippy::print_stderr)]
 
 extern crate alloc;
 

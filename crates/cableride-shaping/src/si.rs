@@ -280,18 +280,18 @@ fn single_structure(
         ShaperKind::Zvdd,
         ShaperKind::Zvddd,
     ] {
-        if let Ok(c) = place_standard(kind, band_lo_hz, band_hi_hz, damping, v_tol) {
-            if c.meets_tolerance {
-                offer(
-                    SiDesign {
-                        shaper: c.shaper,
-                        max_residual_vibration: c.max_residual_vibration,
-                        standard_kind: Some(kind),
-                        hump_height: None,
-                    },
-                    &mut best,
-                );
-            }
+        if let Ok(c) = place_standard(kind, band_lo_hz, band_hi_hz, damping, v_tol)
+            && c.meets_tolerance
+        {
+            offer(
+                SiDesign {
+                    shaper: c.shaper,
+                    max_residual_vibration: c.max_residual_vibration,
+                    standard_kind: Some(kind),
+                    hump_height: None,
+                },
+                &mut best,
+            );
         }
     }
     for fam in [EiFamily::One, EiFamily::Two, EiFamily::Three] {

@@ -1,6 +1,6 @@
-//! The crate's one error type, [`Error`], and the parameter-domain error it carries.
+//! The crate's one error type, [`Error`](enum@Error), and the parameter-domain error it carries.
 //!
-//! Every fallible function of `cableride` returns [`Error`] (through [`Result`]). Variants carry
+//! Every fallible function of `cableride` returns [`Error`](enum@Error) (through [`Result`]). Variants carry
 //! the offending values, never a pre-formatted `String` catch-all. Parameter names are the
 //! library's own (`span`, `mass_per_length`, `max_velocity`); the scenario layer, and only it,
 //! rewrites them into key paths (`cable.span`, `command.max_velocity`) with
@@ -9,7 +9,7 @@
 use cableride_shaping::ShapingError;
 use thiserror::Error;
 
-/// A `Result` whose error is the crate's [`Error`].
+/// A `Result` whose error is the crate's [`Error`](enum@Error).
 pub type Result<T, E = Error> = core::result::Result<T, E>;
 
 /// Everything that can go wrong in `cableride`.

@@ -8,6 +8,7 @@
 //! horizontal along the span from the left support, y up, gravity (0, −g); cable deflections
 //! reported positive downward; `omega` in rad/s and `frequency_hz` in Hz kept apart by name.
 //! This crate never prints.
+#![deny(clippy::print_stdout, clippy::print_stderr)]
 
 pub mod cable;
 pub mod error;
