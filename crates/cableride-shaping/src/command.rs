@@ -190,6 +190,7 @@ impl Command {
     }
 
     /// This command convolved with `shaper`'s impulses: exact, still a step list.
+    #[must_use]
     pub fn shaped(&self, shaper: &Shaper) -> Self {
         let mut steps = Vec::with_capacity(self.steps.len() * shaper.impulses().len());
         for imp in shaper.impulses() {

@@ -287,17 +287,16 @@ pub(crate) fn solve_ei_from(
         })
         .collect();
     // x = [a_0..a_{n-1}, t_1..t_{n-1}, ω_features...]
-    let mut x: Vec<f64> = match warm {
-        Some(w) => w.state.clone(),
-        None => {
-            let (a0, t0) = fam.undamped(v_tol);
-            let freqs = locate_features(fam, &a0, &t0).ok_or_else(|| {
-                fail("the undamped sensitivity curve lacks the expected zeros and humps")
-            })?;
-            let mut x: Vec<f64> = a0.iter().copied().chain(t0[1..].iter().copied()).collect();
-            x.extend_from_slice(&freqs);
-            x
-        }
+    let mut x: Vec<f64> = if let Some(w) = warm {
+        w.state.clone()
+    } else {
+        let (a0, t0) = fam.undamped(v_tol);
+        let freqs = locate_features(fam, &a0, &t0).ok_or_else(|| {
+            fail("the undamped sensitivity curve lacks the expected zeros and humps")
+        })?;
+        let mut x: Vec<f64> = a0.iter().copied().chain(t0[1..].iter().copied()).collect();
+        x.extend_from_slice(&freqs);
+        x
     };
     let center = fam.center();
     let mut times = vec![0.0; n];
@@ -323,7 +322,7 @@ pub(crate) fn solve_ei_from(
     )
     .ok_or_else(|| fail("Newton iteration did not converge at the start"))?;
     continue_in_zeta(&mut x, z0, zeta, tolerance, |xv, r, z| {
-        residual(xv, r, z, &mut times)
+        residual(xv, r, z, &mut times);
     })
     .ok_or_else(|| {
         fail(

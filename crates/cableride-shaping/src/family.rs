@@ -171,6 +171,7 @@ impl Shaper {
     /// with 1/f). `factor` must be finite and > 0; any other value would break the shaper's
     /// invariants, so the shaper is then returned unchanged; use [`Shaper::try_time_scaled`] to
     /// get an error instead.
+    #[must_use]
     pub fn time_scaled(&self, factor: f64) -> Shaper {
         self.try_time_scaled(factor)
             .unwrap_or_else(|_| self.clone())
@@ -199,6 +200,7 @@ impl Shaper {
     /// Seering 1990). Times add, amplitudes multiply; coincident impulses are merged. The
     /// result cancels what either factor cancels: V of the product is the product of the V's
     /// on any mode.
+    #[must_use]
     pub fn convolve(&self, other: &Shaper) -> Shaper {
         let mut out = Vec::with_capacity(self.impulses().len() * other.impulses().len());
         for a in self.impulses() {

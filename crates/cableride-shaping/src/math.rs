@@ -272,7 +272,9 @@ mod tests {
         for k in (-2_000_000i64..=2_000_000).step_by(61).chain(-64..=64) {
             let x = k as f64 * core::f64::consts::FRAC_PI_2;
             for d in -3i64..=3 {
-                check(f64::from_bits((x.to_bits() as i64 + d) as u64));
+                check(f64::from_bits(
+                    (x.to_bits().cast_signed() + d).cast_unsigned(),
+                ));
             }
         }
     }

@@ -104,8 +104,7 @@ pub(crate) fn candidate(
     v_tol: f64,
 ) -> Candidate {
     let worst = max_residual_over_band(&shaper, damping, low_hz, high_hz)
-        .map(|w| w.residual_vibration)
-        .unwrap_or(f64::INFINITY);
+        .map_or(f64::INFINITY, |w| w.residual_vibration);
     Candidate {
         kind,
         duration_s: shaper.duration(),

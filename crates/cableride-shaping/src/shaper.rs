@@ -55,7 +55,7 @@ fn time_grid(impulses: &[Impulse]) -> Option<TimeGrid> {
     for imp in impulses {
         let q = imp.time_s / step;
         let k = math::floor(q + 0.5);
-        if math::abs(q - k) > 1e-13 * k.max(1.0) || k > GRID_MAX_MULTIPLE as f64 {
+        if math::abs(q - k) > 1e-13 * k.max(1.0) || k > f64::from(GRID_MAX_MULTIPLE) {
             return None;
         }
         multiples.push(k as u32);

@@ -116,6 +116,9 @@ fn unit_shaper(sol: &EiSolution) -> Shaper {
 /// Shortest placed design of one EI family so far: (h, duration s, unit shaper).
 type Best = Option<(f64, f64, Shaper)>;
 
+/// 1/φ = (√5 − 1)/2, the golden-section search's interval ratio.
+const GOLDEN_SECTION_RATIO: f64 = 0.618_033_988_749_894_9;
+
 /// Best hump height for one EI family: (h, duration, unit shaper) of the shortest placed
 /// design.
 ///
@@ -176,10 +179,9 @@ fn search_family(fam: EiFamily, unit_mode: Mode, lo: f64, hi: f64, v_tol: f64) -
         math::ln(hs[best_k.saturating_sub(1)]),
         math::ln(hs[(best_k + 1).min(hs.len() - 1)]),
     );
-    const R: f64 = 0.618_033_988_749_894_9;
     let mut warm: Option<EiSolution> = None;
-    let mut c = b - R * (b - a);
-    let mut d = a + R * (b - a);
+    let mut c = b - GOLDEN_SECTION_RATIO * (b - a);
+    let mut d = a + GOLDEN_SECTION_RATIO * (b - a);
     let mut fc = eval(math::exp(c), &mut warm);
     let mut fd = eval(math::exp(d), &mut warm);
     for _ in 0..GOLDEN_ITERATIONS {
@@ -187,13 +189,13 @@ fn search_family(fam: EiFamily, unit_mode: Mode, lo: f64, hi: f64, v_tol: f64) -
             b = d;
             d = c;
             fd = fc;
-            c = b - R * (b - a);
+            c = b - GOLDEN_SECTION_RATIO * (b - a);
             fc = eval(math::exp(c), &mut warm);
         } else {
             a = c;
             c = d;
             fc = fd;
-            d = a + R * (b - a);
+            d = a + GOLDEN_SECTION_RATIO * (b - a);
             fd = eval(math::exp(d), &mut warm);
         }
     }

@@ -178,10 +178,10 @@ fn optimise(
         let cons: Vec<_> = (0..=problem.grid.len())
             .map(|j| {
                 let p = &problem;
-                move |x: &[f64], _: &mut ()| p.constraint(j, x)
+                move |x: &[f64], (): &mut ()| p.constraint(j, x)
             })
             .collect();
-        let objective = |x: &[f64], _: &mut ()| x[n - 1..].iter().sum::<f64>();
+        let objective = |x: &[f64], (): &mut ()| x[n - 1..].iter().sum::<f64>();
         let stop = cobyla::StopTols {
             ftol_rel: 1e-10,
             xtol_rel: 1e-10,

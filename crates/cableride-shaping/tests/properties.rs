@@ -78,7 +78,7 @@ proptest! {
                 prop_assert!((sum - 1.0).abs() < 1e-12);
                 prop_assert!(s.impulses().iter().all(|i| i.amplitude >= 0.0 && i.time_s >= 0.0));
                 for k in 0..=2000 {
-                    let f = lo + (hi - lo) * k as f64 / 2000.0;
+                    let f = lo + (hi - lo) * f64::from(k) / 2000.0;
                     let r = s.residual_vibration(Mode::new(f, z).unwrap());
                     prop_assert!(r <= v * (1.0 + 1e-9), "f = {} V = {}", f, r);
                 }

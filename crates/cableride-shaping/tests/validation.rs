@@ -111,9 +111,9 @@ fn extrema(s: &Shaper, mode: Mode, lo: f64, hi: f64) -> (Extrema, Extrema) {
             let c = b - 0.618 * (b - a);
             let d = a + 0.618 * (b - a);
             if sign * g(c) < sign * g(d) {
-                b = d
+                b = d;
             } else {
-                a = c
+                a = c;
             }
         }
         let m = 0.5 * (a + b);
@@ -389,7 +389,7 @@ fn si_covers_the_band_and_is_no_longer_than_any_standard_shaper_that_does() {
         let d = si_design(lo, hi, z, 0.05).unwrap();
         // Independent dense check: 20 001 evenly spaced frequencies.
         for k in 0..=20_000 {
-            let f = lo + (hi - lo) * k as f64 / 20_000.0;
+            let f = lo + (hi - lo) * f64::from(k) / 20_000.0;
             let v = d.shaper.residual_vibration(Mode::new(f, z).unwrap());
             assert!(v <= 0.05 * (1.0 + 1e-9), "[{lo},{hi}] ζ={z} f={f}: V={v}");
         }
@@ -520,7 +520,9 @@ fn streaming_filter_equals_batch() {
     let shaper = Shaper::zvd(Mode::new(0.4747, 0.05).unwrap());
     let dt = 0.001;
     let cmd = Command::bang_coast_bang(3.0, 0.3, 1.0).unwrap();
-    let samples: Vec<f64> = (0..15_000).map(|k| cmd.velocity(k as f64 * dt)).collect();
+    let samples: Vec<f64> = (0..15_000)
+        .map(|k| cmd.velocity(f64::from(k) * dt))
+        .collect();
     let batch = shape_samples(&shaper, dt, &samples).unwrap();
     let mut filter = StreamingShaper::new(&shaper, dt, samples[0]).unwrap();
     for (k, &x) in samples.iter().enumerate() {
@@ -676,7 +678,7 @@ fn si_covers_bands_too_wide_for_one_structure_by_convolution() {
         assert!(s.impulses().len() > 5);
         assert!(s.impulses().iter().all(|i| i.amplitude > 0.0));
         for k in 0..=20_000 {
-            let f = lo + (hi - lo) * k as f64 / 20_000.0;
+            let f = lo + (hi - lo) * f64::from(k) / 20_000.0;
             let v = s.residual_vibration(Mode::new(f, z).unwrap());
             assert!(v <= 0.05 * (1.0 + 1e-9), "[{lo},{hi}] f={f}: V={v}");
         }

@@ -399,7 +399,7 @@ mod tests {
     use super::*;
 
     fn sample() -> LinePlot {
-        let x: Vec<f64> = (0..200).map(|i| i as f64 * 0.05).collect();
+        let x: Vec<f64> = (0..200).map(|i| f64::from(i) * 0.05).collect();
         LinePlot {
             title: "test plot".into(),
             x_label: "time (s)".into(),
@@ -500,7 +500,12 @@ mod tests {
         // the legend goes beside the plot, and the plot still renders.
         let crowded = plot_of(
             (0..8)
-                .map(|k| line(&format!("series {k}"), &[(1.0, k as f64), (7.0, k as f64)]))
+                .map(|k| {
+                    line(
+                        &format!("series {k}"),
+                        &[(1.0, f64::from(k)), (7.0, f64::from(k))],
+                    )
+                })
                 .collect(),
         );
         assert_eq!(crowded.legend_placement(), LegendPlacement::Outside);
@@ -579,7 +584,7 @@ fn viridis(t: f64) -> RGBColor {
     let pos = t * (ANCHORS.len() - 1) as f64;
     let i = (pos.floor() as usize).min(ANCHORS.len() - 2);
     let f = pos - i as f64;
-    let lerp = |a: u8, b: u8| (a as f64 + f * (b as f64 - a as f64)).round() as u8;
+    let lerp = |a: u8, b: u8| (f64::from(a) + f * (f64::from(b) - f64::from(a))).round() as u8;
     let (a, b) = (ANCHORS[i], ANCHORS[i + 1]);
     RGBColor(lerp(a.0, b.0), lerp(a.1, b.1), lerp(a.2, b.2))
 }
@@ -680,11 +685,11 @@ impl Drawable for Heatmap {
         let bands = 100;
         colorbar
             .draw_series((0..bands).map(|k| {
-                let lo = z_lo + (z_hi - z_lo) * k as f64 / bands as f64;
-                let hi = z_lo + (z_hi - z_lo) * (k + 1) as f64 / bands as f64;
+                let lo = z_lo + (z_hi - z_lo) * f64::from(k) / f64::from(bands);
+                let hi = z_lo + (z_hi - z_lo) * f64::from(k + 1) / f64::from(bands);
                 Rectangle::new(
                     [(0.0, lo), (1.0, hi)],
-                    viridis((k as f64 + 0.5) / bands as f64).filled(),
+                    viridis((f64::from(k) + 0.5) / f64::from(bands)).filled(),
                 )
             }))
             .map_err(err)?;
@@ -698,8 +703,8 @@ mod heatmap_tests {
 
     #[test]
     fn heatmap_renders_with_colour_bar_label() {
-        let x: Vec<f64> = (0..31).map(|i| 2.0 + 0.05 * i as f64).collect();
-        let y: Vec<f64> = (0..16).map(|j| 0.3 + 0.02 * j as f64).collect();
+        let x: Vec<f64> = (0..31).map(|i| 2.0 + 0.05 * f64::from(i)).collect();
+        let y: Vec<f64> = (0..16).map(|j| 0.3 + 0.02 * f64::from(j)).collect();
         let z = y
             .iter()
             .map(|&v| {

@@ -53,12 +53,14 @@ impl Table {
 
     /// Adds a float column (builder style). Panics if its length differs from earlier
     /// columns: that is a programming error, not a user input error.
+    #[must_use]
     pub fn with_f64(mut self, name: &str, unit: &str, values: Vec<f64>) -> Self {
         self.push(name, unit, ColumnData::F64(values));
         self
     }
 
     /// Adds a text column (builder style); same length rule as [`Table::with_f64`].
+    #[must_use]
     pub fn with_str(mut self, name: &str, values: Vec<String>) -> Self {
         self.push(name, "", ColumnData::Text(values));
         self
