@@ -45,6 +45,11 @@ fn main() -> ExitCode {
             return ExitCode::from(code);
         }
     };
+    // An interrupt removes the temporary files of unfinished writes before the process exits.
+    if let Err(e) = cableride_cli::output::atomic::remove_temporaries_on_interrupt() {
+        eprintln!("error: {e:#}");
+        return ExitCode::from(2);
+    }
     let result = match cli.command {
         Command::Catenary(a) => commands::catenary::run(a),
         Command::Cable(a) => commands::cable::run(*a),

@@ -3,15 +3,91 @@
 //! A rename within one directory is atomic on POSIX file systems, so a reader (or an
 //! interrupted run) sees either the old file, no file, or the complete new file — never a
 //! half-written one.
+//!
+//! What the target already is decides how it is written:
+//! - nothing, or a regular file: temporary sibling + rename (atomic);
+//! - a symbolic link: the link is followed, and the file it points to is replaced atomically
+//!   (the link stays a link); a dangling link is refused;
+//! - a device, FIFO or socket (`/dev/null`, `/dev/stdout`): written through in place, since a
+//!   rename would replace the device node with a regular file;
+//! - a directory: refused.
+//!
+//! Every temporary file is registered while it exists, so an interrupt (SIGINT, SIGTERM,
+//! SIGHUP: see [`remove_temporaries_on_interrupt`]) removes it before the process exits, and
+//! temporaries left by a process that was killed outright (SIGKILL) are removed by the next
+//! write to the same target.
 
 use anyhow::Context;
-use std::fs::{self, File};
+use std::fs::{self, File, OpenOptions};
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+/// Temporary files that exist right now (created and not yet renamed or removed).
+static LIVE_TEMPORARIES: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+
+/// Exit status after an interrupt: 128 + SIGINT, the shell's convention.
+const INTERRUPTED_EXIT_CODE: i32 = 130;
+
+/// Installs a handler for SIGINT, SIGTERM and SIGHUP that removes every live temporary file
+/// and exits with status 130. Finished output files are complete (they were renamed into
+/// place); a sweep's journal keeps its finished points for `--resume`.
+///
+/// # Errors
+/// When a handler is already installed or the signal cannot be hooked.
+pub fn remove_temporaries_on_interrupt() -> anyhow::Result<()> {
+    ctrlc::set_handler(|| {
+        remove_live_temporaries();
+        std::process::exit(INTERRUPTED_EXIT_CODE);
+    })
+    .context("cannot install the interrupt handler")
+}
+
+fn remove_live_temporaries() {
+    // A poisoned lock still holds the list: clean up regardless.
+    let live = LIVE_TEMPORARIES
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner);
+    for tmp in live.iter() {
+        let _ = fs::remove_file(tmp);
+    }
+}
+
+/// A temporary file's registration: removes the file (if it still exists) and unregisters it
+/// when dropped, so every exit path, including `?` and panics, cleans up.
+struct Temporary {
+    path: PathBuf,
+}
+
+impl Temporary {
+    fn register(path: PathBuf) -> Self {
+        LIVE_TEMPORARIES
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+            .push(path.clone());
+        Self { path }
+    }
+}
+
+impl Drop for Temporary {
+    fn drop(&mut self) {
+        let _ = fs::remove_file(&self.path);
+        let mut live = LIVE_TEMPORARIES
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        if let Some(i) = live.iter().position(|p| *p == self.path) {
+            live.swap_remove(i);
+        }
+    }
+}
 
 /// The temporary path used while writing `path`: a hidden sibling that keeps the extension
-/// (image encoders choose the format by it).
+/// (image encoders choose the format by it) and names this process.
 pub fn temporary_path(path: &Path) -> PathBuf {
+    temporary_path_of_process(path, std::process::id())
+}
+
+fn temporary_path_of_process(path: &Path, pid: u32) -> PathBuf {
     let name = path
         .file_name()
         .map_or_else(|| "output".to_owned(), |n| n.to_string_lossy().into_owned());
@@ -19,52 +95,176 @@ pub fn temporary_path(path: &Path) -> PathBuf {
         .extension()
         .map(|e| format!(".{}", e.to_string_lossy()))
         .unwrap_or_default();
-    path.with_file_name(format!(".{name}.tmp-{}{ext}", std::process::id()))
+    path.with_file_name(format!(".{name}.tmp-{pid}{ext}"))
+}
+
+/// Removes the temporaries of `path` left by processes that no longer run (killed before
+/// they could clean up). Only names of the form [`temporary_path`] makes, with a dead PID.
+fn remove_stale_temporaries(path: &Path) {
+    let Some(dir) = path.parent() else { return };
+    let dir = if dir.as_os_str().is_empty() {
+        Path::new(".")
+    } else {
+        dir
+    };
+    let Ok(entries) = fs::read_dir(dir) else {
+        return;
+    };
+    let ours = temporary_path(path);
+    for entry in entries.flatten() {
+        let candidate = path.with_file_name(entry.file_name());
+        if candidate == ours {
+            continue;
+        }
+        let Some(pid) = stale_pid(path, &candidate) else {
+            continue;
+        };
+        if !process_is_running(pid) {
+            let _ = fs::remove_file(&candidate);
+        }
+    }
+}
+
+/// The PID in `candidate` if it is a temporary name of `path`.
+fn stale_pid(path: &Path, candidate: &Path) -> Option<u32> {
+    let name = candidate.file_name()?.to_str()?;
+    let stem = temporary_path_of_process(path, 0);
+    let stem = stem.file_name()?.to_str()?;
+    let (prefix, suffix) = stem.split_once("tmp-0")?;
+    let digits = name.strip_prefix(prefix)?.strip_prefix("tmp-")?;
+    let digits = digits.strip_suffix(suffix)?;
+    if digits.is_empty() || !digits.bytes().all(|b| b.is_ascii_digit()) {
+        return None;
+    }
+    digits.parse().ok()
+}
+
+fn process_is_running(pid: u32) -> bool {
+    // Where /proc is missing, assume the owner may still run: never delete another's file.
+    !Path::new("/proc/self").exists() || Path::new(&format!("/proc/{pid}")).exists()
+}
+
+/// How a target path is written.
+enum Target {
+    /// Replace atomically: temporary sibling of this (link-resolved) path, then rename.
+    Replace(PathBuf),
+    /// Write into the existing non-regular file (device, FIFO, socket) in place.
+    WriteThrough(PathBuf),
+}
+
+fn classify(path: &Path) -> anyhow::Result<Target> {
+    let Ok(link_meta) = fs::symlink_metadata(path) else {
+        return Ok(Target::Replace(path.to_path_buf()));
+    };
+    let is_link = link_meta.file_type().is_symlink();
+    let meta = if is_link {
+        fs::metadata(path).with_context(|| {
+            format!(
+                "{} is a symbolic link to a missing file; give the real path",
+                path.display()
+            )
+        })?
+    } else {
+        link_meta
+    };
+    if meta.is_dir() {
+        anyhow::bail!("{} is a directory, not a file", path.display());
+    }
+    if !meta.is_file() {
+        // Opening follows links, so /dev/stdout reaches the terminal or pipe behind it.
+        return Ok(Target::WriteThrough(path.to_path_buf()));
+    }
+    if is_link {
+        let resolved = fs::canonicalize(path)
+            .with_context(|| format!("cannot resolve the symbolic link {}", path.display()))?;
+        Ok(Target::Replace(resolved))
+    } else {
+        Ok(Target::Replace(path.to_path_buf()))
+    }
 }
 
 /// Writes a file atomically: `write` fills a buffered temporary file, which is flushed, synced
 /// and renamed onto `path`. On any error the temporary file is removed and `path` is left as
-/// it was. Parent directories are created as needed.
+/// it was. Parent directories are created as needed. Devices and FIFOs are written in place
+/// and symbolic links followed (see the module documentation).
+///
+/// # Errors
+/// When the target is a directory or a dangling link, or any I/O step fails (the message names
+/// the path), or `write` fails.
 pub fn write_atomic(
     path: &Path,
     write: impl FnOnce(&mut dyn Write) -> anyhow::Result<()>,
 ) -> anyhow::Result<()> {
-    let tmp = temporary_path(path);
-    let result = (|| {
-        ensure_parent(path)?;
-        let file =
-            File::create(&tmp).with_context(|| format!("cannot create {}", tmp.display()))?;
-        let mut writer = BufWriter::new(file);
-        write(&mut writer)?;
-        let file = writer
-            .into_inner()
-            .map_err(std::io::IntoInnerError::into_error)
-            .with_context(|| format!("cannot write {}", tmp.display()))?;
-        file.sync_all()
-            .with_context(|| format!("cannot sync {}", tmp.display()))?;
-        fs::rename(&tmp, path).with_context(|| format!("cannot write {}", path.display()))
-    })();
-    if result.is_err() {
-        let _ = fs::remove_file(&tmp);
-    }
-    result
+    let path = match classify(path)? {
+        Target::WriteThrough(device) => {
+            let file = OpenOptions::new()
+                .write(true)
+                .open(&device)
+                .with_context(|| format!("cannot open {}", device.display()))?;
+            let mut writer = BufWriter::new(file);
+            write(&mut writer)?;
+            return writer
+                .flush()
+                .with_context(|| format!("cannot write {}", device.display()));
+        }
+        Target::Replace(path) => path,
+    };
+    ensure_parent(&path)?;
+    remove_stale_temporaries(&path);
+    let tmp = Temporary::register(temporary_path(&path));
+    let file =
+        File::create(&tmp.path).with_context(|| format!("cannot create {}", tmp.path.display()))?;
+    let mut writer = BufWriter::new(file);
+    write(&mut writer)?;
+    let file = writer
+        .into_inner()
+        .map_err(std::io::IntoInnerError::into_error)
+        .with_context(|| format!("cannot write {}", tmp.path.display()))?;
+    file.sync_all()
+        .with_context(|| format!("cannot sync {}", tmp.path.display()))?;
+    fs::rename(&tmp.path, &path).with_context(|| format!("cannot write {}", path.display()))
 }
 
 /// Finishes a file that a library wrote to [`temporary_path`] itself (e.g. an image encoder):
-/// renames it onto `path`, or removes it if `produce` failed.
+/// renames it onto `path` (copies it into a device or FIFO), or removes it if `produce` failed.
+///
+/// # Errors
+/// As [`write_atomic`], or when `produce` fails.
 pub fn finish_atomic(
     path: &Path,
     produce: impl FnOnce(&Path) -> anyhow::Result<()>,
 ) -> anyhow::Result<()> {
-    ensure_parent(path)?;
-    let tmp = temporary_path(path);
-    let result = produce(&tmp).and_then(|()| {
-        fs::rename(&tmp, path).with_context(|| format!("cannot write {}", path.display()))
-    });
-    if result.is_err() {
-        let _ = fs::remove_file(&tmp);
+    let target = classify(path)?;
+    let final_path = match &target {
+        Target::Replace(p) | Target::WriteThrough(p) => p.clone(),
+    };
+    ensure_parent(&final_path)?;
+    remove_stale_temporaries(&final_path);
+    // A device's temporary goes to the system's temporary directory: /dev is not writable.
+    let tmp_path = match &target {
+        Target::Replace(p) => temporary_path(p),
+        Target::WriteThrough(p) => std::env::temp_dir().join(
+            temporary_path(p)
+                .file_name()
+                .expect("temporary_path always has a file name"),
+        ),
+    };
+    let tmp = Temporary::register(tmp_path);
+    produce(&tmp.path)?;
+    match target {
+        Target::Replace(p) => {
+            fs::rename(&tmp.path, &p).with_context(|| format!("cannot write {}", p.display()))
+        }
+        Target::WriteThrough(device) => {
+            let bytes = fs::read(&tmp.path)
+                .with_context(|| format!("cannot read {}", tmp.path.display()))?;
+            OpenOptions::new()
+                .write(true)
+                .open(&device)
+                .and_then(|mut f| f.write_all(&bytes))
+                .with_context(|| format!("cannot write {}", device.display()))
+        }
     }
-    result
 }
 
 fn ensure_parent(path: &Path) -> anyhow::Result<()> {
@@ -79,6 +279,15 @@ fn ensure_parent(path: &Path) -> anyhow::Result<()> {
 mod tests {
     use super::*;
 
+    fn entries(dir: &Path) -> Vec<String> {
+        let mut names: Vec<String> = fs::read_dir(dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        names.sort();
+        names
+    }
+
     #[test]
     fn failed_write_leaves_no_file() {
         let dir = tempfile::tempdir().unwrap();
@@ -89,11 +298,10 @@ mod tests {
         });
         assert!(r.is_err());
         assert!(!path.exists());
-        assert_eq!(
-            fs::read_dir(dir.path()).unwrap().count(),
-            0,
-            "temp file left behind"
-        );
+        assert!(entries(dir.path()).is_empty(), "temp file left behind");
+        // Unregistered too (other tests run in parallel: look for this one's only).
+        let tmp = temporary_path(&path);
+        assert!(!LIVE_TEMPORARIES.lock().unwrap().contains(&tmp));
     }
 
     #[test]
@@ -106,5 +314,89 @@ mod tests {
             anyhow::bail!("interrupted")
         });
         assert_eq!(fs::read_to_string(&path).unwrap(), "old");
+    }
+
+    #[test]
+    fn a_device_is_written_through_not_replaced() {
+        use std::os::unix::fs::FileTypeExt;
+        // /dev/null must stay a character device (a rename would put a regular file there).
+        write_atomic(Path::new("/dev/null"), |w| Ok(w.write_all(b"rows")?)).unwrap();
+        finish_atomic(Path::new("/dev/null"), |tmp| Ok(fs::write(tmp, b"png")?)).unwrap();
+        let meta = fs::symlink_metadata("/dev/null").unwrap();
+        assert!(meta.file_type().is_char_device());
+    }
+
+    #[test]
+    fn a_fifo_receives_the_bytes_in_place() {
+        use std::os::unix::fs::FileTypeExt;
+        let dir = tempfile::tempdir().unwrap();
+        let fifo = dir.path().join("pipe.csv");
+        let made = std::process::Command::new("mkfifo")
+            .arg(&fifo)
+            .status()
+            .unwrap();
+        assert!(made.success());
+        let reader = {
+            let fifo = fifo.clone();
+            std::thread::spawn(move || fs::read(fifo).unwrap())
+        };
+        write_atomic(&fifo, |w| Ok(w.write_all(b"a,b\n1,2\n")?)).unwrap();
+        assert_eq!(reader.join().unwrap(), b"a,b\n1,2\n");
+        assert!(fs::symlink_metadata(&fifo).unwrap().file_type().is_fifo());
+        assert_eq!(entries(dir.path()), ["pipe.csv"]);
+    }
+
+    #[test]
+    fn a_symlink_is_followed_and_stays_a_link() {
+        let dir = tempfile::tempdir().unwrap();
+        let real = dir.path().join("real.csv");
+        let link = dir.path().join("link.csv");
+        fs::write(&real, b"old").unwrap();
+        std::os::unix::fs::symlink(&real, &link).unwrap();
+        write_atomic(&link, |w| Ok(w.write_all(b"new")?)).unwrap();
+        assert!(fs::symlink_metadata(&link).unwrap().file_type().is_symlink());
+        assert_eq!(fs::read_to_string(&real).unwrap(), "new");
+        assert_eq!(entries(dir.path()), ["link.csv", "real.csv"]);
+    }
+
+    #[test]
+    fn a_dangling_symlink_and_a_directory_are_refused() {
+        let dir = tempfile::tempdir().unwrap();
+        let link = dir.path().join("dangling.csv");
+        std::os::unix::fs::symlink(dir.path().join("missing/x.csv"), &link).unwrap();
+        let e = write_atomic(&link, |w| Ok(w.write_all(b"x")?)).unwrap_err();
+        assert!(e.to_string().contains("dangling.csv"), "{e}");
+        assert!(e.to_string().contains("symbolic link"), "{e}");
+        let e = write_atomic(dir.path(), |w| Ok(w.write_all(b"x")?)).unwrap_err();
+        assert!(e.to_string().contains("is a directory"), "{e}");
+        assert_eq!(entries(dir.path()), ["dangling.csv"]);
+    }
+
+    #[test]
+    fn stale_temporaries_of_dead_processes_are_removed() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("table.csv");
+        // PID 4194304 is above Linux's PID_MAX_LIMIT (2^22), so no process has it.
+        let dead = temporary_path_of_process(&path, 4_194_304);
+        // This test process is alive: its temporary of another target must stay.
+        let alive_other = temporary_path(&dir.path().join("other.csv"));
+        let unrelated = dir.path().join(".table.csv.tmp-notapid.csv");
+        for p in [&dead, &alive_other, &unrelated] {
+            fs::write(p, b"partial").unwrap();
+        }
+        write_atomic(&path, |w| Ok(w.write_all(b"done")?)).unwrap();
+        assert!(!dead.exists(), "stale temporary kept");
+        assert!(alive_other.exists() && unrelated.exists());
+        assert_eq!(fs::read_to_string(&path).unwrap(), "done");
+    }
+
+    #[test]
+    fn temporary_names_round_trip_their_pid() {
+        let path = Path::new("out/sweep.csv");
+        let tmp = temporary_path_of_process(path, 1234);
+        assert_eq!(tmp, Path::new("out/.sweep.csv.tmp-1234.csv"));
+        assert_eq!(stale_pid(path, &tmp), Some(1234));
+        assert_eq!(stale_pid(path, Path::new("out/.sweep.csv.tmp-.csv")), None);
+        assert_eq!(stale_pid(path, Path::new("out/sweep.csv")), None);
     }
 }
