@@ -1,7 +1,7 @@
 //! `cableride reproduce`: regenerate the thesis's figures with a report.
 
 use crate::output::emit;
-use crate::reproduce::{Verdict, reproduce};
+use crate::reproduce::reproduce;
 use std::path::PathBuf;
 
 /// Flags of `cableride reproduce`.
@@ -21,13 +21,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let figures = reproduce(&args.out, &args.only)?;
     let mut text = String::new();
     for f in &figures {
-        let mark = match f.verdict {
-            Verdict::Agrees => "agrees",
-            Verdict::Qualitative => "same finding",
-            Verdict::Differs => "differs",
-            Verdict::New => "new",
-        };
-        text += &format!("{:<20} {:<13} {}\n", f.id, mark, f.title);
+        // The same word as the report's, from the same computed verdict.
+        text += &format!("{:<20} {:<28} {}\n", f.id, f.verdict().label(), f.title);
     }
     text += &format!(
         "\n{} figures in {:.1} s -> {} (open index.html or REPORT.md)",

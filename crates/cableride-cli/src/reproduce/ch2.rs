@@ -4,7 +4,7 @@
 //! Every number comes from the same code paths as `cableride cable frequency|response|compare`;
 //! docs/validation.md (Chapter II) explains each difference from the thesis.
 
-use super::{Figure, Generator, Plot, Verdict};
+use super::{Figure, Generator, Plot, claims};
 use crate::commands::cable::{Case, CaseArgs, ModelArgs, ResponseModel, RuleArg, run_model};
 use crate::output::plot::{Heatmap, LinePlot, Series};
 use crate::output::table::Table;
@@ -121,7 +121,7 @@ fn fig22() -> anyhow::Result<Figure> {
              f(0.2) = {:.3} Hz as published.",
             published[mid], corrected[mid], published[0]
         ),
-        verdict: Verdict::Qualitative,
+        assessment: claims::fig22(&xs, &published, &corrected),
         note: "Not a cable frequency: the robot bouncing on two massless bars. The Table 1 \
                cable's own lowest frequencies are 0.35–0.77 Hz (physics.md §5)."
             .into(),
@@ -154,10 +154,12 @@ fn fig23() -> anyhow::Result<Figure> {
     let mut table = Table::new().with_f64("x_over_span", "", x_grid());
     let mut series = Vec::new();
     let mut mids = Vec::new();
+    let mut maps = Vec::new();
     for k in 1..=7 {
         let (xs, f) = frequency_series(&format!("table2-set{k}"), StiffnessModel::AsPublished)?;
         let mid = xs.iter().position(|x| (x - 0.5).abs() < 1e-9).unwrap_or(0);
         mids.push(format!("{:.2}", f[mid]));
+        maps.push(f.clone());
         table = table.with_f64(&format!("frequency_set{k}_hz"), "Hz", f.clone());
         series.push(Series {
             label: format!("Table 2 set {k}"),
@@ -170,7 +172,7 @@ fn fig23() -> anyhow::Result<Figure> {
         title: "Two spring-mass frequency for the seven Table 2 spans (as published)".into(),
         thesis: "Frequency maps for the seven IEEE span/sag sets (values only in the plot).".into(),
         ours: format!("mid-span f for sets 1–7: {} Hz.", mids.join(", ")),
-        verdict: Verdict::Qualitative,
+        assessment: claims::fig23(&x_grid(), &maps),
         note: "As fig22: the load on massless springs, not the cable's own modes.".into(),
         table,
         plots: vec![(
@@ -215,7 +217,12 @@ fn fig25() -> anyhow::Result<Figure> {
             1e3 * corrected.trajectory.max_deflection_down(),
             1e6 * published.residual_amplitude
         ),
-        verdict: Verdict::Qualitative,
+        assessment: claims::fig25(
+            published.trajectory.max_deflection_down(),
+            corrected.trajectory.max_deflection_down(),
+            published.residual_amplitude,
+            corrected.residual_amplitude,
+        ),
         note: "Deflection positive down from the unloaded cable. The stepping algorithm is \
                exact per step (no ode45 error); it differs from the continuous model by < 1 µm."
             .into(),
@@ -258,13 +265,10 @@ fn thin(x: &[f64], y: &[f64], max_points: usize) -> (Vec<f64>, Vec<f64>) {
     )
 }
 
-/// Thesis Table 5 RMSE, m, at 0.3, 0.38, 0.43 m/s.
-const TABLE5: [(f64, f64); 3] = [(0.3, 0.0037), (0.38, 0.005), (0.43, 0.005)];
-
 fn beam_figure(id: &str, speed: f64) -> anyhow::Result<Figure> {
-    let thesis_rmse = TABLE5
+    let thesis_rmse = claims::TABLE5
         .iter()
-        .find(|(v, _)| *v == speed)
+        .find(|(v, _, _)| *v == speed)
         .map_or(f64::NAN, |r| r.1);
     let c = case("table4", None, Some(speed), None)?;
     let two = run_model(ResponseModel::TwoSpring, &c, &numerics(50))?;
@@ -323,7 +327,11 @@ fn beam_figure(id: &str, speed: f64) -> anyhow::Result<Figure> {
             vs_beam.reference_peak,
             vs_printed.rmse
         ),
-        verdict: Verdict::Differs,
+        assessment: claims::beam_rmse(
+            speed,
+            vs_beam.rmse,
+            vs_beam.rmse_over_span_percent_as_published(),
+        ),
         note: "A 131 m solid steel rod (r = 0.05 m) as a beam sags ~47 m under 90 kg (P l³/48EI), \
                while the two spring-mass load sinks millimetres: no correct beam gives a mm-size \
                RMSE. Eq. 17 as printed lacks the modal denominator (units of acceleration); with one \
@@ -399,7 +407,7 @@ fn fig30() -> anyhow::Result<Figure> {
             "against the corrected beam {lo:.1}–{hi:.0} %; against eq. 17 as printed (N = 1) \
              {lo17:.4}–{hi17:.4} %."
         ),
-        verdict: Verdict::Differs,
+        assessment: claims::fig30(&z),
         note: "The beam's deflection grows as l³ (kilometres at 472 m), eq. 17 as printed stays \
                at thousandths of a percent: neither reaches the thesis's range. Sag scaled with \
                Table 1's sag/span ratio. docs/validation.md, Chapter II."
@@ -427,6 +435,13 @@ fn acrobatic(id: &str, distance: f64, speed: f64) -> anyhow::Result<Figure> {
     let corrected = run_model(ResponseModel::TwoSpringCorrected, &c, &numerics(50))?;
     let printed = run_model(ResponseModel::BeamAsPublished, &c, &numerics(1))?;
     let vs_printed = compare(&printed.trajectory, &published.trajectory, 137.16, 2001)?;
+    // Fig. 32 is the one the thesis gives an RMSE against the beam for (§2.4).
+    let beam_rmse = if id == "fig32" {
+        let (r, p, _) = rmse(&c, ResponseModel::Beam, 50)?;
+        Some((r, p))
+    } else {
+        None
+    };
     let (x, y) = thin(
         &published.trajectory.load_x,
         &published.trajectory.deflection_down,
@@ -461,7 +476,7 @@ fn acrobatic(id: &str, distance: f64, speed: f64) -> anyhow::Result<Figure> {
             1e6 * corrected.residual_amplitude,
             vs_printed.rmse
         ),
-        verdict: Verdict::Qualitative,
+        assessment: claims::acrobatic(published.residual_amplitude, beam_rmse),
         note: "Vibration is micrometres, as the thesis says (< 0.1 mm). Against the corrected \
                beam the RMSE is metres (the rod is no stiff beam); the thesis's 0.76 mm is of the \
                order of eq. 17 as printed. docs/validation.md, Chapter II."
@@ -533,6 +548,7 @@ fn rmse_surface(id: &str, speed: f64) -> anyhow::Result<Figure> {
         min(&rm17),
         max(&rm17)
     );
+    let assessment = claims::rmse_surface(max(&rm), max(&pct));
     let table = Table::new()
         .with_f64("span_m", "m", sp)
         .with_f64("distance_to_clamp_m", "m", ds)
@@ -544,7 +560,7 @@ fn rmse_surface(id: &str, speed: f64) -> anyhow::Result<Figure> {
         title: format!("RMSE over span and acrobatic distance at {speed} m/s"),
         thesis: "RMSE below 0.015 m and below 0.003 % for all spans and distances.".into(),
         ours,
-        verdict: Verdict::Differs,
+        assessment,
         note:
             "Same cause as fig27–30: the beam used for the comparison is a rod that sags metres; \
                the thesis's sizes match eq. 17 as printed, which is not a deflection."
@@ -570,4 +586,38 @@ fn fig36() -> anyhow::Result<Figure> {
 }
 fn fig37() -> anyhow::Result<Figure> {
     rmse_surface("fig37", 0.43)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::reproduce::Verdict;
+
+    /// End to end: fig22's verdict comes from this run's frequencies, so a perturbed model
+    /// result changes it. The thesis prints no value for Fig. 22; its curve is eqs. 15–16 as
+    /// printed, held to 5 % (claims::PLOT_READING).
+    #[test]
+    fn fig22_verdict_follows_the_computed_frequencies() {
+        let (xs, published) = frequency_series("table1", StiffnessModel::AsPublished).unwrap();
+        let (_, corrected) = frequency_series("table1", StiffnessModel::Corrected).unwrap();
+        // As computed: the tension stiffness moves f(0.5) by more than 5 %.
+        assert_eq!(
+            claims::fig22(&xs, &published, &corrected).verdict(),
+            Verdict::SameFinding
+        );
+        // A corrected model within 4 % of the printed one would agree.
+        let close: Vec<f64> = published.iter().map(|f| 1.04 * f).collect();
+        assert_eq!(
+            claims::fig22(&xs, &published, &close).verdict(),
+            Verdict::Agrees
+        );
+        // A dip moved off mid-span (lowest at X = 0.3) breaks the finding.
+        let mut shifted = corrected.clone();
+        let i = xs.iter().position(|x| (x - 0.3).abs() < 1e-9).unwrap();
+        shifted[i] = 0.5 * corrected.iter().copied().fold(f64::INFINITY, f64::min);
+        assert_eq!(
+            claims::fig22(&xs, &published, &shifted).verdict(),
+            Verdict::DoesNotReproduce
+        );
+    }
 }

@@ -1,6 +1,7 @@
 //! Thesis ch. III: the Expliner rocking on one pulley unit (Figs. 47–54, 57–68).
 
-use super::{Figure, Generator, Plot, Verdict};
+use super::claims::{self, Rocking};
+use super::{Assessment, Figure, Generator, Plot};
 use crate::output::plot::{Heatmap, LinePlot, Series};
 use crate::output::table::Table;
 use anyhow::Context;
@@ -179,11 +180,24 @@ fn unshaped(r: &Run) -> bool {
     r.shaper == "none"
 }
 
-/// What the thesis says about a figure, and how our result relates to it.
+/// What the thesis says about a figure, and why ours differs.
 struct Claim {
     thesis: &'static str,
-    verdict: Verdict,
     note: &'static str,
+}
+
+/// Transient peak and residual of the run named `shaper`, deg (NaN if there is none).
+fn rocking(r: &RideResult, shaper: &str) -> Rocking {
+    run_of(r, shaper).map_or(
+        Rocking {
+            transient_deg: f64::NAN,
+            residual_deg: f64::NAN,
+        },
+        |u| Rocking {
+            transient_deg: u.metrics.transient_peak.to_degrees(),
+            residual_deg: u.metrics.residual_amplitude.to_degrees(),
+        },
+    )
 }
 
 fn ride_figure(
@@ -193,6 +207,7 @@ fn ride_figure(
     which: fn(&Run) -> bool,
     claim: Claim,
     ours: impl Fn(&RideResult) -> String,
+    assess: impl Fn(&RideResult) -> Assessment,
 ) -> anyhow::Result<Figure> {
     let result = thesis_ride()?;
     let (table, plot) = series_figure(id, title, &result, quantity, which)?;
@@ -201,7 +216,7 @@ fn ride_figure(
         title: title.into(),
         thesis: claim.thesis.into(),
         ours: ours(&result),
-        verdict: claim.verdict,
+        assessment: assess(&result),
         note: claim.note.into(),
         table,
         plots: vec![(String::new(), plot)],
@@ -233,7 +248,6 @@ fn fig47() -> anyhow::Result<Figure> {
         unshaped,
         Claim {
             thesis: "±1 m/s² pulses of 0.3 s around a coast, 3 m at 0.3 m/s (Table 7).",
-            verdict: Verdict::Agrees,
             note: "",
         },
         |r| {
@@ -241,6 +255,7 @@ fn fig47() -> anyhow::Result<Figure> {
             let a = peak(r, "none", |s| &s.command_acceleration);
             format!("±{a:.3} m/s² pulses; command duration {d:.3} s (3 m / 0.3 m/s + 0.3 s).")
         },
+        |r| claims::fig47(peak(r, "none", |s| &s.command_acceleration)),
     )
 }
 
@@ -252,13 +267,13 @@ fn fig48() -> anyhow::Result<Figure> {
         unshaped,
         Claim {
             thesis: "Trapezoidal velocity, peak 0.3 m/s.",
-            verdict: Verdict::Agrees,
             note: "",
         },
         |r| {
             let v = peak(r, "none", |s| &s.command_velocity);
             format!("Trapezoid with peak {v:.4} m/s, exact (no sampling of the command).")
         },
+        |r| claims::fig48(peak(r, "none", |s| &s.command_velocity)),
     )
 }
 
@@ -270,13 +285,18 @@ fn fig49() -> anyhow::Result<Figure> {
         unshaped,
         Claim {
             thesis: "Horizontal component much larger than the vertical one.",
-            verdict: Verdict::Agrees,
             note: "The thesis's eqs. 40–44 use a normal vector that is not perpendicular to the tangent; \
          we use e_n = (−sin φ, cos φ) (physics.md §8).",
         },
         |r| {
             let peak = peak(r, "none", |s| &s.pivot_acceleration_x);
             format!("peak |Ẍ| = {peak:.4} m/s² (a cos φ − v² κ sin φ with φ ≈ 8° near the clamp).")
+        },
+        |r| {
+            claims::pivot_components(
+                peak(r, "none", |s| &s.pivot_acceleration_x),
+                peak(r, "none", |s| &s.pivot_acceleration_y),
+            )
         },
     )
 }
@@ -289,12 +309,17 @@ fn fig50() -> anyhow::Result<Figure> {
         unshaped,
         Claim {
             thesis: "Vertical component much smaller than the horizontal one.",
-            verdict: Verdict::Agrees,
             note: "",
         },
         |r| {
             let peak = peak(r, "none", |s| &s.pivot_acceleration_y);
             format!("peak |Ÿ| = {peak:.4} m/s² (a sin φ + v² κ cos φ): about tan 8° of Ẍ.")
+        },
+        |r| {
+            claims::pivot_components(
+                peak(r, "none", |s| &s.pivot_acceleration_x),
+                peak(r, "none", |s| &s.pivot_acceleration_y),
+            )
         },
     )
 }
@@ -322,7 +347,6 @@ fn fig51() -> anyhow::Result<Figure> {
         unshaped,
         Claim {
             thesis: "Transient and residual rocking around the equilibrium (no amplitude stated).",
-            verdict: Verdict::Agrees,
             note: "θ is measured from the posture with the upper link vertical (physics.md §8), so the \
          robot rocks about θ_eq ≈ 47°, not about 0.",
         },
@@ -337,6 +361,7 @@ fn fig51() -> anyhow::Result<Figure> {
                 })
             )
         },
+        |r| claims::fig51(r.natural_frequency_hz, rocking(r, "none").residual_deg),
     )
 }
 
@@ -348,7 +373,6 @@ fn fig52() -> anyhow::Result<Figure> {
         |_| true,
         Claim {
             thesis: "ZV = [0.5 0.5; 0 1.05 s] (eq. 45) convolved with the command: 0.5 m/s² steps.",
-            verdict: Verdict::Agrees,
             note: "The thesis rounds f to 0.47 Hz and t₂ to 1.05 s; the Table 7 robot's frequency is \
          0.4747 Hz, half period 1.0533 s (a ZV designed at 0.47 Hz leaves a small residual).",
         },
@@ -361,6 +385,7 @@ fn fig52() -> anyhow::Result<Figure> {
                 r.shaper_mode.damping()
             )
         },
+        |r| claims::fig52(r.shaper_mode.damped_period() / 2.0),
     )
 }
 
@@ -372,13 +397,13 @@ fn fig53() -> anyhow::Result<Figure> {
         |_| true,
         Claim {
             thesis: "Shaped velocity reaches 0.3 m/s in two 0.5 m/s² stages; the move ends ~1 s later.",
-            verdict: Verdict::Agrees,
             note: "",
         },
         |r| {
             let pen = run_of(r, "zv").map_or(f64::NAN, |z| z.time_penalty);
             format!("time penalty {pen:.4} s (= half the damped period).")
         },
+        |r| claims::fig53(run_of(r, "zv").map_or(f64::NAN, |z| z.time_penalty)),
     )
 }
 
@@ -391,11 +416,17 @@ fn fig54() -> anyhow::Result<Figure> {
         Claim {
             thesis: "ZV removes the transient and residual rocking; unshaped command ends at ≈ 11 s, \
          shaped at ≈ 12 s (penalty ≈ 1 s).",
-            verdict: Verdict::Agrees,
             note: "The shaped residual is not exactly 0 on the nonlinear model (ZV is designed on the \
          linearised frequency; the catenary's slope and curvature change along the ride).",
         },
         residual_text,
+        |r| {
+            // The plot's time axis starts at 0; the command starts at the scenario's start time.
+            let start = scenario(TABLE7_RIDE, &[]).map_or(f64::NAN, |(s, _)| s.command.start_time);
+            let end =
+                |shaper| run_of(r, shaper).map_or(f64::NAN, |u| start + u.metrics.command_duration);
+            claims::fig54(end("none"), end("zv"), rocking(r, "none"), rocking(r, "zv"))
+        },
     )
 }
 
@@ -409,7 +440,11 @@ fn distance_figure(id: &str, distance: f64, thesis: &str) -> anyhow::Result<Figu
         title,
         thesis: thesis.into(),
         ours: residual_text(&result),
-        verdict: Verdict::Qualitative,
+        assessment: claims::distance_ride(
+            distance,
+            rocking(&result, "none"),
+            rocking(&result, "zv"),
+        ),
         note: "See fig61 for where the unshaped residual peaks and vanishes with distance; \
                docs/validation.md (Chapter III) compares the positions."
             .into(),
@@ -518,22 +553,14 @@ fn local_minima(x: &[f64], y: &[f64]) -> Vec<f64> {
         .collect()
 }
 
-/// Distances (m) at which the thesis's Figs. 58 and 60 show low residual at 0.3 m/s.
-const THESIS_LOW_RESIDUAL_M: [f64; 2] = [2.52, 3.17];
-
 fn residual_distance_figure(id: &str, v: f64, thesis: &str) -> anyhow::Result<Figure> {
     let (d, none, zv) = residual_vs_distance(v)?;
-    // At 0.3 m/s the thesis names where the residual vanishes: check ours within ±0.02 m
-    // (two grid steps; the thesis reads its positions off a plot).
     let found = local_minima(&d, &none);
-    let positions_agree = v == 0.3
-        && THESIS_LOW_RESIDUAL_M
-            .iter()
-            .all(|t| found.iter().any(|m| (m - t).abs() <= 0.02 + 1e-9));
     let max_none = none.iter().fold(0.0f64, |m, x| m.max(*x));
     let max_zv = zv.iter().fold(0.0f64, |m, x| m.max(*x));
     let minima: Vec<String> = found.iter().map(|m| format!("{m:.2}")).collect();
     let title = format!("Residual rocking vs move distance, v_max = {v} m/s");
+    let assessment = claims::residual_vs_distance(v, &d, &none, max_zv, &found);
     let table = Table::new()
         .with_f64("distance_m", "m", d.clone())
         .with_f64("residual_amplitude_unshaped_deg", "deg", none.clone())
@@ -565,11 +592,7 @@ fn residual_distance_figure(id: &str, v: f64, thesis: &str) -> anyhow::Result<Fi
             2.0 * max_none,
             minima.join(", ")
         ),
-        verdict: if positions_agree {
-            Verdict::Agrees
-        } else {
-            Verdict::Qualitative
-        },
+        assessment,
         note: "Zeros occur where the deceleration cancels the acceleration's vibration (coast \
                time close to a multiple of the rocking period). The thesis's amplitude axis \
                does not say semi-amplitude or peak-to-peak; our peak-to-peak values match its \
@@ -655,7 +678,7 @@ fn fig65() -> anyhow::Result<Figure> {
             2.0 * m03,
             2.0 * m06
         ),
-        verdict: Verdict::Qualitative,
+        assessment: claims::fig65(m03, m06, max_zv),
         note: "Our semi-amplitudes are about half the thesis's numbers and our peak-to-peak \
                values close to them, which suggests the thesis reports peak-to-peak swings; \
                docs/validation.md (Chapter III)."
@@ -672,7 +695,13 @@ fn axis_numbers(a: &Axis) -> Vec<f64> {
     a.numbers().unwrap_or_default()
 }
 
-fn phase_figure(id: &str, text: &str, title: &str, thesis: &str) -> anyhow::Result<Figure> {
+fn phase_figure(
+    id: &str,
+    text: &str,
+    title: &str,
+    thesis: &str,
+    assess: fn(&RideResult) -> Assessment,
+) -> anyhow::Result<Figure> {
     let result = simulate(text, &[])?;
     let (table, plot) = series_figure(id, title, &result, Quantity::Theta, |_| true)?;
     Ok(Figure {
@@ -680,7 +709,7 @@ fn phase_figure(id: &str, text: &str, title: &str, thesis: &str) -> anyhow::Resu
         title: title.into(),
         thesis: thesis.into(),
         ours: residual_text(&result),
-        verdict: Verdict::Qualitative,
+        assessment: assess(&result),
         note: "Counterweight moves follow Table 8 (1 m/s², 0.35 m/s, 0.75 m) and are not \
                shaped: the ZV-shaped residual that remains is what the counterweight move itself \
                leaves (the rocking is undamped, so it persists). The rocking frequency changes \
@@ -699,6 +728,21 @@ fn fig66() -> anyhow::Result<Figure> {
         "Transition phase (0–5 s) then riding phase, unshaped and ZV-shaped",
         "Very low rocking during the transition phase; it barely affects the riding phase; ZV \
          reduces transient and residual vibration.",
+        |r| {
+            // Table 8: the ride starts at 5 s; before it only the counterweight moves.
+            let transition =
+                run_of(r, "none")
+                    .and_then(|u| u.series.as_ref())
+                    .map_or(f64::NAN, |s| {
+                        s.time
+                            .iter()
+                            .zip(&s.theta_deviation)
+                            .filter(|(t, _)| **t < 5.0)
+                            .fold(0.0f64, |m, (_, d)| m.max(d.abs()))
+                            .to_degrees()
+                    });
+            claims::fig66(transition, rocking(r, "none"), rocking(r, "zv"))
+        },
     )
 }
 
@@ -708,6 +752,7 @@ fn fig67() -> anyhow::Result<Figure> {
         LOWERING,
         "Riding phase then lowering phase",
         "Very low rocking during the lowering phase, much lower than during riding.",
+        |r| claims::fig67(rocking(r, "none"), rocking(r, "zv")),
     )
 }
 
@@ -754,6 +799,7 @@ fn fig68() -> anyhow::Result<Figure> {
     }
     let max_zv = zv_col.iter().fold(0.0f64, |m, x| m.max(*x));
     let min_none = none_col.iter().fold(f64::INFINITY, |m, x| m.min(*x));
+    let assessment = claims::fig68(&none_col, &zv_col);
     let table = Table::new()
         .with_f64("cable_set", "", set_col)
         .with_f64("max_velocity_m_per_s", "m/s", v_col)
@@ -764,7 +810,7 @@ fn fig68() -> anyhow::Result<Figure> {
         title: "Residual for the seven Table 9 cable sets and four speeds (3 m to the clamp)".into(),
         thesis: "Unshaped amplitudes are larger for all cable spans; shaped residual zero for all sets and speeds.".into(),
         ours: format!("unshaped residual from {min_none:.2}° upward; ZV-shaped at most {max_zv:.4}° over all 28 rides."),
-        verdict: Verdict::Agrees,
+        assessment,
         note: "Each set is a level catenary from span and sag; the ride ends at the far support's clamp.".into(),
         table,
         plots: vec![(
@@ -777,4 +823,44 @@ fn fig68() -> anyhow::Result<Figure> {
             }),
         )],
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::reproduce::Verdict;
+
+    /// End to end: the Table 7 ride's computed ZV timing against eq. 45 (t₂ = 1.05 s, ±0.005 s)
+    /// and §3.4's penalty (≈ 1 s, ±0.5 s); a shifted result changes the verdict.
+    #[test]
+    fn table7_ride_verdicts_follow_the_computed_ride() {
+        let r = thesis_ride().unwrap();
+        let t2 = r.shaper_mode.damped_period() / 2.0;
+        assert_eq!(claims::fig52(t2).verdict(), Verdict::Agrees);
+        assert_eq!(
+            claims::fig52(t2 + 0.01).verdict(),
+            Verdict::DoesNotReproduce
+        );
+        let penalty = run_of(&r, "zv").unwrap().time_penalty;
+        assert_eq!(claims::fig53(penalty).verdict(), Verdict::Agrees);
+        assert_eq!(
+            claims::fig53(penalty + 0.6).verdict(),
+            Verdict::DoesNotReproduce
+        );
+        // fig54: "ZV removes the residual"; a shaped residual as large as the unshaped one
+        // does not reproduce it.
+        let (none, zv) = (rocking(&r, "none"), rocking(&r, "zv"));
+        let ends = |a: f64, b: f64| claims::fig54(11.0 + a, 12.0 + b, none, zv);
+        assert_eq!(ends(0.3, 0.35).verdict(), Verdict::Agrees);
+        let spoiled = Rocking {
+            residual_deg: none.residual_deg,
+            ..zv
+        };
+        assert_eq!(
+            claims::fig54(11.3, 12.35, none, spoiled).verdict(),
+            Verdict::DoesNotReproduce
+        );
+        // Ends 0.6 s late but 1 s apart: same finding.
+        assert_eq!(ends(0.6, 0.6).verdict(), Verdict::SameFinding);
+    }
 }

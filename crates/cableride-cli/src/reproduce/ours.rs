@@ -1,7 +1,7 @@
 //! Beyond the thesis (its future work): robust shapers for an uncertain rocking frequency.
 
 use super::ch3::{TABLE7_RIDE, scenario};
-use super::{Figure, Generator, Plot, Verdict};
+use super::{Assessment, Figure, Generator, Plot};
 use crate::output::plot::{LinePlot, Series};
 use crate::output::table::Table;
 use cableride::rocking::simulate_ride;
@@ -83,7 +83,7 @@ fn shaper_sensitivity() -> anyhow::Result<Figure> {
         title: "Shaper sensitivity curves at the Table 7 rocking frequency".into(),
         thesis: "Future work: shapers that stay effective when the frequency is uncertain (only ZV is used).".into(),
         ours: ours.join("; "),
-        verdict: Verdict::New,
+        assessment: Assessment::Beyond,
         note: format!("Design frequency f₀ = {f0:.4} Hz, ζ = 0; V relative to an unshaped impulse."),
         table,
         plots: vec![(
@@ -161,7 +161,7 @@ fn frequency_error() -> anyhow::Result<Figure> {
         thesis: "Future work: robust shapers when the rocking frequency is hard to determine."
             .into(),
         ours: ours.join("; "),
-        verdict: Verdict::New,
+        assessment: Assessment::Beyond,
         note: format!(
             "Nonlinear simulation of the 3 m ride; the shaper is designed for f₀(1 + error), \
              f₀ = {f0:.4} Hz. SI is designed for ±{:.0} % at V ≤ {:.0} %.",
