@@ -568,24 +568,26 @@ pub fn residual_vs_distance(
 }
 
 /// Fig. 65: largest unshaped residual semi-amplitude at 0.3 and 0.6 m/s and the largest ZV
-/// residual, deg.
+/// residual, deg. The thesis's 20° and 39° are compared with our peak-to-peak (2 × the
+/// semi-amplitude): its 20° matches that reading and not the semi-amplitude (docs/validation.md,
+/// Chapter III; docs/conventions.md).
 pub fn fig65(max_03_deg: f64, max_06_deg: f64, max_zv_deg: f64) -> Assessment {
     let grows = Finding::above(
         format!(
             "the largest unshaped residual grows with velocity ({max_03_deg:.2}° at 0.3 m/s, \
-             {max_06_deg:.2}° at 0.6 m/s)"
+             {max_06_deg:.2}° at 0.6 m/s, semi-amplitudes)"
         ),
         max_06_deg,
         max_03_deg,
     );
-    let largest = |v: f64, thesis: f64, ours: f64| {
+    let largest = |v: f64, thesis: f64, semi: f64| {
         Check::value(
-            format!("largest unshaped residual at {v} m/s"),
+            format!("largest unshaped residual at {v} m/s, peak-to-peak"),
             "Fig. 65, §3.4.1 (\"reaches to 20 degrees\", \"to 39 degrees\")",
             "deg",
             thesis,
             Tolerance::Absolute(0.5),
-            ours,
+            2.0 * semi,
         )
         .or_finding(grows.clone())
     };
@@ -736,6 +738,16 @@ mod tests {
         assert_eq!(fig30(&rising).verdict(), Verdict::Agrees);
         let falling = vec![vec![0.0027, 0.46], vec![0.01, 0.2]];
         assert_eq!(fig30(&falling).verdict(), Verdict::DoesNotReproduce);
+    }
+
+    #[test]
+    fn fig65_compares_peak_to_peak_with_the_thesis() {
+        // Thesis §3.4.1: 20° at 0.3 m/s, 39° at 0.6 m/s (±0.5°), read as peak-to-peak.
+        assert_eq!(fig65(10.0, 19.5, 0.02).verdict(), Verdict::Agrees);
+        // 0.3 m/s matches, 0.6 m/s is 3° short, the residual still grows with speed.
+        assert_eq!(fig65(10.0, 18.0, 0.02).verdict(), Verdict::SameFinding);
+        // Not growing with speed.
+        assert_eq!(fig65(10.0, 9.0, 0.02).verdict(), Verdict::DoesNotReproduce);
     }
 
     #[test]
