@@ -6,7 +6,11 @@
 
 pub mod ch2;
 pub mod ch3;
+pub mod claims;
 pub mod ours;
+pub mod verdict;
+
+pub use verdict::{Assessment, Check, Finding, Tolerance, Verdict};
 
 use crate::output::atomic::write_atomic;
 use crate::output::plot::{Heatmap, LinePlot};
@@ -34,30 +38,6 @@ impl Plot {
     }
 }
 
-/// How our result relates to the thesis's.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Verdict {
-    /// Our number agrees with the thesis's (within the stated tolerance).
-    Agrees,
-    /// Same qualitative finding; the numbers differ for a reason given in the note.
-    Qualitative,
-    /// The thesis's number does not reproduce; the note says why.
-    Differs,
-    /// Beyond the thesis: nothing to compare.
-    New,
-}
-
-impl Verdict {
-    fn label(self) -> &'static str {
-        match self {
-            Self::Agrees => "agrees",
-            Self::Qualitative => "same finding, numbers differ",
-            Self::Differs => "does not reproduce",
-            Self::New => "beyond the thesis",
-        }
-    }
-}
-
 /// One regenerated figure.
 #[derive(Debug, Clone)]
 pub struct Figure {
@@ -69,14 +49,22 @@ pub struct Figure {
     pub thesis: String,
     /// What we computed (numbers).
     pub ours: String,
-    /// How they relate.
-    pub verdict: Verdict,
+    /// The thesis's claims checked against our numbers; the verdict is computed from it.
+    pub assessment: Assessment,
     /// Why they differ, or other context; may link to docs/validation.md.
     pub note: String,
     /// The data behind the plots.
     pub table: Table,
     /// Plots, each with a file-name suffix (empty for the main plot).
     pub plots: Vec<(String, Plot)>,
+}
+
+impl Figure {
+    /// How our result relates to the thesis's, computed from [`Figure::assessment`].
+    #[must_use]
+    pub fn verdict(&self) -> Verdict {
+        self.assessment.verdict()
+    }
 }
 
 /// A figure generator.
@@ -144,7 +132,7 @@ fn write_report(dir: &Path, figures: &[Figure]) -> anyhow::Result<()> {
          our corrected models give, and why they differ. Amplitudes are semi-amplitudes \
          (max |θ − θ_eq|) unless marked peak-to-peak; see docs/conventions.md. Explanations: \
          docs/validation.md; equations and thesis errata: docs/physics.md (in the cableride \
-         repository).\n"
+         repository).\n\n{RULE}\n"
     );
     let _ = writeln!(md, "| figure | verdict |\n|---|---|");
     for f in figures {
@@ -154,7 +142,7 @@ fn write_report(dir: &Path, figures: &[Figure]) -> anyhow::Result<()> {
             f.id,
             f.id,
             f.title,
-            f.verdict.label()
+            f.verdict().label()
         );
     }
     let mut html = String::from(
@@ -166,11 +154,15 @@ fn write_report(dir: &Path, figures: &[Figure]) -> anyhow::Result<()> {
          (max |θ − θ<sub>eq</sub>|) unless marked peak-to-peak. Equations and thesis errata: \
          docs/physics.md in the cableride repository.</p>\n",
     );
+    let _ = writeln!(html, "<p>{}</p>", escape(RULE));
     for f in figures {
         let _ = writeln!(md, "\n## {}: {}\n", f.id, f.title);
         let _ = writeln!(md, "- **Thesis:** {}", f.thesis);
         let _ = writeln!(md, "- **Ours:** {}", f.ours);
-        let _ = writeln!(md, "- **Verdict:** {}", f.verdict.label());
+        let _ = writeln!(md, "- **Verdict:** {}", f.verdict().label());
+        for check in f.assessment.checks() {
+            let _ = writeln!(md, "  - {}", check.describe());
+        }
         if !f.note.is_empty() {
             let _ = writeln!(md, "- **Why:** {}", f.note);
         }
@@ -178,13 +170,14 @@ fn write_report(dir: &Path, figures: &[Figure]) -> anyhow::Result<()> {
         let _ = writeln!(
             html,
             "<h2 id=\"{0}\">{0}: {1}</h2>\n<table><tr><th>Thesis</th><td>{2}</td></tr><tr><th>Ours</th>\
-             <td>{3}</td></tr><tr><th>Verdict</th><td class=\"v\">{4}</td></tr><tr><th>Why</th><td>{5}</td>\
-             </tr></table>\n<p><a href=\"{0}.csv\">data ({0}.csv)</a></p>",
+             <td>{3}</td></tr><tr><th>Verdict</th><td class=\"v\">{4}</td></tr><tr><th>Checks</th><td>{5}</td>\
+             </tr><tr><th>Why</th><td>{6}</td></tr></table>\n<p><a href=\"{0}.csv\">data ({0}.csv)</a></p>",
             f.id,
             escape(&f.title),
             escape(&f.thesis),
             escape(&f.ours),
-            f.verdict.label(),
+            f.verdict().label(),
+            checks_html(&f.assessment),
             escape(&f.note)
         );
         for (suffix, _) in &f.plots {
@@ -201,6 +194,25 @@ fn write_report(dir: &Path, figures: &[Figure]) -> anyhow::Result<()> {
     write_atomic(&dir.join("index.html"), |w| {
         Ok(w.write_all(html.as_bytes())?)
     })
+}
+
+/// The rule behind every verdict, stated once in the report.
+const RULE: &str = "Verdicts are computed: each figure lists the thesis's claims with their \
+source, our number from this run and a tolerance. Within the tolerance: agrees; outside it but \
+the stated qualitative finding holds for our numbers: same finding, numbers differ; otherwise: \
+does not reproduce. A claim the thesis makes only in words agrees when its finding holds. A \
+figure takes the weakest verdict of its checks; our additions are beyond the thesis.";
+
+fn checks_html(assessment: &Assessment) -> String {
+    let checks = assessment.checks();
+    if checks.is_empty() {
+        return "none (no thesis claim)".into();
+    }
+    let items: Vec<String> = checks
+        .iter()
+        .map(|c| format!("<li>{}</li>", escape(&c.describe())))
+        .collect();
+    format!("<ul>{}</ul>", items.concat())
 }
 
 fn escape(s: &str) -> String {
