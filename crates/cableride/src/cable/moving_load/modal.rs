@@ -10,7 +10,7 @@
 //!
 //! i.e. an oscillator driven at the frequency jΩ, Ω = πv/l. It is propagated exactly between
 //! output samples: the free part with the closed-form transition of
-//! [`crate::cable::two_spring::propagate_segment`], the forced part with the zero-state
+//! [`crate::numerics::sdof::propagate_segment`], the forced part with the zero-state
 //! response to e^{iΩτ} written with exprel(z) = (e^z − 1)/z, which stays exact and continuous
 //! through resonance (jΩ = ω_j, e.g. α = j for the beam) instead of dividing by ω_j² − j²Ω².
 //!
@@ -29,7 +29,7 @@
 
 use crate::cable::compare::LoadTrajectory;
 use crate::cable::conductor::MovingLoad;
-use crate::cable::two_spring::decayed_cos_sin;
+use crate::numerics::sdof::decayed_cos_sin;
 use crate::error::ParameterError;
 use std::f64::consts::PI;
 

@@ -67,7 +67,7 @@
 //! ṡ(1 + T/EA), a 1e-3 difference for these conductors).
 
 use crate::cable::ElasticCatenary;
-use crate::cable::banded::BandedMatrix;
+use crate::numerics::banded::{BandedMatrix, EigenFailure, inverse_iteration, lowest_eigenvalues};
 use crate::cable::elastic::{CableProperties, ElasticCatenaryError};
 use crate::error::{ParameterError, require_finite, require_non_negative, require_positive};
 use crate::numerics::brent;
@@ -942,10 +942,10 @@ impl LumpedCable {
         });
         self.add_mass(&mut m, weights);
         let count = count.min(n / 2);
-        let in_plane_omega2 = lowest_eigenvalues(&k, &m, count, 0.0)?;
+        let in_plane_omega2 = lowest_eigenvalues(&k, &m, LOAD_BANDWIDTH, count, 0.0).map_err(eigen_error)?;
         let mut modes = Vec::with_capacity(count);
         for &lam in &in_plane_omega2 {
-            let vector = inverse_iteration(&k, &m, lam)?;
+            let vector = inverse_iteration(&k, &m, LOAD_BANDWIDTH, lam).map_err(eigen_error)?;
             // Vertical components: node i ↔ node N − i.
             let nodes = self.params.segments - 1;
             let y = |i: usize| vector[2 * i + 1];
@@ -1000,7 +1000,8 @@ impl LumpedCable {
                 }
             }
         }
-        let out = lowest_eigenvalues(&kz, &mz, count.min(nodes), 0.0)?
+        let out = lowest_eigenvalues(&kz, &mz, LOAD_BANDWIDTH, count.min(nodes), 0.0)
+            .map_err(eigen_error)?
             .into_iter()
             .map(|lam| lam.max(0.0).sqrt() / (2.0 * std::f64::consts::PI))
             .collect();
@@ -1583,109 +1584,12 @@ fn add_pair_block(m: &mut BandedMatrix, a: Option<usize>, b: Option<usize>, bloc
     }
 }
 
-/// Number of eigenvalues of K φ = λ M φ below `sigma` (Sturm count on K − σM).
-fn count_below(k: &BandedMatrix, m: &BandedMatrix, sigma: f64) -> Result<usize, LumpedCableError> {
-    let n = k.order();
-    let mut a = BandedMatrix::zeros(n, LOAD_BANDWIDTH);
-    for i in 0..n {
-        for j in i.saturating_sub(LOAD_BANDWIDTH)..=(i + LOAD_BANDWIDTH).min(n - 1) {
-            let v = k.get(i, j) - sigma * m.get(i, j);
-            if v != 0.0 {
-                a.add(i, j, v);
-            }
-        }
+/// A failed eigen solve of the static state (no time: it happens before any step).
+fn eigen_error(e: EigenFailure) -> LumpedCableError {
+    match e {
+        EigenFailure::Singular { row } => LumpedCableError::Singular { time_s: 0.0, row },
+        EigenFailure::NonFinite => LumpedCableError::NonFinite { time_s: 0.0 },
     }
-    match a.factorize() {
-        Ok(()) => Ok(a.negative_pivots()),
-        // σ exactly on an eigenvalue: nudge it.
-        Err(_) => count_below(k, m, sigma * (1.0 + 1e-12) + 1e-300),
-    }
-}
-
-/// Lowest `count` eigenvalues λ = ω² of K φ = λ M φ (K, M symmetric, M positive definite), by
-/// bisection on the Sturm count to 1e-13 relative.
-fn lowest_eigenvalues(
-    k: &BandedMatrix,
-    m: &BandedMatrix,
-    count: usize,
-    lower: f64,
-) -> Result<Vec<f64>, LumpedCableError> {
-    if count == 0 {
-        return Ok(Vec::new());
-    }
-    // Upper bound: grow until `count` eigenvalues lie below it.
-    let diag_ratio = (0..k.order())
-        .map(|i| k.get(i, i).abs() / m.get(i, i))
-        .fold(0.0, f64::max)
-        .max(1e-12);
-    let mut hi = diag_ratio * 1e-6;
-    let mut guard = 0;
-    while count_below(k, m, hi)? < count {
-        hi *= 4.0;
-        guard += 1;
-        if guard > 200 {
-            return Err(LumpedCableError::Singular {
-                time_s: 0.0,
-                row: 0,
-            });
-        }
-    }
-    let mut values = Vec::with_capacity(count);
-    let mut lo_bound = lower;
-    for idx in 0..count {
-        // The (idx+1)-th eigenvalue: smallest σ with count_below(σ) ≥ idx + 1.
-        let (mut lo, mut up) = (lo_bound, hi);
-        for _ in 0..200 {
-            let midpoint = 0.5 * (lo + up);
-            if count_below(k, m, midpoint)? > idx {
-                up = midpoint;
-            } else {
-                lo = midpoint;
-            }
-            if up - lo <= 1e-13 * up {
-                break;
-            }
-        }
-        values.push(0.5 * (lo + up));
-        lo_bound = lo;
-    }
-    Ok(values)
-}
-
-/// Eigenvector for eigenvalue `lambda` of K φ = λ M φ by shifted inverse iteration.
-fn inverse_iteration(
-    k: &BandedMatrix,
-    m: &BandedMatrix,
-    lambda: f64,
-) -> Result<Vec<f64>, LumpedCableError> {
-    let n = k.order();
-    let shift = lambda * (1.0 - 1e-7);
-    let mut a = BandedMatrix::zeros(n, LOAD_BANDWIDTH);
-    for i in 0..n {
-        for j in i.saturating_sub(LOAD_BANDWIDTH)..=(i + LOAD_BANDWIDTH).min(n - 1) {
-            let v = k.get(i, j) - shift * m.get(i, j);
-            if v != 0.0 {
-                a.add(i, j, v);
-            }
-        }
-    }
-    a.factorize()
-        .map_err(|row| LumpedCableError::Singular { time_s: 0.0, row })?;
-    // A start vector with no special symmetry.
-    let mut x: Vec<f64> = (0..n).map(|i| 1.0 + (i as f64 * 0.7373).sin()).collect();
-    let mut y = vec![0.0; n];
-    for _ in 0..4 {
-        m.mul_vec(&x, &mut y);
-        a.solve_in_place(&mut y);
-        let norm = y.iter().map(|v| v * v).sum::<f64>().sqrt();
-        if !(norm > 0.0 && norm.is_finite()) {
-            return Err(LumpedCableError::NonFinite { time_s: 0.0 });
-        }
-        for (xi, yi) in x.iter_mut().zip(&y) {
-            *xi = yi / norm;
-        }
-    }
-    Ok(x)
 }
 
 #[cfg(test)]

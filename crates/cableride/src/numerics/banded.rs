@@ -140,6 +140,127 @@ impl BandedMatrix {
     }
 }
 
+/// Why a banded generalised eigen solve failed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum EigenFailure {
+    /// A zero pivot in row `row` of a shifted matrix, or no upper bound found for the spectrum.
+    Singular {
+        /// Row of the zero pivot (0 when no bound was found).
+        row: usize,
+    },
+    /// Inverse iteration produced a zero or non-finite vector.
+    NonFinite,
+}
+
+/// Number of eigenvalues of K φ = λ M φ below `sigma` (Sturm count on K − σM).
+fn count_below(
+    k: &BandedMatrix,
+    m: &BandedMatrix,
+    bandwidth: usize,
+    sigma: f64,
+) -> Result<usize, EigenFailure> {
+    let n = k.order();
+    let mut a = BandedMatrix::zeros(n, bandwidth);
+    for i in 0..n {
+        for j in i.saturating_sub(bandwidth)..=(i + bandwidth).min(n - 1) {
+            let v = k.get(i, j) - sigma * m.get(i, j);
+            if v != 0.0 {
+                a.add(i, j, v);
+            }
+        }
+    }
+    match a.factorize() {
+        Ok(()) => Ok(a.negative_pivots()),
+        // σ exactly on an eigenvalue: nudge it.
+        Err(_) => count_below(k, m, bandwidth, sigma * (1.0 + 1e-12) + 1e-300),
+    }
+}
+
+/// Lowest `count` eigenvalues λ = ω² of K φ = λ M φ (K, M symmetric, M positive definite), by
+/// bisection on the Sturm count to 1e-13 relative.
+pub(crate) fn lowest_eigenvalues(
+    k: &BandedMatrix,
+    m: &BandedMatrix,
+    bandwidth: usize,
+    count: usize,
+    lower: f64,
+) -> Result<Vec<f64>, EigenFailure> {
+    if count == 0 {
+        return Ok(Vec::new());
+    }
+    // Upper bound: grow until `count` eigenvalues lie below it.
+    let diag_ratio = (0..k.order())
+        .map(|i| k.get(i, i).abs() / m.get(i, i))
+        .fold(0.0, f64::max)
+        .max(1e-12);
+    let mut hi = diag_ratio * 1e-6;
+    let mut guard = 0;
+    while count_below(k, m, bandwidth, hi)? < count {
+        hi *= 4.0;
+        guard += 1;
+        if guard > 200 {
+            return Err(EigenFailure::Singular { row: 0 });
+        }
+    }
+    let mut values = Vec::with_capacity(count);
+    let mut lo_bound = lower;
+    for idx in 0..count {
+        // The (idx+1)-th eigenvalue: smallest σ with count_below(σ) ≥ idx + 1.
+        let (mut lo, mut up) = (lo_bound, hi);
+        for _ in 0..200 {
+            let midpoint = 0.5 * (lo + up);
+            if count_below(k, m, bandwidth, midpoint)? > idx {
+                up = midpoint;
+            } else {
+                lo = midpoint;
+            }
+            if up - lo <= 1e-13 * up {
+                break;
+            }
+        }
+        values.push(0.5 * (lo + up));
+        lo_bound = lo;
+    }
+    Ok(values)
+}
+
+/// Eigenvector for eigenvalue `lambda` of K φ = λ M φ by shifted inverse iteration.
+pub(crate) fn inverse_iteration(
+    k: &BandedMatrix,
+    m: &BandedMatrix,
+    bandwidth: usize,
+    lambda: f64,
+) -> Result<Vec<f64>, EigenFailure> {
+    let n = k.order();
+    let shift = lambda * (1.0 - 1e-7);
+    let mut a = BandedMatrix::zeros(n, bandwidth);
+    for i in 0..n {
+        for j in i.saturating_sub(bandwidth)..=(i + bandwidth).min(n - 1) {
+            let v = k.get(i, j) - shift * m.get(i, j);
+            if v != 0.0 {
+                a.add(i, j, v);
+            }
+        }
+    }
+    a.factorize()
+        .map_err(|row| EigenFailure::Singular { row })?;
+    // A start vector with no special symmetry.
+    let mut x: Vec<f64> = (0..n).map(|i| 1.0 + (i as f64 * 0.7373).sin()).collect();
+    let mut y = vec![0.0; n];
+    for _ in 0..4 {
+        m.mul_vec(&x, &mut y);
+        a.solve_in_place(&mut y);
+        let norm = y.iter().map(|v| v * v).sum::<f64>().sqrt();
+        if !(norm > 0.0 && norm.is_finite()) {
+            return Err(EigenFailure::NonFinite);
+        }
+        for (xi, yi) in x.iter_mut().zip(&y) {
+            *xi = yi / norm;
+        }
+    }
+    Ok(x)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -1,0 +1,1 @@
+//! One moving-load response API for every model.
