@@ -24,7 +24,7 @@ fn two_spring(c: &mut Criterion) {
         ("as published", StiffnessModel::AsPublished),
         ("corrected", StiffnessModel::Corrected),
     ] {
-        let model = TwoSpringModel::new(&p.conductor, 90.0, 9.81, variant).unwrap();
+        let model = TwoSpringModel::new(&p.conductor, &p.load, variant).unwrap();
         assert_eq!(
             model
                 .response_stepped(&load, SteppingOptions::default())

@@ -198,13 +198,8 @@ fn sweep(threads: usize, reps: usize, csv: Option<&str>) {
 
 fn stepping(reps: usize) {
     let table1 = preset("table1").expect("table1 preset");
-    let model = TwoSpringModel::new(
-        &table1.conductor,
-        table1.load.mass,
-        STANDARD_GRAVITY,
-        StiffnessModel::AsPublished,
-    )
-    .expect("Table 1 model");
+    let model = TwoSpringModel::new(&table1.conductor, &table1.load, StiffnessModel::AsPublished)
+        .expect("Table 1 model");
     let span = table1.conductor.span;
     let load = MovingLoad {
         mass: table1.load.mass,

@@ -23,8 +23,124 @@ pub enum Error {
     #[error(transparent)]
     Shaping(#[from] ShapingError),
     // ---- cable statics and moving-load models ----------------------------------------------
-    // (variants of the cable half go here)
-
+    /// No catenary satisfies the inputs within the range of f64.
+    #[error("no catenary found for {what}: the inputs are outside the range f64 can represent")]
+    CatenaryNoSolution {
+        /// Which construction failed, e.g. `span and sag`.
+        what: &'static str,
+    },
+    /// The elastic catenary's Newton iteration did not converge.
+    #[error(
+        "elastic catenary did not converge after {iterations} Newton iterations \
+         (end-condition residual {residual_m} m); the inputs are outside the range the \
+         solver handles"
+    )]
+    ElasticNotConverged {
+        /// Iterations used.
+        iterations: usize,
+        /// Remaining end-condition residual, m.
+        residual_m: f64,
+    },
+    /// Newton's method for the lumped-mass cable's static state did not converge.
+    #[error(
+        "static state did not converge after {iterations} Newton iterations (largest \
+         out-of-balance force {residual_n} N); the cable may be slack or the load too large"
+    )]
+    LumpedStaticNotConverged {
+        /// Iterations used.
+        iterations: usize,
+        /// Largest remaining nodal force imbalance, N.
+        residual_n: f64,
+    },
+    /// A lumped-mass Newton matrix had a zero or non-finite pivot (a slack, unsupported cable).
+    #[error(
+        "singular stiffness at t = {time_s} s (pivot {row}): part of the cable is slack and \
+         carries no load"
+    )]
+    LumpedSingular {
+        /// Simulation time, s (0 for statics).
+        time_s: f64,
+        /// Row of the zero pivot.
+        row: usize,
+    },
+    /// A lumped-mass time step's Newton iteration did not converge.
+    #[error(
+        "time step at t = {time_s} s did not converge after {iterations} Newton iterations \
+         (last velocity update {update_m_per_s} m/s); try a smaller max_step"
+    )]
+    LumpedStepNotConverged {
+        /// Start time of the failed step, s.
+        time_s: f64,
+        /// Iterations used.
+        iterations: usize,
+        /// Size of the last Newton update, m/s.
+        update_m_per_s: f64,
+    },
+    /// The lumped-mass simulation state stopped being finite.
+    #[error("the simulation state became non-finite at t = {time_s} s")]
+    LumpedNonFinite {
+        /// Time, s.
+        time_s: f64,
+    },
+    /// A lumped-mass run would need more steps than allowed.
+    #[error(
+        "the run needs about {steps} steps, more than the limit {limit}; raise the largest time \
+         step (max_step) or shorten the run"
+    )]
+    LumpedTooManySteps {
+        /// Steps the run would take.
+        steps: f64,
+        /// Allowed maximum.
+        limit: usize,
+    },
+    /// Two load trajectories compared on a common grid do not overlap in load position.
+    #[error(
+        "the trajectories do not overlap: reference covers x = [{reference_start}, {reference_end}] m, other covers [{other_start}, {other_end}] m"
+    )]
+    CompareNoOverlap {
+        /// First load position of the reference, m.
+        reference_start: f64,
+        /// Last load position of the reference, m.
+        reference_end: f64,
+        /// First load position of the other trajectory, m.
+        other_start: f64,
+        /// Last load position of the other trajectory, m.
+        other_end: f64,
+    },
+    /// A comparison grid with fewer than two points.
+    #[error("a comparison grid needs at least 2 points, got {0}")]
+    CompareTooFewPoints(usize),
+    /// A two spring-mass ride to the support that starts less than one step before it.
+    #[error(
+        "start_x = {start_x} m leaves no room before the right support at {span} m for a step of {step} m"
+    )]
+    NoRoomForStep {
+        /// Start position of the ride, m.
+        start_x: f64,
+        /// Span, m.
+        span: f64,
+        /// Step of the two spring-mass model, m.
+        step: f64,
+    },
+    /// A point of a comparison sweep failed; `source` says why.
+    #[error("span {span} m, speed {speed} m/s")]
+    StudyPoint {
+        /// Span of the failed point, m.
+        span: f64,
+        /// Speed of the failed point, m/s.
+        speed: f64,
+        /// The failure.
+        #[source]
+        source: Box<Error>,
+    },
+    /// No conductor preset of that name.
+    #[error("unknown preset `{name}`; known presets: {known}")]
+    UnknownPreset {
+        /// The name asked for.
+        name: String,
+        /// Comma-separated list of the known names.
+        known: String,
+    },
     // ---- integrators, robot, scenario, sweep -----------------------------------------------
     // (variants of the robot half go here)
 }

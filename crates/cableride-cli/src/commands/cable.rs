@@ -9,23 +9,20 @@
 //! a new response model is one [`ResponseModel`] variant plus one arm in [`run_model`]. The
 //! conductor/load flags ([`CaseArgs`]) and model flags ([`ModelArgs`]) are shared by all.
 
-use crate::args::flag_error;
+use crate::commands::cable_args::write_shapes;
+pub use crate::commands::cable_args::{
+    Case, CaseArgs, ModelArgs, ResponseModel, RuleArg, cable_error, case_flag_error, details_json,
+    run_model,
+};
 use crate::output::plot::{Format, LinePlot, Series};
 use crate::output::table::{Table, json_number};
 use crate::output::{emit, emit_json};
 use anyhow::{Context, bail};
-use cableride::ParameterError;
-use cableride::cable::beam::{BeamModel, beam_as_published_eq17};
-use cableride::cable::compare::{LoadTrajectory, compare};
-use cableride::cable::conductor::{Conductor, MovingLoad, preset};
-use cableride::cable::modal::{ModalOptions, ModalResponse};
-use cableride::cable::taut_string::{StringError, StringModel};
-use cableride::cable::two_spring::{
-    SegmentRule, SteppingOptions, StiffnessModel, TwoSpringError, TwoSpringModel,
-};
-use cableride::error::require_positive;
+use cableride::cable::compare::LoadTrajectory;
+use cableride::cable::conductor::{Conductor, preset};
+use cableride::cable::study::{ComparisonRow, SweepGrid, compare_models, compare_sweep};
+use cableride::cable::two_spring::{StiffnessModel, TwoSpringModel};
 use serde_json::{Map, Value, json};
-use std::f64::consts::PI;
 use std::path::PathBuf;
 
 /// Flags of `cableride cable`.
@@ -64,400 +61,6 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         CableCommand::Modes(a) => crate::commands::cable_reference::run_modes(a),
         CableCommand::Study(a) => crate::commands::cable_reference::run_study(a),
     }
-}
-
-/// Conductor and load flags shared by every `cable` subcommand. Start from `--preset`
-/// (default `table1`) and override any value.
-#[derive(clap::Args, Debug, Clone)]
-pub struct CaseArgs {
-    /// Named input set, e.g. table1, table2-set1 … table2-set7, table4 (thesis Tables 1, 2, 4),
-    /// aster570, drake (real conductors); an unknown name lists them all. `--conductor NAME`
-    /// is the same flag.
-    #[arg(long, alias = "conductor", default_value = "table1")]
-    pub preset: String,
-    /// Horizontal span between the level supports, m.
-    #[arg(long)]
-    pub span: Option<f64>,
-    /// Mid-span sag of the unloaded cable, m.
-    #[arg(long)]
-    pub sag: Option<f64>,
-    /// Radius of a solid round conductor, m (sets area π r² and second moment π r⁴/4).
-    #[arg(long, conflicts_with = "area")]
-    pub radius: Option<f64>,
-    /// Cross-sectional area, m² (second moment then A²/(4π) unless given).
-    #[arg(long)]
-    pub area: Option<f64>,
-    /// Second moment of area for the beam model, m⁴.
-    #[arg(long)]
-    pub second_moment_of_area: Option<f64>,
-    /// Young's modulus E, Pa.
-    #[arg(long)]
-    pub youngs_modulus: Option<f64>,
-    /// Mass density ρ, kg/m³.
-    #[arg(long, conflicts_with = "weight_density")]
-    pub density: Option<f64>,
-    /// Weight density γ = ρ g, N/m³ (the thesis's Table 4 gives 76980 N/m³).
-    #[arg(long)]
-    pub weight_density: Option<f64>,
-    /// Mass per length μ, kg/m (sets the density to μ/A for the current area).
-    #[arg(long, conflicts_with_all = ["density", "weight_density"])]
-    pub mass_per_length: Option<f64>,
-    /// Axial stiffness EA, N (sets Young's modulus to EA/A for the current area).
-    #[arg(long, conflicts_with = "youngs_modulus")]
-    pub axial_stiffness: Option<f64>,
-    /// Viscous damping ratio ζ in [0, 1) (two spring-mass: local ratio; beam/string: mode 1).
-    #[arg(long)]
-    pub damping_ratio: Option<f64>,
-    /// Load (robot) mass, kg.
-    #[arg(long)]
-    pub load_mass: Option<f64>,
-    /// Horizontal speed of the load, m/s.
-    #[arg(long)]
-    pub speed: Option<f64>,
-    /// Start position from the left support, m.
-    #[arg(long)]
-    pub start_x: Option<f64>,
-    /// Distance travelled toward the right support, m (default: up to the right support; the
-    /// two spring-mass models stop one step short of it, where their springs are infinitely
-    /// stiff).
-    #[arg(long)]
-    pub distance: Option<f64>,
-    /// Gravitational acceleration, m/s².
-    #[arg(long)]
-    pub gravity: Option<f64>,
-}
-
-/// A resolved, validated conductor and ride.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Case {
-    /// The conductor.
-    pub conductor: Conductor,
-    /// The load with `distance` as given, or the whole remaining span if none was given.
-    pub load: MovingLoad,
-    /// True if `--distance` was given.
-    pub distance_given: bool,
-}
-
-/// A library parameter error, with the library's field names mapped to this command's flags.
-pub fn case_flag_error(mut e: ParameterError) -> anyhow::Error {
-    if e.name == "mass_density" {
-        e.name = "density".into();
-    }
-    flag_error(e)
-}
-
-impl CaseArgs {
-    /// Resolves the flags over the preset and validates them.
-    pub fn resolve(&self) -> anyhow::Result<Case> {
-        let base = preset(&self.preset).map_err(|e| anyhow::anyhow!("--preset: {e}"))?;
-        let mut c = base.conductor;
-        let mut load = base.load;
-        if let Some(g) = self.gravity {
-            load.gravity = require_positive("gravity", g, "m/s²").map_err(flag_error)?;
-        }
-        if let Some(span) = self.span {
-            c.span = span;
-        }
-        if let Some(sag) = self.sag {
-            c.sag = sag;
-        }
-        if let Some(r) = self.radius {
-            let r = require_positive("radius", r, "m").map_err(flag_error)?;
-            c.area = PI * r * r;
-            c.second_moment_of_area = 0.25 * PI * r.powi(4);
-        }
-        if let Some(a) = self.area {
-            let a = require_positive("area", a, "m²").map_err(flag_error)?;
-            c.area = a;
-            c.second_moment_of_area = a * a / (4.0 * PI);
-        }
-        if let Some(i) = self.second_moment_of_area {
-            c.second_moment_of_area = i;
-        }
-        if let Some(e) = self.youngs_modulus {
-            c.youngs_modulus = e;
-        }
-        if let Some(rho) = self.density {
-            c.mass_density = rho;
-        }
-        if let Some(gamma) = self.weight_density {
-            c.mass_density = require_positive("weight_density", gamma, "N/m³")
-                .map_err(flag_error)?
-                / load.gravity;
-        }
-        if let Some(mu) = self.mass_per_length {
-            c.mass_density =
-                require_positive("mass_per_length", mu, "kg/m").map_err(flag_error)? / c.area;
-        }
-        if let Some(ea) = self.axial_stiffness {
-            c.youngs_modulus =
-                require_positive("axial_stiffness", ea, "N").map_err(flag_error)? / c.area;
-        }
-        if let Some(z) = self.damping_ratio {
-            c.damping_ratio = z;
-        }
-        c.validate().map_err(case_flag_error)?;
-        if let Some(m) = self.load_mass {
-            load.mass = m;
-        }
-        if let Some(v) = self.speed {
-            load.speed = v;
-        }
-        load.start_x = self.start_x.unwrap_or(0.0);
-        load.distance = self.distance.unwrap_or(c.span - load.start_x);
-        load.validate(c.span).map_err(flag_error)?;
-        Ok(Case {
-            conductor: c,
-            load,
-            distance_given: self.distance.is_some(),
-        })
-    }
-}
-
-/// The moving-load response models.
-#[derive(clap::ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
-pub enum ResponseModel {
-    /// Two spring-mass model, stiffness as published (thesis eqs. 6–16).
-    TwoSpring,
-    /// Two spring-mass model, chord geometry plus tension stiffness (physics.md §2).
-    TwoSpringCorrected,
-    /// Simply supported beam, corrected Fryba series (thesis eqs. 17–19 corrected).
-    Beam,
-    /// Thesis eq. 17 exactly as printed (not a deflection; for comparison only).
-    BeamAsPublished,
-    /// Taut string with the catenary's horizontal tension.
-    String,
-    /// Reference cable: geometrically nonlinear lumped-mass elastic cable carrying the robot
-    /// as a moving mass (weight and inertia); `--segments`, `--max-step`, `--settle-time`.
-    LumpedMass,
-}
-
-impl ResponseModel {
-    /// Name used in reports.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::TwoSpring => "two-spring",
-            Self::TwoSpringCorrected => "two-spring-corrected",
-            Self::Beam => "beam",
-            Self::BeamAsPublished => "beam-as-published",
-            Self::String => "string",
-            Self::LumpedMass => "lumped-mass",
-        }
-    }
-
-    fn is_two_spring(self) -> bool {
-        matches!(self, Self::TwoSpring | Self::TwoSpringCorrected)
-    }
-}
-
-/// Where each two spring-mass step takes its stiffness.
-#[derive(clap::ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
-pub enum RuleArg {
-    /// End of the step (thesis Fig. 24).
-    End,
-    /// Start of the step.
-    Start,
-    /// Middle of the step (second order in the step).
-    Midpoint,
-}
-
-/// Model-numerics flags shared by `response` and `compare`.
-#[derive(clap::Args, Debug, Clone)]
-pub struct ModelArgs {
-    /// Two spring-mass: step d, m (thesis: 0.001 m).
-    #[arg(long, default_value_t = 1e-3)]
-    pub step: f64,
-    /// Two spring-mass: where each step's stiffness is taken.
-    #[arg(long, value_enum, default_value_t = RuleArg::End)]
-    pub segment_rule: RuleArg,
-    /// Two spring-mass: integrate the continuous time-varying ODE (RK4) instead of stepping.
-    #[arg(long)]
-    pub continuous: bool,
-    /// Beam/string: number of modes.
-    #[arg(long, default_value_t = 50)]
-    pub modes: usize,
-    /// Beam/string: output samples over the ride.
-    #[arg(long, default_value_t = 2001)]
-    pub points: usize,
-    /// Beam/string: include the load's inertia (moving mass; RK4, slower).
-    #[arg(long)]
-    pub moving_mass: bool,
-    /// Lumped-mass: number of cable segments.
-    #[arg(long, default_value_t = 200)]
-    pub segments: usize,
-    /// Lumped-mass: largest time step, s.
-    #[arg(long, default_value_t = 0.02)]
-    pub max_step: f64,
-    /// Lumped-mass: free vibration simulated after the ride, s (for the residual amplitude).
-    #[arg(long, default_value_t = 10.0)]
-    pub settle_time: f64,
-    /// Lumped-mass: write the cable shape over time (time_s, node, x_m, y_m) as CSV.
-    #[arg(long, value_name = "FILE.csv")]
-    pub shapes_out: Option<PathBuf>,
-    /// Lumped-mass: interval between the shapes written by --shapes-out, s.
-    #[arg(long, default_value_t = 1.0)]
-    pub shape_interval: f64,
-}
-
-/// One model's result in CLI form.
-#[derive(Debug, Clone)]
-pub struct ModelRun {
-    /// Model name.
-    pub model: &'static str,
-    /// Deflection under the load.
-    pub trajectory: LoadTrajectory,
-    /// Residual semi-amplitude after the ride, m (NaN if the model has none).
-    pub residual_amplitude: f64,
-    /// Model-specific numbers for the JSON report (keys carry units).
-    pub details: Map<String, Value>,
-}
-
-fn two_spring_error(e: TwoSpringError) -> anyhow::Error {
-    match e {
-        TwoSpringError::Parameter(p) => case_flag_error(p),
-        other => other.into(),
-    }
-}
-
-fn string_error(e: StringError) -> anyhow::Error {
-    match e {
-        StringError::Parameter(p) => case_flag_error(p),
-        other => other.into(),
-    }
-}
-
-fn modal_details(r: &ModalResponse, details: &mut Map<String, Value>) {
-    details.insert("modes".into(), json!(r.modes));
-    details.insert(
-        "truncation_change_m".into(),
-        json_number(r.truncation_change),
-    );
-    details.insert(
-        "residual_reference_x_m".into(),
-        json_number(r.residual_reference_x),
-    );
-    details.insert(
-        "residual_mode1_amplitude_m".into(),
-        json_number(r.residual_mode_amplitudes[0]),
-    );
-    details.insert("left_span".into(), json!(r.left_span));
-}
-
-/// Runs one response model on a case.
-pub fn run_model(model: ResponseModel, case: &Case, opts: &ModelArgs) -> anyhow::Result<ModelRun> {
-    let mut load = case.load;
-    let step = require_positive("step", opts.step, "m").map_err(flag_error)?;
-    if model.is_two_spring() && !case.distance_given {
-        load.distance -= step;
-        if load.distance <= 0.0 {
-            bail!(
-                "--start-x = {} m leaves no room before the right support at {} m for a step of {step} m",
-                load.start_x,
-                case.conductor.span
-            );
-        }
-    }
-    let modal = ModalOptions {
-        modes: opts.modes,
-        points: opts.points,
-        moving_mass: opts.moving_mass,
-        ..ModalOptions::default()
-    };
-    let mut details = Map::new();
-    let (trajectory, residual_amplitude) = match model {
-        ResponseModel::TwoSpring | ResponseModel::TwoSpringCorrected => {
-            let stiffness = if model == ResponseModel::TwoSpring {
-                StiffnessModel::AsPublished
-            } else {
-                StiffnessModel::Corrected
-            };
-            let m = TwoSpringModel::new(&case.conductor, load.mass, load.gravity, stiffness)
-                .map_err(two_spring_error)?;
-            let r = if opts.continuous {
-                m.response_continuous(&load, step, 10.0)
-            } else {
-                let rule = match opts.segment_rule {
-                    RuleArg::End => SegmentRule::AtSegmentEnd,
-                    RuleArg::Start => SegmentRule::AtSegmentStart,
-                    RuleArg::Midpoint => SegmentRule::AtMidpoint,
-                };
-                m.response_stepped(&load, SteppingOptions { step, rule })
-            }
-            .map_err(two_spring_error)?;
-            details.insert("segments".into(), json!(r.trajectory.len() - 1));
-            // The vibration about the moving static equilibrium m g / K(x) during the ride.
-            let dynamic = r
-                .trajectory
-                .load_x
-                .iter()
-                .zip(&r.trajectory.deflection_down)
-                .map(|(&x, &y)| (y - m.static_deflection(x)).abs())
-                .fold(0.0, f64::max);
-            details.insert("max_dynamic_offset_m".into(), json_number(dynamic));
-            details.insert(
-                "final_static_deflection_m".into(),
-                json_number(r.final_static_deflection),
-            );
-            details.insert(
-                "midspan_frequency_hz".into(),
-                json_number(m.omega(0.5 * case.conductor.span) / (2.0 * PI)),
-            );
-            (r.trajectory, r.residual_amplitude)
-        }
-        ResponseModel::Beam => {
-            let beam = BeamModel::new(&case.conductor, opts.modes).map_err(case_flag_error)?;
-            let r = beam.response(&load, modal).map_err(case_flag_error)?;
-            details.insert(
-                "fundamental_frequency_hz".into(),
-                json_number(beam.fundamental_frequency_hz()),
-            );
-            details.insert(
-                "speed_parameter_alpha".into(),
-                json_number(beam.speed_parameter(load.speed)),
-            );
-            details.insert(
-                "static_midspan_deflection_m".into(),
-                json_number(beam.static_midspan_deflection(load.weight())),
-            );
-            modal_details(&r, &mut details);
-            (r.trajectory, r.residual_amplitude)
-        }
-        ResponseModel::BeamAsPublished => {
-            let t = beam_as_published_eq17(&case.conductor, &load, opts.modes, opts.points)
-                .map_err(case_flag_error)?;
-            details.insert("modes".into(), json!(opts.modes));
-            details.insert(
-                "note".into(),
-                json!("thesis eq. 17 as printed: no modal denominator, grows with --modes"),
-            );
-            (t, f64::NAN)
-        }
-        ResponseModel::String => {
-            let s = StringModel::new(&case.conductor, load.gravity, opts.modes)
-                .map_err(string_error)?;
-            let r = s.response(&load, modal).map_err(case_flag_error)?;
-            details.insert("tension_n".into(), json_number(s.tension()));
-            details.insert("wave_speed_m_per_s".into(), json_number(s.wave_speed()));
-            details.insert(
-                "fundamental_frequency_hz".into(),
-                json_number(s.fundamental_frequency_hz()),
-            );
-            modal_details(&r, &mut details);
-            (r.trajectory, r.residual_amplitude)
-        }
-        ResponseModel::LumpedMass => {
-            let (t, residual, extra) =
-                crate::commands::cable_reference::lumped_mass_run(case, opts)?;
-            details.extend(extra);
-            (t, residual)
-        }
-    };
-    Ok(ModelRun {
-        model: model.name(),
-        trajectory,
-        residual_amplitude,
-        details,
-    })
 }
 
 // ---------------------------------------------------------------- frequency
@@ -510,10 +113,7 @@ fn frequency(args: FrequencyArgs) -> anyhow::Result<()> {
         StiffnessArg::AsPublished => StiffnessModel::AsPublished,
         StiffnessArg::Corrected => StiffnessModel::Corrected,
     };
-    let build = |v| {
-        TwoSpringModel::new(&case.conductor, case.load.mass, case.load.gravity, v)
-            .map_err(two_spring_error)
-    };
+    let build = |v| TwoSpringModel::new(&case.conductor, &case.load, v).map_err(cable_error);
     let model = build(variant)?;
     let points = model.frequency_map(&args.x_over_span);
     let name = match args.model {
@@ -575,8 +175,8 @@ fn frequency(args: FrequencyArgs) -> anyhow::Result<()> {
                     sag: set.sag,
                     ..case.conductor
                 };
-                let m = TwoSpringModel::new(&conductor, case.load.mass, case.load.gravity, variant)
-                    .map_err(two_spring_error)?;
+                let m =
+                    TwoSpringModel::new(&conductor, &case.load, variant).map_err(cable_error)?;
                 series.push(Series {
                     label: format!("set {i}: {} m / {} m", set.span, set.sag),
                     x: xs.clone(),
@@ -657,9 +257,10 @@ fn response(args: ResponseArgs) -> anyhow::Result<()> {
         Format::of(path)?;
     }
     let run = run_model(args.model, &case, &args.numerics)?;
+    let model_name = run.model.name();
     let t = &run.trajectory;
     let mut report = Map::new();
-    report.insert("model".into(), json!(run.model));
+    report.insert("model".into(), json!(model_name));
     report.insert(
         "max_deflection_under_load_m".into(),
         json_number(t.max_deflection_down()),
@@ -673,13 +274,14 @@ fn response(args: ResponseArgs) -> anyhow::Result<()> {
     report.insert("start_x_m".into(), json!(t.load_x.first().copied()));
     report.insert("end_x_m".into(), json!(t.load_x.last().copied()));
     report.insert("samples".into(), json!(t.len()));
-    report.extend(run.details.clone());
+    let details = details_json(&run.details);
+    report.extend(details.clone());
     if args.json {
         emit_json(&Value::Object(report))?;
     } else {
         let mut s = format!(
             "{} under a {} kg load at {} m/s, x = {:.4} → {:.4} m (span {} m)\n",
-            run.model,
+            model_name,
             case.load.mass,
             case.load.speed,
             t.load_x.first().copied().unwrap_or(f64::NAN),
@@ -694,7 +296,7 @@ fn response(args: ResponseArgs) -> anyhow::Result<()> {
             "  residual semi-amplitude         {:.6e} m\n",
             run.residual_amplitude
         );
-        for (k, v) in &run.details {
+        for (k, v) in &details {
             s += &format!("  {k:<31} {v}\n");
         }
         emit(&s)?;
@@ -708,12 +310,12 @@ fn response(args: ResponseArgs) -> anyhow::Result<()> {
         LinePlot {
             title: format!(
                 "{}: {} kg at {} m/s, span {} m",
-                run.model, case.load.mass, case.load.speed, case.conductor.span
+                model_name, case.load.mass, case.load.speed, case.conductor.span
             ),
             x_label: "load position x (m)".into(),
             y_label: "deflection under the load, down (m)".into(),
             series: vec![Series {
-                label: run.model.into(),
+                label: model_name.into(),
                 x: t.load_x.clone(),
                 y: t.deflection_down.clone(),
             }],
@@ -763,67 +365,22 @@ pub struct CompareArgs {
     plot: Option<PathBuf>,
 }
 
-struct CompareRow {
-    span: f64,
-    speed: f64,
-    start_x: f64,
-    end_x: f64,
-    rmse: f64,
-    rmse_over_span_percent: f64,
-    rmse_over_peak: f64,
-    reference_peak: f64,
-    other_peak: f64,
-}
-
-fn compare_one(
-    args: &CompareArgs,
-    case: &Case,
-) -> anyhow::Result<(CompareRow, cableride::cable::compare::Comparison)> {
-    let reference = run_model(args.reference, case, &args.numerics)?;
-    let other = run_model(args.other, case, &args.numerics)?;
-    let c = compare(
-        &reference.trajectory,
-        &other.trajectory,
-        case.conductor.span,
-        args.grid_points,
-    )?;
-    let other_peak = c
-        .other_deflection_down
-        .iter()
-        .map(|v| v.abs())
-        .fold(0.0, f64::max);
-    Ok((
-        CompareRow {
-            span: case.conductor.span,
-            speed: case.load.speed,
-            start_x: c.load_x[0],
-            end_x: *c.load_x.last().unwrap_or(&f64::NAN),
-            rmse: c.rmse,
-            rmse_over_span_percent: c.rmse_over_span_percent_as_published(),
-            rmse_over_peak: c.rmse_over_reference_peak(),
-            reference_peak: c.reference_peak,
-            other_peak,
-        },
-        c,
-    ))
-}
-
-fn row_json(args: &CompareArgs, r: &CompareRow) -> Map<String, Value> {
+fn row_json(args: &CompareArgs, r: &ComparisonRow) -> Map<String, Value> {
     let mut m = Map::new();
     m.insert("reference_model".into(), json!(args.reference.name()));
     m.insert("other_model".into(), json!(args.other.name()));
     m.insert("span_m".into(), json_number(r.span));
     m.insert("speed_m_per_s".into(), json_number(r.speed));
-    m.insert("grid_start_x_m".into(), json_number(r.start_x));
-    m.insert("grid_end_x_m".into(), json_number(r.end_x));
+    m.insert("grid_start_x_m".into(), json_number(r.grid_start_x));
+    m.insert("grid_end_x_m".into(), json_number(r.grid_end_x));
     m.insert("rmse_m".into(), json_number(r.rmse));
     m.insert(
         "rmse_over_span_percent_as_published".into(),
-        json_number(r.rmse_over_span_percent),
+        json_number(r.rmse_over_span_percent_as_published),
     );
     m.insert(
         "rmse_over_reference_peak".into(),
-        json_number(r.rmse_over_peak),
+        json_number(r.rmse_over_reference_peak),
     );
     m.insert("reference_peak_m".into(), json_number(r.reference_peak));
     m.insert("other_peak_m".into(), json_number(r.other_peak));
@@ -842,7 +399,19 @@ fn compare_command(args: CompareArgs) -> anyhow::Result<()> {
         }
     }
     if !sweeping {
-        let (row, c) = compare_one(&args, &base)?;
+        let run = compare_models(
+            &base,
+            args.reference.model(),
+            args.other.model(),
+            &args.numerics.options(),
+            args.grid_points,
+        )
+        .map_err(cable_error)?;
+        if let Some(path) = &args.numerics.shapes_out {
+            write_shapes(&run.reference.details, path)?;
+            write_shapes(&run.other.details, path)?;
+        }
+        let (row, c) = (run.row, run.comparison);
         let mut report = row_json(&args, &row);
         report.insert("grid_points".into(), json!(args.grid_points));
         if args.json {
@@ -854,11 +423,11 @@ fn compare_command(args: CompareArgs) -> anyhow::Result<()> {
                 args.reference.name(),
                 row.span,
                 row.speed,
-                row.start_x,
-                row.end_x,
+                row.grid_start_x,
+                row.grid_end_x,
                 row.rmse,
-                row.rmse_over_span_percent,
-                row.rmse_over_peak,
+                row.rmse_over_span_percent_as_published,
+                row.rmse_over_reference_peak,
                 row.reference_peak,
                 row.other_peak
             ))?;
@@ -908,56 +477,23 @@ fn compare_command(args: CompareArgs) -> anyhow::Result<()> {
         return Ok(());
     }
     // Sweep: every combination, rows in a fixed order (span, speed, distance).
-    let spans = if args.spans.is_empty() {
-        vec![base.conductor.span]
-    } else {
-        args.spans.clone()
+    let grid = SweepGrid {
+        spans: args.spans.clone(),
+        speeds: args.speeds.clone(),
+        distances_to_support: args.distances_to_support.clone(),
     };
-    let speeds = if args.speeds.is_empty() {
-        vec![base.load.speed]
-    } else {
-        args.speeds.clone()
-    };
-    let ratio = base.conductor.sag / base.conductor.span;
-    let mut rows = Vec::new();
-    let mut distances: Vec<Option<f64>> = args
-        .distances_to_support
-        .iter()
-        .copied()
-        .map(Some)
-        .collect();
-    if distances.is_empty() {
-        distances.push(None);
-    }
-    for &span in &spans {
-        let span = require_positive("span", span, "m").map_err(flag_error)?;
-        for &speed in &speeds {
-            for &distance in &distances {
-                let mut case = base;
-                case.conductor.span = span;
-                case.conductor.sag = ratio * span;
-                case.conductor.validate().map_err(case_flag_error)?;
-                case.load.speed = speed;
-                match distance {
-                    Some(d) => {
-                        let d =
-                            require_positive("distances_to_support", d, "m").map_err(flag_error)?;
-                        case.load.start_x = span - d;
-                        case.load.distance = d;
-                        case.distance_given = false;
-                    }
-                    None if !base.distance_given => {
-                        case.load.distance = span - case.load.start_x;
-                    }
-                    None => {}
-                }
-                case.load.validate(span).map_err(flag_error)?;
-                let (row, _) = compare_one(&args, &case)
-                    .with_context(|| format!("span {span} m, speed {speed} m/s"))?;
-                rows.push((row, distance));
-            }
-        }
-    }
+    let rows: Vec<(ComparisonRow, Option<f64>)> = compare_sweep(
+        &base,
+        args.reference.model(),
+        args.other.model(),
+        &args.numerics.options(),
+        args.grid_points,
+        &grid,
+    )
+    .map_err(cable_error)?
+    .into_iter()
+    .map(|r| (r.row, r.distance_to_support))
+    .collect();
     let table = Table::new()
         .with_f64("span_m", "m", rows.iter().map(|r| r.0.span).collect())
         .with_f64(
@@ -973,23 +509,25 @@ fn compare_command(args: CompareArgs) -> anyhow::Result<()> {
         .with_f64(
             "grid_start_x_m",
             "m",
-            rows.iter().map(|r| r.0.start_x).collect(),
+            rows.iter().map(|r| r.0.grid_start_x).collect(),
         )
         .with_f64(
             "grid_end_x_m",
             "m",
-            rows.iter().map(|r| r.0.end_x).collect(),
+            rows.iter().map(|r| r.0.grid_end_x).collect(),
         )
         .with_f64("rmse_m", "m", rows.iter().map(|r| r.0.rmse).collect())
         .with_f64(
             "rmse_over_span_percent_as_published",
             "%",
-            rows.iter().map(|r| r.0.rmse_over_span_percent).collect(),
+            rows.iter()
+                .map(|r| r.0.rmse_over_span_percent_as_published)
+                .collect(),
         )
         .with_f64(
             "rmse_over_reference_peak",
             "",
-            rows.iter().map(|r| r.0.rmse_over_peak).collect(),
+            rows.iter().map(|r| r.0.rmse_over_reference_peak).collect(),
         )
         .with_f64(
             "reference_peak_m",
@@ -1019,8 +557,8 @@ fn compare_command(args: CompareArgs) -> anyhow::Result<()> {
                 r.speed,
                 d.map_or("-".to_string(), |d| format!("{d}")),
                 r.rmse,
-                r.rmse_over_span_percent,
-                r.rmse_over_peak
+                r.rmse_over_span_percent_as_published,
+                r.rmse_over_reference_peak
             );
         }
         emit(&s)?;

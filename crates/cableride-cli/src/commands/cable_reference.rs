@@ -3,45 +3,20 @@
 //! own small-oscillation frequencies) and the `lumped-mass` response model.
 
 use crate::args::check_count;
-use crate::commands::cable::{Case, CaseArgs, case_flag_error};
+use crate::commands::cable_args::{CaseArgs, cable_error};
 use crate::output::plot::{Format, LinePlot, Series};
 use crate::output::table::{Table, json_number};
 use crate::output::{emit, emit_json};
 use anyhow::bail;
 use cableride::cable::compare::LoadTrajectory;
 use cableride::cable::irvine::{IrvineCable, LinearTheoryCheck, MAX_SAG_TO_SPAN};
-use cableride::cable::lumped::{
-    LoadMotion, LumpedCable, LumpedCableError, ModeSymmetry, SimulationSettings, StationaryMass,
-};
-use cableride::cable::{CableProperties, ElasticCatenary, ElasticCatenaryError};
+use cableride::cable::lumped::{LumpedCable, ModeSymmetry, StationaryMass};
+use cableride::cable::study::{ReferenceStudyRow, ReferenceStudySpec, reference_study_case};
 use serde_json::{Map, Value, json};
-use std::f64::consts::PI;
 use std::path::PathBuf;
 
 /// Largest relative error of linear theory's point-load deflection accepted as "in range".
 const LINEAR_TOLERANCE: f64 = 0.1;
-
-fn elastic_error(e: ElasticCatenaryError) -> anyhow::Error {
-    match e {
-        ElasticCatenaryError::Parameter(p) => case_flag_error(p),
-        other => other.into(),
-    }
-}
-
-fn lumped_error(e: LumpedCableError) -> anyhow::Error {
-    match e {
-        LumpedCableError::Parameter(p) => case_flag_error(p),
-        LumpedCableError::Elastic(e) => elastic_error(e),
-        other => other.into(),
-    }
-}
-
-/// The unloaded elastic catenary of a case (span, sag, μ = ρA, EA, g).
-pub fn elastic_of(case: &Case) -> anyhow::Result<ElasticCatenary> {
-    let props = CableProperties::from_conductor(&case.conductor, case.load.gravity);
-    ElasticCatenary::from_span_sag(&props, case.conductor.span, case.conductor.sag)
-        .map_err(elastic_error)
-}
 
 fn load_position(x_over_span: f64) -> anyhow::Result<f64> {
     if !(x_over_span.is_finite() && (0.0..=1.0).contains(&x_over_span)) {
@@ -97,16 +72,16 @@ pub fn run_static(args: StaticArgs) -> anyhow::Result<()> {
     if let Some(path) = &args.plot {
         Format::of(path)?;
     }
-    let elastic = elastic_of(&case)?;
+    let elastic = case.elastic_catenary().map_err(cable_error)?;
     let irvine = IrvineCable::from_elastic(&elastic);
     let force = case.load.weight();
     let span = case.conductor.span;
     let (deflection, loaded) = elastic
         .point_load_deflection(xi * span, force)
-        .map_err(elastic_error)?;
+        .map_err(cable_error)?;
     let check = irvine
         .check_point_load(&elastic, xi * span, force, LINEAR_TOLERANCE)
-        .map_err(elastic_error)?;
+        .map_err(cable_error)?;
     let (t_left, t_right) = loaded.support_tensions();
     let mut report = Map::new();
     report.insert("deflection_under_load_m".into(), json_number(deflection));
@@ -145,7 +120,7 @@ pub fn run_static(args: StaticArgs) -> anyhow::Result<()> {
         for &x in &xs {
             let (dk, lk) = elastic
                 .point_load_deflection(x * span, force)
-                .map_err(elastic_error)?;
+                .map_err(cable_error)?;
             d.push(dk);
             h.push(lk.horizontal_tension());
             lin.push(irvine.point_load(x * span, force).deflection_down);
@@ -261,7 +236,7 @@ pub fn run_modes(args: ModesArgs) -> anyhow::Result<()> {
     let case = args.case.resolve()?;
     let count = check_count("--count", args.count, 1, 100)?;
     let xi = load_position(args.load_position)?;
-    let elastic = elastic_of(&case)?;
+    let elastic = case.elastic_catenary().map_err(cable_error)?;
     let irvine = IrvineCable::from_elastic(&elastic);
     let span = case.conductor.span;
     let sym = irvine.in_plane_symmetric_hz(count);
@@ -269,7 +244,7 @@ pub fn run_modes(args: ModesArgs) -> anyhow::Result<()> {
     let out = irvine.out_of_plane_hz(count);
     let check = irvine
         .check_point_load(&elastic, xi * span, case.load.weight(), LINEAR_TOLERANCE)
-        .map_err(elastic_error)?;
+        .map_err(cable_error)?;
     let mut notes = Vec::new();
     if !irvine.sag_within_range() {
         notes.push(format!(
@@ -312,15 +287,15 @@ pub fn run_modes(args: ModesArgs) -> anyhow::Result<()> {
     let mut lumped_text = String::new();
     if let Some(n) = args.segments {
         let n = check_count("--segments", n, 2, 100_000)?;
-        let lumped = LumpedCable::from_elastic(&elastic, n, 0.0, 0.0).map_err(lumped_error)?;
+        let lumped = LumpedCable::from_elastic(&elastic, n, 0.0, 0.0).map_err(cable_error)?;
         let load = args.with_load.then(|| StationaryMass {
             mass: case.load.mass,
             material_position: elastic.material_at_x(xi * span),
         });
-        let state = lumped.static_state(load).map_err(lumped_error)?;
+        let state = lumped.static_state(load).map_err(cable_error)?;
         let (modes, out_l) = lumped
             .natural_modes(&state, load, count)
-            .map_err(lumped_error)?;
+            .map_err(cable_error)?;
         let names: Vec<&str> = modes
             .iter()
             .map(|m| match m.symmetry {
@@ -387,113 +362,6 @@ fn list(v: &[f64]) -> String {
         .join(", ")
 }
 
-// ---------------------------------------------------------------- lumped-mass response
-
-/// The lumped-mass cable's response to the case's crossing: trajectory under the load over
-/// the ride, residual semi-amplitude after it (over `settle_time`), and details.
-///
-/// The load moves along the cable at `speed` (the horizontal and along-cable speeds differ by
-/// cos φ ≥ 0.99 on these spans); the case's damping ratio becomes mass-proportional damping
-/// α = 2ζω₁ on the lumped cable's first mode.
-pub fn lumped_mass_run(
-    case: &Case,
-    opts: &crate::commands::cable::ModelArgs,
-) -> anyhow::Result<(LoadTrajectory, f64, Map<String, Value>)> {
-    let (segments, max_step, settle_time) = (opts.segments, opts.max_step, opts.settle_time);
-    let elastic = elastic_of(case)?;
-    let undamped = LumpedCable::from_elastic(&elastic, segments, 0.0, 0.0).map_err(lumped_error)?;
-    let unloaded = undamped.static_state(None).map_err(lumped_error)?;
-    let (modes, _) = undamped
-        .natural_modes(&unloaded, None, 1)
-        .map_err(lumped_error)?;
-    let f1 = modes.first().map_or(f64::NAN, |m| m.frequency_hz);
-    let zeta = case.conductor.damping_ratio;
-    let cable = if zeta > 0.0 {
-        LumpedCable::from_elastic(&elastic, segments, 2.0 * zeta * 2.0 * PI * f1, 0.0)
-            .map_err(lumped_error)?
-    } else {
-        undamped
-    };
-    let start = elastic.material_at_x(case.load.start_x);
-    let end = elastic.material_at_x(case.load.end_x().min(case.conductor.span));
-    let motion = LoadMotion::ConstantSpeed {
-        start,
-        speed: case.load.speed,
-        distance: (end - start).max(0.0),
-    };
-    let settings = SimulationSettings {
-        max_step,
-        settle_time,
-        snapshot_interval: if opts.shapes_out.is_some() {
-            opts.shape_interval
-        } else {
-            f64::INFINITY
-        },
-        ..SimulationSettings::default()
-    };
-    let r = cable
-        .simulate_moving_mass(case.load.mass, &motion, &settings)
-        .map_err(lumped_error)?;
-    if let Some(path) = &opts.shapes_out {
-        let rows = r.snapshots.iter().map(|s| s.positions.len()).sum();
-        let (mut t, mut node, mut x, mut y) = (
-            Vec::with_capacity(rows),
-            Vec::with_capacity(rows),
-            Vec::with_capacity(rows),
-            Vec::with_capacity(rows),
-        );
-        for snap in &r.snapshots {
-            for (i, p) in snap.positions.iter().enumerate() {
-                t.push(snap.time);
-                node.push(i as f64);
-                x.push(p[0]);
-                y.push(p[1]);
-            }
-        }
-        Table::new()
-            .with_f64("time_s", "s", t)
-            .with_f64("node", "", node)
-            .with_f64("x_m", "m", x)
-            .with_f64("y_m", "m", y)
-            .write_csv(path)?;
-    }
-    let ride = r
-        .time
-        .iter()
-        .take_while(|t| **t <= r.motion_end_time * (1.0 + 1e-12))
-        .count();
-    let trajectory = LoadTrajectory {
-        time: r.time[..ride].to_vec(),
-        load_x: r.load_x[..ride].to_vec(),
-        deflection_down: r.deflection_under_load[..ride].to_vec(),
-    };
-    let mut details = Map::new();
-    details.insert("segments".into(), json!(segments));
-    details.insert("max_step_s".into(), json!(max_step));
-    details.insert("settle_time_s".into(), json!(settle_time));
-    details.insert("steps".into(), json!(r.time.len() - 1));
-    details.insert("newton_iterations".into(), json!(r.newton_iterations));
-    details.insert(
-        "final_static_deflection_m".into(),
-        json_number(r.final_static_deflection),
-    );
-    details.insert("fundamental_frequency_hz".into(), json_number(f1));
-    details.insert(
-        "irvine_lambda_squared".into(),
-        json_number(IrvineCable::from_elastic(&elastic).lambda_squared()),
-    );
-    details.insert(
-        "segment_rest_length_m".into(),
-        json_number(cable.segment_rest_length()),
-    );
-    // The load passes nodes at v/l_r; keep it away from the loaded cable's frequencies.
-    details.insert(
-        "node_passing_frequency_hz".into(),
-        json_number(case.load.speed / cable.segment_rest_length()),
-    );
-    Ok((trajectory, r.residual_semi_amplitude(), details))
-}
-
 // ---------------------------------------------------------------- comparison study
 
 /// Flags of `cable study`.
@@ -528,34 +396,11 @@ pub struct StudyArgs {
     json: bool,
 }
 
-/// One row of the comparison study.
-struct StudyRow {
-    conductor: String,
-    span: f64,
-    sag: f64,
-    lambda2: f64,
-    static_exact_mid: f64,
-    static_published_mid: f64,
-    static_corrected_mid: f64,
-    static_worst_published: f64,
-    static_worst_corrected: f64,
-    lumped_peak: f64,
-    published_peak: f64,
-    corrected_peak: f64,
-    rmse_published: f64,
-    rmse_corrected: f64,
-    rmse_published_over_span_percent: f64,
-    lumped_f1: f64,
-}
-
 /// Runs `cable study`: for each conductor preset and Table 2 span, the two spring-mass model
 /// (as published and corrected) against the elastic catenary (static deflection under the
-/// robot) and against the lumped-mass cable (dynamic response to the crossing).
+/// robot) and against the lumped-mass cable (dynamic response to the crossing); the library's
+/// [`reference_study_case`] computes each row, this command writes the table and plots.
 pub fn run_study(args: StudyArgs) -> anyhow::Result<()> {
-    use crate::commands::cable::{ModelArgs, ResponseModel, RuleArg, run_model};
-    use cableride::cable::compare::compare;
-    use cableride::cable::conductor::{MovingLoad, preset};
-    use cableride::cable::two_spring::{StiffnessModel, TwoSpringModel};
     let format = match args.plot_format.as_str() {
         "png" | "svg" => args.plot_format.clone(),
         other => bail!("--plot-format = {other} is not one of png, svg"),
@@ -564,93 +409,34 @@ pub fn run_study(args: StudyArgs) -> anyhow::Result<()> {
         std::fs::create_dir_all(dir)
             .map_err(|e| anyhow::anyhow!("creating {}: {e}", dir.display()))?;
     }
-    let opts = ModelArgs {
-        step: 1e-3,
-        segment_rule: RuleArg::End,
-        continuous: false,
-        modes: 50,
-        points: 2001,
-        moving_mass: false,
+    let spec = ReferenceStudySpec {
+        conductors: args.conductors.clone(),
+        sets: args.sets.clone(),
+        load_mass: args.load_mass,
+        speed: args.speed,
         segments: args.segments,
         max_step: args.max_step,
-        settle_time: 0.0,
-        shapes_out: None,
-        shape_interval: 1.0,
     };
     let mut rows = Vec::new();
     for name in &args.conductors {
-        let base = preset(name).map_err(|e| anyhow::anyhow!("--conductors: {e}"))?;
         for (k, &set) in args.sets.iter().enumerate() {
-            let table2 = preset(&format!("table2-set{set}"))
-                .map_err(|_| anyhow::anyhow!("--sets = {set} is outside [1, 7]"))?;
-            let mut conductor = base.conductor;
-            conductor.span = table2.conductor.span;
-            conductor.sag = table2.conductor.sag;
-            let mut load = MovingLoad::whole_span(args.load_mass, args.speed, conductor.span);
-            load.gravity = base.load.gravity;
-            load.validate(conductor.span)
-                .map_err(crate::args::flag_error)?;
-            let case = Case {
-                conductor,
-                load,
-                distance_given: false,
-            };
-            let span = conductor.span;
-            let elastic = elastic_of(&case)?;
-            let irvine = IrvineCable::from_elastic(&elastic);
-            let two = |v| {
-                TwoSpringModel::new(&conductor, load.mass, load.gravity, v)
-                    .map_err(|e| anyhow::anyhow!("{e}"))
-            };
-            let (published, corrected) = (
-                two(StiffnessModel::AsPublished)?,
-                two(StiffnessModel::Corrected)?,
+            let study = reference_study_case(name, set, &spec).map_err(|e| match e {
+                e @ cableride::Error::UnknownPreset { .. } => {
+                    anyhow::anyhow!("--conductors: {e}")
+                }
+                other => cable_error(other),
+            })?;
+            let (span, sag, mass, speed) = (
+                study.case.conductor.span,
+                study.case.conductor.sag,
+                study.case.load.mass,
+                study.case.load.speed,
             );
-            let xs: Vec<f64> = (1..=19).map(|i| span * i as f64 / 20.0).collect();
-            let exact = elastic
-                .point_load_deflection_profile(&xs, load.weight())
-                .map_err(elastic_error)?;
-            let pub_static: Vec<f64> = xs.iter().map(|&x| published.static_deflection(x)).collect();
-            let cor_static: Vec<f64> = xs.iter().map(|&x| corrected.static_deflection(x)).collect();
-            let worst = |model: &[f64]| {
-                model
-                    .iter()
-                    .zip(&exact)
-                    .map(|(m, e)| ((m - e) / e).abs())
-                    .fold(0.0, f64::max)
-            };
-            let lumped = run_model(ResponseModel::LumpedMass, &case, &opts)?;
-            let pub_run = run_model(ResponseModel::TwoSpring, &case, &opts)?;
-            let cor_run = run_model(ResponseModel::TwoSpringCorrected, &case, &opts)?;
-            let c_pub = compare(&lumped.trajectory, &pub_run.trajectory, span, 2001)?;
-            let c_cor = compare(&lumped.trajectory, &cor_run.trajectory, span, 2001)?;
-            rows.push(StudyRow {
-                conductor: name.clone(),
-                span,
-                sag: conductor.sag,
-                lambda2: irvine.lambda_squared(),
-                static_exact_mid: exact[9],
-                static_published_mid: pub_static[9],
-                static_corrected_mid: cor_static[9],
-                static_worst_published: worst(&pub_static),
-                static_worst_corrected: worst(&cor_static),
-                lumped_peak: lumped.trajectory.max_deflection_down(),
-                published_peak: pub_run.trajectory.max_deflection_down(),
-                corrected_peak: cor_run.trajectory.max_deflection_down(),
-                rmse_published: c_pub.rmse,
-                rmse_corrected: c_cor.rmse,
-                rmse_published_over_span_percent: c_pub.rmse_over_span_percent_as_published(),
-                lumped_f1: lumped
-                    .details
-                    .get("fundamental_frequency_hz")
-                    .and_then(Value::as_f64)
-                    .unwrap_or(f64::NAN),
-            });
             if let (Some(dir), 0) = (&args.out_dir, k) {
+                let xs = &study.static_x;
                 LinePlot {
                     title: format!(
-                        "{name}: static deflection under {} kg, span {span} m, sag {} m",
-                        load.mass, conductor.sag
+                        "{name}: static deflection under {mass} kg, span {span} m, sag {sag} m"
                     ),
                     x_label: "load position x (m)".into(),
                     y_label: "static deflection under the load, down (m)".into(),
@@ -658,17 +444,17 @@ pub fn run_study(args: StudyArgs) -> anyhow::Result<()> {
                         Series {
                             label: "elastic catenary (exact)".into(),
                             x: xs.clone(),
-                            y: exact.clone(),
+                            y: study.static_exact.clone(),
                         },
                         Series {
                             label: "two spring-mass, as published".into(),
                             x: xs.clone(),
-                            y: pub_static.clone(),
+                            y: study.static_published.clone(),
                         },
                         Series {
                             label: "two spring-mass, corrected".into(),
                             x: xs.clone(),
-                            y: cor_static.clone(),
+                            y: study.static_corrected.clone(),
                         },
                     ],
                 }
@@ -680,22 +466,23 @@ pub fn run_study(args: StudyArgs) -> anyhow::Result<()> {
                 };
                 LinePlot {
                     title: format!(
-                        "{name}: crossing at {} m/s, span {span} m (lumped mass: {} segments)",
-                        load.speed, args.segments
+                        "{name}: crossing at {speed} m/s, span {span} m (lumped mass: {} segments)",
+                        args.segments
                     ),
                     x_label: "load position x (m)".into(),
                     y_label: "deflection under the load, down (m)".into(),
                     series: vec![
-                        series("lumped-mass cable (reference)", &lumped.trajectory),
-                        series("two spring-mass, as published", &pub_run.trajectory),
-                        series("two spring-mass, corrected", &cor_run.trajectory),
+                        series("lumped-mass cable (reference)", &study.lumped.trajectory),
+                        series("two spring-mass, as published", &study.published.trajectory),
+                        series("two spring-mass, corrected", &study.corrected.trajectory),
                     ],
                 }
                 .render(&dir.join(format!("dynamic_{name}.{format}")))?;
             }
+            rows.push(study.row);
         }
     }
-    let col = |f: &dyn Fn(&StudyRow) -> f64| rows.iter().map(f).collect::<Vec<f64>>();
+    let col = |f: &dyn Fn(&ReferenceStudyRow) -> f64| rows.iter().map(f).collect::<Vec<f64>>();
     let table = Table::new()
         .with_str(
             "conductor",
@@ -703,27 +490,35 @@ pub fn run_study(args: StudyArgs) -> anyhow::Result<()> {
         )
         .with_f64("span_m", "m", col(&|r| r.span))
         .with_f64("sag_m", "m", col(&|r| r.sag))
-        .with_f64("irvine_lambda_squared", "", col(&|r| r.lambda2))
-        .with_f64("static_exact_midspan_m", "m", col(&|r| r.static_exact_mid))
+        .with_f64(
+            "irvine_lambda_squared",
+            "",
+            col(&|r| r.irvine_lambda_squared),
+        )
+        .with_f64(
+            "static_exact_midspan_m",
+            "m",
+            col(&|r| r.static_exact_midspan),
+        )
         .with_f64(
             "static_two_spring_published_midspan_m",
             "m",
-            col(&|r| r.static_published_mid),
+            col(&|r| r.static_published_midspan),
         )
         .with_f64(
             "static_two_spring_corrected_midspan_m",
             "m",
-            col(&|r| r.static_corrected_mid),
+            col(&|r| r.static_corrected_midspan),
         )
         .with_f64(
             "static_worst_relative_error_published",
             "",
-            col(&|r| r.static_worst_published),
+            col(&|r| r.static_worst_relative_error_published),
         )
         .with_f64(
             "static_worst_relative_error_corrected",
             "",
-            col(&|r| r.static_worst_corrected),
+            col(&|r| r.static_worst_relative_error_corrected),
         )
         .with_f64("lumped_peak_m", "m", col(&|r| r.lumped_peak))
         .with_f64(
@@ -753,7 +548,11 @@ pub fn run_study(args: StudyArgs) -> anyhow::Result<()> {
             "",
             col(&|r| r.rmse_corrected / r.lumped_peak),
         )
-        .with_f64("lumped_fundamental_hz", "Hz", col(&|r| r.lumped_f1));
+        .with_f64(
+            "lumped_fundamental_hz",
+            "Hz",
+            col(&|r| r.lumped_fundamental_hz),
+        );
     if let Some(dir) = &args.out_dir {
         table.write_csv(&dir.join("study_summary.csv"))?;
     }
@@ -769,18 +568,18 @@ pub fn run_study(args: StudyArgs) -> anyhow::Result<()> {
                 r.conductor,
                 r.span,
                 r.sag,
-                r.lambda2,
-                r.static_exact_mid,
-                r.static_published_mid,
-                r.static_corrected_mid,
-                100.0 * r.static_worst_published,
-                100.0 * r.static_worst_corrected,
+                r.irvine_lambda_squared,
+                r.static_exact_midspan,
+                r.static_published_midspan,
+                r.static_corrected_midspan,
+                100.0 * r.static_worst_relative_error_published,
+                100.0 * r.static_worst_relative_error_corrected,
                 r.lumped_peak,
                 r.rmse_published,
                 r.rmse_published / r.lumped_peak,
                 r.rmse_published_over_span_percent,
                 r.rmse_corrected / r.lumped_peak,
-                r.lumped_f1
+                r.lumped_fundamental_hz
             );
         }
         emit(&s)?;

@@ -1,6 +1,7 @@
 //! One module per subcommand.
 
 pub mod cable;
+pub mod cable_args;
 pub mod cable_reference;
 pub mod catenary;
 pub mod reproduce;

@@ -5,10 +5,11 @@
 //! docs/validation.md (Chapter II) explains each difference from the thesis.
 
 use super::{Figure, Generator, Plot, Verdict};
-use crate::commands::cable::{Case, CaseArgs, ModelArgs, ResponseModel, RuleArg, run_model};
 use crate::output::plot::{Heatmap, LinePlot, Series};
 use crate::output::table::Table;
+use cableride::cable::case::{Case, CaseOverrides};
 use cableride::cable::compare::compare;
+use cableride::cable::response::{ModelResponse, ResponseModel, ResponseOptions, respond};
 use cableride::cable::two_spring::{StiffnessModel, TwoSpringModel};
 
 pub(super) fn figures() -> Vec<(&'static str, &'static [&'static str], Generator)> {
@@ -29,40 +30,25 @@ pub(super) fn figures() -> Vec<(&'static str, &'static [&'static str], Generator
     ]
 }
 
-/// A case from a preset with optional overrides (the CLI's own resolution and validation).
+/// A case from a preset with optional overrides (the library's resolution and validation).
 fn case(
     preset: &str,
     span: Option<f64>,
     speed: Option<f64>,
     to_support: Option<f64>,
 ) -> anyhow::Result<Case> {
-    // The preset as it stands (span None), so a changed span can scale its sag.
-    let base = CaseArgs {
-        preset: preset.into(),
-        span: None,
-        sag: None,
-        radius: None,
-        area: None,
-        second_moment_of_area: None,
-        youngs_modulus: None,
-        density: None,
-        weight_density: None,
-        mass_per_length: None,
-        axial_stiffness: None,
-        damping_ratio: None,
-        load_mass: None,
+    let base = CaseOverrides {
         speed,
-        start_x: None,
-        distance: None,
-        gravity: None,
+        ..CaseOverrides::default()
     };
-    let preset_conductor = base.resolve()?.conductor;
-    let mut args = base;
+    // The preset as it stands (span None), so a changed span can scale its sag.
+    let preset_conductor = Case::from_preset(preset, &base)?.conductor;
+    let mut overrides = base;
     let span = match span {
         // A changed span keeps the preset's sag-to-span ratio (as `cable compare --spans`).
         Some(new_span) => {
-            args.span = Some(new_span);
-            args.sag = Some(preset_conductor.sag * new_span / preset_conductor.span);
+            overrides.span = Some(new_span);
+            overrides.sag = Some(preset_conductor.sag * new_span / preset_conductor.span);
             new_span
         }
         None => preset_conductor.span,
@@ -70,26 +56,27 @@ fn case(
     if let Some(d) = to_support {
         // Ride the last d metres, ending one thesis step (1 mm) before the clamp, where the
         // two spring-mass springs become infinitely stiff.
-        args.start_x = Some(span - d);
-        args.distance = Some(d - 1e-3);
+        overrides.start_x = Some(span - d);
+        overrides.distance = Some(d - 1e-3);
     }
-    args.resolve()
+    Ok(Case::from_preset(preset, &overrides)?)
 }
 
-fn numerics(modes: usize) -> ModelArgs {
-    ModelArgs {
-        step: 1e-3,
-        segment_rule: RuleArg::End,
-        continuous: false,
+/// The library's default numerics (1 mm steps, 2001 samples, 200 lumped segments) with
+/// `modes` modes.
+fn numerics(modes: usize) -> ResponseOptions {
+    ResponseOptions {
         modes,
-        points: 2001,
-        moving_mass: false,
-        segments: 200,
-        max_step: 0.02,
-        settle_time: 10.0,
-        shapes_out: None,
-        shape_interval: 1.0,
+        ..ResponseOptions::default()
     }
+}
+
+fn run_model(
+    model: ResponseModel,
+    case: &Case,
+    options: &ResponseOptions,
+) -> anyhow::Result<ModelResponse> {
+    Ok(respond(model, case, options)?)
 }
 
 fn x_grid() -> Vec<f64> {
@@ -98,7 +85,7 @@ fn x_grid() -> Vec<f64> {
 
 fn frequency_series(preset: &str, model: StiffnessModel) -> anyhow::Result<(Vec<f64>, Vec<f64>)> {
     let c = case(preset, None, None, None)?;
-    let m = TwoSpringModel::new(&c.conductor, c.load.mass, c.load.gravity, model)?;
+    let m = TwoSpringModel::new(&c.conductor, &c.load, model)?;
     let xs = x_grid();
     let points = m.frequency_map(&xs);
     Ok((xs, points.iter().map(|p| p.frequency_hz).collect()))

@@ -29,4 +29,4 @@ pub use statics::{catenary, elastic, irvine};
 
 pub use catenary::{Catenary, CatenaryError};
 pub use elastic::{CableProperties, ElasticCatenary, ElasticCatenaryError};
-
+pub use response::ResponseModel;

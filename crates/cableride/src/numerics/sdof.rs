@@ -8,7 +8,13 @@
 /// largest |u| still ahead, now or at the single turning point u̇ = 0, where
 /// v₀ C = (σ v₀ + ω² u₀) S, i.e. tanh(μt)/μ (over-damped) or t (critical) equals
 /// r = v₀ / (σ v₀ + ω² u₀).
-pub(crate) fn free_vibration_semi_amplitude(mass: f64, damping: f64, stiffness: f64, u: f64, v: f64) -> f64 {
+pub(crate) fn free_vibration_semi_amplitude(
+    mass: f64,
+    damping: f64,
+    stiffness: f64,
+    u: f64,
+    v: f64,
+) -> f64 {
     let sigma = damping / (2.0 * mass);
     let omega2 = stiffness / mass;
     let omega_d2 = omega2 - sigma * sigma;

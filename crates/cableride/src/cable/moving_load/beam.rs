@@ -77,6 +77,15 @@ impl BeamModel {
         self.system.omegas.len()
     }
 
+    /// The default [`ModalOptions`] with this model's number of modes.
+    #[must_use]
+    pub fn modal_options(&self) -> ModalOptions {
+        ModalOptions {
+            modes: self.modes(),
+            ..ModalOptions::default()
+        }
+    }
+
     /// ω_j of mode `j` (1-based), rad/s: (jπ/l)² √(EI/μ).
     pub fn omega(&self, j: usize) -> f64 {
         self.system.omegas[0] * (j * j) as f64
@@ -102,25 +111,17 @@ impl BeamModel {
         weight * self.span().powi(3) / (48.0 * self.bending_stiffness)
     }
 
-    /// The moving-load response (module docs). `options.modes` is ignored (the model's N is
-    /// used); `options.points` samples span the ride.
+    /// The moving-load response (module docs): `options.points` samples over the ride.
+    ///
+    /// # Errors
+    /// [`ParameterError`] for a load off the span, invalid options, or `options.modes`
+    /// different from the model's N (one number of modes, never silently replaced).
     pub fn response(
         &self,
         load: &MovingLoad,
         options: ModalOptions,
     ) -> Result<ModalResponse, ParameterError> {
-        load.validate(self.span())?;
-        ModalOptions {
-            modes: self.modes(),
-            ..options
-        }
-        .validate()?;
-        if options.moving_mass {
-            self.system
-                .moving_mass(load, options.points, options.steps_per_radian)
-        } else {
-            Ok(self.system.moving_force(load, options.points))
-        }
+        self.system.response(load, options)
     }
 
     /// Fryba's undamped closed form (module docs) for a load of weight `weight` (N) entering
@@ -222,7 +223,7 @@ mod tests {
                 &load,
                 ModalOptions {
                     points: 3,
-                    ..ModalOptions::default()
+                    ..beam.modal_options()
                 },
             )
             .unwrap();
@@ -242,7 +243,7 @@ mod tests {
                 &load,
                 ModalOptions {
                     points: 401,
-                    ..ModalOptions::default()
+                    ..beam.modal_options()
                 },
             )
             .unwrap();
@@ -271,7 +272,7 @@ mod tests {
                     &load,
                     ModalOptions {
                         points: 50,
-                        ..ModalOptions::default()
+                        ..beam.modal_options()
                     },
                 )
                 .unwrap();
@@ -305,7 +306,7 @@ mod tests {
                 },
                 ModalOptions {
                     points: 201,
-                    ..ModalOptions::default()
+                    ..beam.modal_options()
                 },
             )
             .unwrap()
@@ -338,7 +339,7 @@ mod tests {
         // period equals the modal semi-amplitude within the sampling error 1 − cos(π/64).
         let beam = BeamModel::new(&table4(), 1).unwrap();
         let r = beam
-            .response(&preset("table4").unwrap().load, ModalOptions::default())
+            .response(&preset("table4").unwrap().load, beam.modal_options())
             .unwrap();
         let a1 = r.residual_mode_amplitudes[0];
         assert!(r.residual_amplitude <= a1 * (1.0 + 1e-12));
@@ -350,7 +351,7 @@ mod tests {
             distance: 10.0,
             ..preset("table4").unwrap().load
         };
-        let r = beam.response(&slow, ModalOptions::default()).unwrap();
+        let r = beam.response(&slow, beam.modal_options()).unwrap();
         assert!(!r.left_span && r.residual_reference_x == 10.0);
         let static_at_stop = beam.static_midspan_deflection(slow.weight());
         assert!(r.residual_amplitude < 1e-3 * static_at_stop);
@@ -363,7 +364,7 @@ mod tests {
         let damped = BeamModel::new(&table4().with_damping_ratio(0.05), 20).unwrap();
         let options = ModalOptions {
             points: 501,
-            ..ModalOptions::default()
+            ..undamped.modal_options()
         };
         let a = undamped.response(&load, options).unwrap();
         let b = damped.response(&load, options).unwrap();
@@ -392,7 +393,7 @@ mod tests {
         };
         let options = ModalOptions {
             points: 101,
-            ..ModalOptions::default()
+            ..beam.modal_options()
         };
         let force = beam.response(&force_load, options).unwrap();
         let peak = force.trajectory.max_abs_deflection();

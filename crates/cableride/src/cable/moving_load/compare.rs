@@ -6,7 +6,7 @@
 //! three ways: in metres, as published (÷ span) and relative to the reference model's peak
 //! deflection (the honest measure: 1 means the two models share nothing).
 
-use thiserror::Error;
+use crate::error::Error;
 
 /// The deflection of the cable under a moving load, sampled along the ride.
 ///
@@ -74,27 +74,9 @@ impl LoadTrajectory {
     }
 }
 
-/// Why two trajectories could not be compared.
-#[derive(Debug, Clone, PartialEq, Error)]
-pub enum CompareError {
-    /// The two rides do not overlap in load position.
-    #[error(
-        "the trajectories do not overlap: reference covers x = [{reference_start}, {reference_end}] m, other covers [{other_start}, {other_end}] m"
-    )]
-    NoOverlap {
-        /// Reference start, m.
-        reference_start: f64,
-        /// Reference end, m.
-        reference_end: f64,
-        /// Other start, m.
-        other_start: f64,
-        /// Other end, m.
-        other_end: f64,
-    },
-    /// Fewer than two grid points asked for.
-    #[error("a comparison grid needs at least 2 points, got {0}")]
-    TooFewPoints(usize),
-}
+/// Errors of model comparisons: the crate's [`Error`] (kept under its former name so
+/// existing callers compile; prefer [`crate::Error`]).
+pub type CompareError = Error;
 
 /// RMSE between two deflection-under-the-load curves on a common grid of load positions.
 #[derive(Debug, Clone, PartialEq)]
@@ -133,9 +115,9 @@ pub fn compare(
     other: &LoadTrajectory,
     span: f64,
     points: usize,
-) -> Result<Comparison, CompareError> {
+) -> Result<Comparison, Error> {
     if points < 2 {
-        return Err(CompareError::TooFewPoints(points));
+        return Err(Error::CompareTooFewPoints(points));
     }
     let range = |t: &LoadTrajectory| match (t.load_x.first(), t.load_x.last()) {
         (Some(&a), Some(&b)) => (a, b),
@@ -146,7 +128,7 @@ pub fn compare(
     let (start, end) = (r0.max(o0), r1.min(o1));
     // NaN ranges (empty trajectories) fail this test too.
     if end.partial_cmp(&start) != Some(std::cmp::Ordering::Greater) {
-        return Err(CompareError::NoOverlap {
+        return Err(Error::CompareNoOverlap {
             reference_start: r0,
             reference_end: r1,
             other_start: o0,
@@ -226,7 +208,7 @@ mod tests {
         let b = line(2.0, 3.0, 3, |x| x);
         assert!(matches!(
             compare(&a, &b, 1.0, 10),
-            Err(CompareError::NoOverlap { .. })
+            Err(Error::CompareNoOverlap { .. })
         ));
         assert!(compare(&a, &a, 1.0, 1).is_err());
     }

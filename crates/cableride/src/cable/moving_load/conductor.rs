@@ -26,10 +26,10 @@
 //! [`mass_density_from_weight_density`] (76980 / 9.81 = 7847 kg/m³).
 
 use crate::STANDARD_GRAVITY;
-use crate::cable::catenary::{Catenary, CatenaryError};
+use crate::cable::catenary::Catenary;
+use crate::error::Error;
 use crate::error::{ParameterError, require_non_negative, require_positive};
 use std::f64::consts::PI;
-use thiserror::Error;
 
 /// Steel mass density implied by the thesis's Table 4 weight density, kg/m³
 /// (76980 N/m³ / 9.81 m/s², physics.md §3).
@@ -149,12 +149,12 @@ impl Conductor {
 
     /// The unloaded cable's shape: the inextensible catenary through both supports with the
     /// given span and sag (thesis eqs. 1–5).
-    pub fn catenary(&self) -> Result<Catenary, CatenaryError> {
+    pub fn catenary(&self) -> Result<Catenary, Error> {
         Catenary::from_span_sag(self.span, self.sag)
     }
 
     /// Horizontal tension of the unloaded cable H = w a, N (a from the catenary).
-    pub fn horizontal_tension(&self, gravity: f64) -> Result<f64, CatenaryError> {
+    pub fn horizontal_tension(&self, gravity: f64) -> Result<f64, Error> {
         Ok(self
             .catenary()?
             .horizontal_tension(self.weight_per_length(gravity)))
@@ -258,14 +258,15 @@ pub struct Preset {
     pub load: MovingLoad,
 }
 
-/// No preset of that name.
-#[derive(Debug, Clone, PartialEq, Eq, Error)]
-#[error("unknown preset `{name}`; known presets: {known}")]
-pub struct UnknownPreset {
-    /// The name asked for.
-    pub name: String,
-    /// Comma-separated list of the known names.
-    pub known: String,
+impl Preset {
+    /// The preset as a validated [`crate::cable::case::Case`] whose load rides from its start to
+    /// the right support (the two spring-mass models stop one step short of it).
+    ///
+    /// # Errors
+    /// [`Error::Parameter`] if the preset's values are outside their domains (they are not).
+    pub fn case(&self) -> Result<crate::cable::case::Case, Error> {
+        crate::cable::case::Case::to_support(self.conductor, self.load)
+    }
 }
 
 /// Thesis Table 1 radius (0.025 m), Young's modulus (180 GPa) and load mass (90 kg).
@@ -372,12 +373,12 @@ pub fn presets() -> Vec<Preset> {
 /// assert_eq!(table1.conductor.span, 137.0);
 /// assert!(preset("nope").is_err());
 /// ```
-pub fn preset(name: &str) -> Result<Preset, UnknownPreset> {
+pub fn preset(name: &str) -> Result<Preset, Error> {
     let all = presets();
     all.iter()
         .find(|p| p.name == name)
         .copied()
-        .ok_or_else(|| UnknownPreset {
+        .ok_or_else(|| Error::UnknownPreset {
             name: name.to_string(),
             known: all.iter().map(|p| p.name).collect::<Vec<_>>().join(", "),
         })

@@ -29,8 +29,8 @@
 
 use crate::cable::compare::LoadTrajectory;
 use crate::cable::conductor::MovingLoad;
-use crate::numerics::sdof::decayed_cos_sin;
 use crate::error::ParameterError;
+use crate::numerics::sdof::decayed_cos_sin;
 use std::f64::consts::PI;
 
 /// Largest moving-mass work (RK4 steps × modes) per ride.
@@ -234,6 +234,31 @@ impl SimplySupported {
             .enumerate()
             .map(|(i, w)| f * ((i + 1) as f64 * PI * x / self.span).sin() / (w * w))
             .collect()
+    }
+
+    /// The response of the beam or string built on this system: validates the load and the
+    /// options (`options.modes` must be this system's N), then the moving force or mass.
+    pub fn response(
+        &self,
+        load: &MovingLoad,
+        options: ModalOptions,
+    ) -> Result<ModalResponse, ParameterError> {
+        load.validate(self.span)?;
+        options.validate()?;
+        let modes = self.omegas.len();
+        if options.modes != modes {
+            return Err(ParameterError::new(
+                "modes",
+                options.modes as f64,
+                "",
+                format!("{{{modes}}} (the model was built with {modes} modes)"),
+            ));
+        }
+        if options.moving_mass {
+            self.moving_mass(load, options.points, options.steps_per_radian)
+        } else {
+            Ok(self.moving_force(load, options.points))
+        }
     }
 
     /// Moving-force response, propagated exactly sample to sample.

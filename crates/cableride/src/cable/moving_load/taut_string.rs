@@ -20,23 +20,15 @@
 //! deflection under a point force has a kink); [`ModalResponse::truncation_change`] reports it.
 //! The string ignores sag (it is the λ² → 0 limit of Irvine's cable, physics.md §5).
 
-use crate::cable::catenary::CatenaryError;
 use crate::cable::conductor::{Conductor, MovingLoad};
 use crate::cable::modal::{ModalOptions, ModalResponse, SimplySupported};
+use crate::error::Error;
 use crate::error::{ParameterError, require_positive};
 use std::f64::consts::PI;
-use thiserror::Error;
 
-/// Why a string model could not be built.
-#[derive(Debug, Clone, PartialEq, Error)]
-pub enum StringError {
-    /// An input outside its domain.
-    #[error(transparent)]
-    Parameter(#[from] ParameterError),
-    /// The catenary (for the tension) could not be solved.
-    #[error(transparent)]
-    Catenary(#[from] CatenaryError),
-}
+/// Errors of the taut string: the crate's [`Error`] (kept under its former name so
+/// existing callers compile; prefer [`crate::Error`]).
+pub type StringError = Error;
 
 /// The taut string reduced to its first N modes.
 #[derive(Debug, Clone, PartialEq)]
@@ -48,7 +40,7 @@ pub struct StringModel {
 impl StringModel {
     /// The string of `conductor` with its catenary's horizontal tension H = μ g a under
     /// gravity `gravity` (m/s²), `modes` modes, damping ratio of mode 1 from the conductor.
-    pub fn new(conductor: &Conductor, gravity: f64, modes: usize) -> Result<Self, StringError> {
+    pub fn new(conductor: &Conductor, gravity: f64, modes: usize) -> Result<Self, Error> {
         conductor.validate()?;
         require_positive("gravity", gravity, "m/s²")?;
         let tension = conductor.horizontal_tension(gravity)?;
@@ -56,11 +48,7 @@ impl StringModel {
     }
 
     /// The string of `conductor`'s span, mass and damping with tension `tension` (N).
-    pub fn with_tension(
-        conductor: &Conductor,
-        tension: f64,
-        modes: usize,
-    ) -> Result<Self, StringError> {
+    pub fn with_tension(conductor: &Conductor, tension: f64, modes: usize) -> Result<Self, Error> {
         conductor.validate()?;
         require_positive("tension", tension, "N")?;
         ModalOptions {
@@ -97,6 +85,15 @@ impl StringModel {
         self.system.omegas.len()
     }
 
+    /// The default [`ModalOptions`] with this model's number of modes.
+    #[must_use]
+    pub fn modal_options(&self) -> ModalOptions {
+        ModalOptions {
+            modes: self.modes(),
+            ..ModalOptions::default()
+        }
+    }
+
     /// Wave speed c = √(T/μ), m/s.
     pub fn wave_speed(&self) -> f64 {
         (self.tension / self.system.mass_per_length).sqrt()
@@ -118,24 +115,18 @@ impl StringModel {
         weight * x * (l - x) / (self.tension * l)
     }
 
-    /// The moving-load response (see [`crate::cable::modal`]); `options.modes` is ignored.
+    /// The moving-load response (see [`crate::cable::modal`]): `options.points` samples over
+    /// the ride.
+    ///
+    /// # Errors
+    /// [`ParameterError`] for a load off the span, invalid options, or `options.modes`
+    /// different from the model's N (one number of modes, never silently replaced).
     pub fn response(
         &self,
         load: &MovingLoad,
         options: ModalOptions,
     ) -> Result<ModalResponse, ParameterError> {
-        load.validate(self.span())?;
-        ModalOptions {
-            modes: self.modes(),
-            ..options
-        }
-        .validate()?;
-        if options.moving_mass {
-            self.system
-                .moving_mass(load, options.points, options.steps_per_radian)
-        } else {
-            Ok(self.system.moving_force(load, options.points))
-        }
+        self.system.response(load, options)
     }
 
     /// The closed-form undamped moving-force deflection at (x, t) for a load of weight
@@ -177,7 +168,7 @@ mod tests {
                 &load,
                 ModalOptions {
                     points: 5,
-                    ..ModalOptions::default()
+                    ..string.modal_options()
                 },
             )
             .unwrap();
@@ -204,7 +195,7 @@ mod tests {
                 &load,
                 ModalOptions {
                     points: 301,
-                    ..ModalOptions::default()
+                    ..string.modal_options()
                 },
             )
             .unwrap();
@@ -233,7 +224,7 @@ mod tests {
         };
         let options = ModalOptions {
             points: 81,
-            ..ModalOptions::default()
+            ..string.modal_options()
         };
         let force = string.response(&force_load, options).unwrap();
         let peak = force.trajectory.max_abs_deflection();

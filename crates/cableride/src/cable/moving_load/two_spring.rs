@@ -43,13 +43,13 @@
 //! c(x) = 2 ζ √(K(x) m); [`TwoSpringDamping::Coefficient`] fixes c in N·s/m, so the local ratio
 //! varies with K and can exceed 1 near mid-span.
 
-use crate::cable::catenary::{Catenary, CatenaryError};
+use crate::cable::catenary::Catenary;
 use crate::cable::compare::LoadTrajectory;
 use crate::cable::conductor::{Conductor, MovingLoad};
+use crate::error::Error;
 use crate::error::{ParameterError, require_non_negative, require_positive};
 pub use crate::numerics::sdof::propagate_segment;
 use crate::numerics::sdof::{free_vibration_semi_amplitude, small_sin_cos};
-use thiserror::Error;
 
 /// Largest number of stepping segments (or continuous-model output samples) per ride.
 const MAX_SEGMENTS: f64 = 1e7;
@@ -107,16 +107,9 @@ impl Default for SteppingOptions {
     }
 }
 
-/// Why a two spring-mass model or response could not be built.
-#[derive(Debug, Clone, PartialEq, Error)]
-pub enum TwoSpringError {
-    /// An input outside its domain.
-    #[error(transparent)]
-    Parameter(#[from] ParameterError),
-    /// The conductor's catenary could not be solved.
-    #[error(transparent)]
-    Catenary(#[from] CatenaryError),
-}
+/// Errors of the two spring-mass model: the crate's [`Error`] (kept under its former name so
+/// existing callers compile; prefer [`crate::Error`]).
+pub type TwoSpringError = Error;
 
 /// Stiffness and frequency of the load at one position (thesis Figs. 22–23).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -144,17 +137,21 @@ pub struct TwoSpringModel {
 }
 
 impl TwoSpringModel {
-    /// The model for `conductor` carrying a load of mass `mass` (kg) under gravity `gravity`
-    /// (m/s²), damping ratio from `conductor.damping_ratio`.
+    /// The model for `conductor` carrying `load` (its mass m and gravity g; the ride's speed,
+    /// start and distance are given to the response methods), damping ratio from
+    /// `conductor.damping_ratio`.
+    ///
+    /// # Errors
+    /// [`Error::Parameter`] naming the first input outside its domain, or
+    /// [`Error::CatenaryNoSolution`].
     pub fn new(
         conductor: &Conductor,
-        mass: f64,
-        gravity: f64,
+        load: &MovingLoad,
         stiffness_model: StiffnessModel,
-    ) -> Result<Self, TwoSpringError> {
+    ) -> Result<Self, Error> {
         conductor.validate()?;
-        require_positive("load_mass", mass, "kg")?;
-        require_positive("gravity", gravity, "m/s²")?;
+        let mass = require_positive("load_mass", load.mass, "kg")?;
+        let gravity = require_positive("gravity", load.gravity, "m/s²")?;
         let catenary = conductor.catenary()?;
         Ok(Self {
             catenary,
@@ -168,7 +165,7 @@ impl TwoSpringModel {
     }
 
     /// Same model with another damping law (validated here: ratio in [0, 1), coefficient ≥ 0).
-    pub fn with_damping(mut self, damping: TwoSpringDamping) -> Result<Self, TwoSpringError> {
+    pub fn with_damping(mut self, damping: TwoSpringDamping) -> Result<Self, Error> {
         match damping {
             TwoSpringDamping::Ratio(z) => {
                 require_non_negative("damping_ratio", z, "")?;
@@ -297,9 +294,29 @@ impl TwoSpringModel {
         }
     }
 
-    fn check_ride(&self, load: &MovingLoad) -> Result<(), TwoSpringError> {
+    fn check_ride(&self, load: &MovingLoad) -> Result<(), Error> {
         let span = self.span();
         load.validate(span)?;
+        // The model was built for one mass and g; a ride with others would silently use the
+        // model's (one home per input).
+        if load.mass != self.mass {
+            return Err(ParameterError::new(
+                "load_mass",
+                load.mass,
+                "kg",
+                format!("{{{}}} kg (the mass the model was built with)", self.mass),
+            )
+            .into());
+        }
+        if load.gravity != self.gravity {
+            return Err(ParameterError::new(
+                "gravity",
+                load.gravity,
+                "m/s²",
+                format!("{{{}}} m/s² (the g the model was built with)", self.gravity),
+            )
+            .into());
+        }
         let room = span - load.start_x;
         if load.distance >= room {
             return Err(ParameterError::new(
@@ -323,7 +340,7 @@ impl TwoSpringModel {
         &self,
         load: &MovingLoad,
         options: SteppingOptions,
-    ) -> Result<TwoSpringResponse, TwoSpringError> {
+    ) -> Result<TwoSpringResponse, Error> {
         self.check_ride(load)?;
         require_positive("step", options.step, "m")?;
         let steps = ((load.distance / options.step) * (1.0 - 1e-12))
@@ -470,7 +487,7 @@ impl TwoSpringModel {
         load: &MovingLoad,
         output_step: f64,
         steps_per_radian: f64,
-    ) -> Result<TwoSpringResponse, TwoSpringError> {
+    ) -> Result<TwoSpringResponse, Error> {
         self.check_ride(load)?;
         require_positive("output_step", output_step, "m")?;
         require_positive("steps_per_radian", steps_per_radian, "")?;
@@ -622,7 +639,7 @@ mod tests {
 
     fn table1(model: StiffnessModel) -> TwoSpringModel {
         let p = preset("table1").unwrap();
-        TwoSpringModel::new(&p.conductor, 90.0, 9.81, model).unwrap()
+        TwoSpringModel::new(&p.conductor, &p.load, model).unwrap()
     }
 
     /// RK4 on m ÿ + c ẏ + k y = f with `n` steps: an independent reference for the closed form.
@@ -714,7 +731,12 @@ mod tests {
             sag: 1e-4,
             ..p.conductor
         };
-        let model = TwoSpringModel::new(&shallow, 90.0, 9.81, StiffnessModel::Corrected).unwrap();
+        let model = TwoSpringModel::new(
+            &shallow,
+            &MovingLoad::whole_span(90.0, 0.3, shallow.span),
+            StiffnessModel::Corrected,
+        )
+        .unwrap();
         let h = shallow.horizontal_tension(9.81).unwrap();
         let x = 40.0;
         let string = h / x + h / (137.0 - x);
@@ -746,7 +768,7 @@ mod tests {
         // The exact propagation against RK4 run through the same piecewise-constant stiffness
         // (fine steps inside every segment, breaking at each segment boundary).
         let p = preset("table1").unwrap();
-        let model = TwoSpringModel::new(&p.conductor, 90.0, 9.81, StiffnessModel::AsPublished)
+        let model = TwoSpringModel::new(&p.conductor, &p.load, StiffnessModel::AsPublished)
             .unwrap()
             .with_damping(TwoSpringDamping::Ratio(0.02))
             .unwrap();
@@ -970,7 +992,7 @@ mod tests {
             c.sag = sag;
             c.damping_ratio = zeta;
             let load = MovingLoad { mass: 90.0, speed, start_x: start, distance, gravity: 9.81 };
-            match TwoSpringModel::new(&c, 90.0, 9.81, StiffnessModel::Corrected) {
+            match TwoSpringModel::new(&c, &MovingLoad::whole_span(90.0, 0.3, c.span), StiffnessModel::Corrected) {
                 Err(_) => proptest::prop_assert!(c.validate().is_err()),
                 Ok(model) => {
                     let options = SteppingOptions { step: 0.05, ..SteppingOptions::default() };
@@ -979,7 +1001,7 @@ mod tests {
                             proptest::prop_assert!(r.trajectory.deflection_down.iter().all(|y| y.is_finite()));
                             proptest::prop_assert!(r.residual_amplitude.is_finite());
                         }
-                        Err(TwoSpringError::Parameter(e)) => {
+                        Err(Error::Parameter(e)) => {
                             proptest::prop_assert!(["speed", "start_x", "distance"].contains(&e.name.as_str()));
                         }
                         Err(e) => proptest::prop_assert!(false, "unexpected {e}"),
@@ -996,7 +1018,7 @@ mod tests {
         let e = model
             .response_stepped(&p.load, SteppingOptions::default())
             .unwrap_err();
-        assert!(matches!(e, TwoSpringError::Parameter(ref p) if p.name == "distance"));
+        assert!(matches!(e, Error::Parameter(ref p) if p.name == "distance"));
         let e = model
             .response_stepped(
                 &MovingLoad {
@@ -1006,7 +1028,7 @@ mod tests {
                 SteppingOptions::default(),
             )
             .unwrap_err();
-        assert!(matches!(e, TwoSpringError::Parameter(ref p) if p.name == "speed"));
+        assert!(matches!(e, Error::Parameter(ref p) if p.name == "speed"));
         assert!(model.with_damping(TwoSpringDamping::Ratio(1.0)).is_err());
         // From the left support (K = ∞ there: static deflection 0) is fine for stepping.
         let r = model

@@ -28,24 +28,14 @@
 //! the cable is parallel to the chord; it reduces to the mid-span sag when h = 0.
 //! [`Catenary::midspan_sag`] is the chord-to-cable distance at x = L/2.
 
+use crate::error::Error;
 use crate::error::{ParameterError, require_finite, require_positive};
 use crate::numerics::brent;
 use crate::path::PathPoint;
-use thiserror::Error;
 
-/// Why a catenary could not be built.
-#[derive(Debug, Clone, PartialEq, Error)]
-pub enum CatenaryError {
-    /// An input outside its domain (names the parameter, e.g. `span`, `sag`, `length`).
-    #[error(transparent)]
-    Parameter(#[from] ParameterError),
-    /// The shape equation could not be solved (only for inputs at the edge of f64 range).
-    #[error("no catenary found for {what}: the inputs are outside the range f64 can represent")]
-    NoSolution {
-        /// Which construction failed.
-        what: &'static str,
-    },
-}
+/// Errors of the catenary: the crate's [`Error`] (kept under its former name so
+/// existing callers compile; prefer [`crate::Error`]).
+pub type CatenaryError = Error;
 
 /// A solved inextensible catenary: an immutable shape (see the module docs for the
 /// equations and the sag convention).
@@ -73,20 +63,20 @@ impl Catenary {
     /// assert!((c.a() / (137.0f64.powi(2) / 20.0) - 1.0).abs() < 1e-3);
     /// assert!((c.sag() - 2.5).abs() < 1e-12);
     /// ```
-    pub fn from_span_sag(span: f64, sag: f64) -> Result<Self, CatenaryError> {
+    pub fn from_span_sag(span: f64, sag: f64) -> Result<Self, Error> {
         Self::inclined_from_span_sag(span, 0.0, sag)
     }
 
     /// Level span of `span` metres holding a cable of total arc length `length` metres
     /// (`length` > `span`). Solves sinh(u)/u = S/L, u = L/(2a).
-    pub fn from_span_length(span: f64, length: f64) -> Result<Self, CatenaryError> {
+    pub fn from_span_length(span: f64, length: f64) -> Result<Self, Error> {
         Self::inclined_from_span_length(span, 0.0, length)
     }
 
     /// Level span from the cable's arc length S and mid-span sag s (`length` > 2 `sag`), in
     /// closed form: (S/2)² = s² + 2as gives a = (S²/4 − s²)/(2s), then L = 2a asinh(S/(2a)).
     /// This is how the thesis's Table 7 ("cable length 274 m, sag 9.7 m") is read.
-    pub fn from_length_sag(length: f64, sag: f64) -> Result<Self, CatenaryError> {
+    pub fn from_length_sag(length: f64, sag: f64) -> Result<Self, Error> {
         require_positive("length", length, "m")?;
         require_positive("sag", sag, "m")?;
         if length <= 2.0 * sag {
@@ -111,7 +101,7 @@ impl Catenary {
         span: f64,
         height_difference: f64,
         length: f64,
-    ) -> Result<Self, CatenaryError> {
+    ) -> Result<Self, Error> {
         require_positive("span", span, "m")?;
         require_finite("height_difference", height_difference, "m")?;
         require_positive("length", length, "m")?;
@@ -128,7 +118,7 @@ impl Catenary {
         let d = ((length - height_difference.abs()) * (length + height_difference.abs())).sqrt();
         let excess = (length - chord) * (length + chord) / (span * (d + span));
         let u = solve_increasing(sinhc_minus_one, excess, (6.0 * excess).sqrt()).ok_or(
-            CatenaryError::NoSolution {
+            Error::CatenaryNoSolution {
                 what: "span and length",
             },
         )?;
@@ -142,7 +132,7 @@ impl Catenary {
         span: f64,
         height_difference: f64,
         sag: f64,
-    ) -> Result<Self, CatenaryError> {
+    ) -> Result<Self, Error> {
         require_positive("span", span, "m")?;
         require_finite("height_difference", height_difference, "m")?;
         require_positive("sag", sag, "m")?;
@@ -152,7 +142,7 @@ impl Catenary {
             relative,
             4.0 * relative,
         )
-        .ok_or(CatenaryError::NoSolution {
+        .ok_or(Error::CatenaryNoSolution {
             what: "span and sag",
         })?;
         Ok(Self::from_span_u(span, height_difference, u))

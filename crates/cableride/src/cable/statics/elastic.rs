@@ -25,9 +25,9 @@
 //! position of the loaded point (`x`); the material point carrying it is found by root finding.
 
 use crate::cable::Catenary;
+use crate::error::Error;
 use crate::error::{ParameterError, require_finite, require_non_negative, require_positive};
 use crate::numerics::brent;
-use thiserror::Error;
 
 /// Material properties of a cable: what the elastic catenary, Irvine's theory and the
 /// lumped-mass cable need.
@@ -66,25 +66,9 @@ impl CableProperties {
     }
 }
 
-/// Why an elastic catenary could not be built or loaded.
-#[derive(Debug, Clone, PartialEq, Error)]
-pub enum ElasticCatenaryError {
-    /// An input outside its domain.
-    #[error(transparent)]
-    Parameter(#[from] ParameterError),
-    /// Newton's method on the end conditions did not converge.
-    #[error(
-        "elastic catenary did not converge after {iterations} Newton iterations \
-         (end-condition residual {residual_m} m); the inputs are outside the range the \
-         solver handles"
-    )]
-    NotConverged {
-        /// Iterations used.
-        iterations: usize,
-        /// Remaining end-condition mismatch, m.
-        residual_m: f64,
-    },
-}
+/// Errors of the elastic catenary: the crate's [`Error`] (kept under its former name so
+/// existing callers compile; prefer [`crate::Error`]).
+pub type ElasticCatenaryError = Error;
 
 /// A point load on the cable.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -140,7 +124,7 @@ impl ElasticCatenary {
         span: f64,
         height_difference: f64,
         unstretched_length: f64,
-    ) -> Result<Self, ElasticCatenaryError> {
+    ) -> Result<Self, Error> {
         properties.validate()?;
         require_positive("span", span, "m")?;
         require_finite("height_difference", height_difference, "m")?;
@@ -161,11 +145,7 @@ impl ElasticCatenary {
 
     /// Level span `span` (m) with unloaded mid-span sag `sag` (m): finds the unstretched
     /// length whose elastic catenary sags by `sag` (Brent on L₀; sag increases with L₀).
-    pub fn from_span_sag(
-        properties: &CableProperties,
-        span: f64,
-        sag: f64,
-    ) -> Result<Self, ElasticCatenaryError> {
+    pub fn from_span_sag(properties: &CableProperties, span: f64, sag: f64) -> Result<Self, Error> {
         properties.validate()?;
         require_positive("span", span, "m")?;
         require_positive("sag", sag, "m")?;
@@ -179,7 +159,7 @@ impl ElasticCatenary {
         // below it; bracket from the strain at the largest tension.
         let hi = stretched;
         let mut lo = stretched / (1.0 + 2.0 * t_max / properties.axial_stiffness);
-        let sag_of = |length: f64| -> Result<f64, ElasticCatenaryError> {
+        let sag_of = |length: f64| -> Result<f64, Error> {
             Ok(Self::from_unstretched_length(properties, span, 0.0, length)?.sag())
         };
         let mut tries = 0;
@@ -187,7 +167,7 @@ impl ElasticCatenary {
             lo *= 0.9;
             tries += 1;
             if tries > 200 {
-                return Err(ElasticCatenaryError::NotConverged {
+                return Err(Error::ElasticNotConverged {
                     iterations: tries,
                     residual_m: sag,
                 });
@@ -210,7 +190,7 @@ impl ElasticCatenary {
         if let Some(e) = failure {
             return Err(e);
         }
-        let length = length.ok_or(ElasticCatenaryError::NotConverged {
+        let length = length.ok_or(Error::ElasticNotConverged {
             iterations: 200,
             residual_m: sag,
         })?;
@@ -282,7 +262,7 @@ impl ElasticCatenary {
             })
     }
 
-    fn solve_end_conditions(&mut self, mut h: f64, mut v: f64) -> Result<(), ElasticCatenaryError> {
+    fn solve_end_conditions(&mut self, mut h: f64, mut v: f64) -> Result<(), Error> {
         let target = (self.span, -self.height_difference);
         let scale = self.span.hypot(self.height_difference);
         let residual = |c: &Self, h: f64, v: f64| {
@@ -328,7 +308,7 @@ impl ElasticCatenary {
             self.vertical_reaction = v;
             return Ok(());
         }
-        Err(ElasticCatenaryError::NotConverged {
+        Err(Error::ElasticNotConverged {
             iterations: MAX_ITER,
             residual_m: norm(r),
         })
@@ -340,7 +320,7 @@ impl ElasticCatenary {
         &self,
         material_position: f64,
         force: f64,
-    ) -> Result<Self, ElasticCatenaryError> {
+    ) -> Result<Self, Error> {
         require_non_negative("load_force", force, "N")?;
         if !(material_position.is_finite()
             && material_position >= 0.0
@@ -373,7 +353,7 @@ impl ElasticCatenary {
 
     /// The same cable with a point load `force` (N) whose loaded point lies at horizontal
     /// position `x` (m, in [0, L]). Finds the material point by Brent's method.
-    pub fn with_point_load_at_x(&self, x: f64, force: f64) -> Result<Self, ElasticCatenaryError> {
+    pub fn with_point_load_at_x(&self, x: f64, force: f64) -> Result<Self, Error> {
         require_non_negative("load_force", force, "N")?;
         if !(x.is_finite() && (0.0..=self.span).contains(&x)) {
             return Err(ParameterError::new(
@@ -414,7 +394,7 @@ impl ElasticCatenary {
         if let Some(e) = failure {
             return Err(e);
         }
-        let s = s.ok_or(ElasticCatenaryError::NotConverged {
+        let s = s.ok_or(Error::ElasticNotConverged {
             iterations: 200,
             residual_m: f64::NAN,
         })?;
@@ -430,7 +410,7 @@ impl ElasticCatenary {
         &self,
         x: f64,
         force: f64,
-    ) -> Result<(f64, ElasticCatenary), ElasticCatenaryError> {
+    ) -> Result<(f64, ElasticCatenary), Error> {
         let loaded = self.with_point_load_at_x(x, force)?;
         let s = loaded.load.map_or(0.0, |l| l.material_position);
         let (_, y_loaded) = loaded.position(s);
@@ -439,11 +419,7 @@ impl ElasticCatenary {
 
     /// Deflection under the load (m, positive down) for each horizontal load position in `xs`
     /// (m): the static profile traced by a load moving slowly along the span.
-    pub fn point_load_deflection_profile(
-        &self,
-        xs: &[f64],
-        force: f64,
-    ) -> Result<Vec<f64>, ElasticCatenaryError> {
+    pub fn point_load_deflection_profile(&self, xs: &[f64], force: f64) -> Result<Vec<f64>, Error> {
         xs.iter()
             .map(|&x| self.point_load_deflection(x, force).map(|(d, _)| d))
             .collect()
@@ -701,12 +677,12 @@ mod tests {
         let mut props = thesis_rod();
         props.axial_stiffness = -1.0;
         match ElasticCatenary::from_span_sag(&props, 137.0, 2.5) {
-            Err(ElasticCatenaryError::Parameter(e)) => assert_eq!(e.name, "axial_stiffness"),
+            Err(Error::Parameter(e)) => assert_eq!(e.name, "axial_stiffness"),
             other => panic!("expected a parameter error, got {other:?}"),
         }
         let c = ElasticCatenary::from_span_sag(&thesis_rod(), 137.0, 2.5).unwrap();
         match c.with_point_load_at_x(200.0, 10.0) {
-            Err(ElasticCatenaryError::Parameter(e)) => assert_eq!(e.name, "load_position"),
+            Err(Error::Parameter(e)) => assert_eq!(e.name, "load_position"),
             other => panic!("expected a parameter error, got {other:?}"),
         }
         assert!(ElasticCatenary::from_span_sag(&thesis_rod(), 137.0, f64::NAN).is_err());

@@ -26,7 +26,7 @@
 //! theory is outside its range: on a light conductor under a 90 kg robot it is not.
 
 use crate::cable::ElasticCatenary;
-use crate::cable::elastic::ElasticCatenaryError;
+use crate::error::Error;
 use crate::error::{ParameterError, require_non_negative, require_positive};
 use crate::numerics::brent;
 use std::f64::consts::PI;
@@ -179,7 +179,7 @@ impl IrvineCable {
         x: f64,
         force: f64,
         tolerance: f64,
-    ) -> Result<LinearTheoryCheck, ElasticCatenaryError> {
+    ) -> Result<LinearTheoryCheck, Error> {
         require_non_negative("tolerance", tolerance, "")?;
         let linear = self.point_load(x, force).deflection_down;
         let (exact_deflection, _) = exact.point_load_deflection(x, force)?;

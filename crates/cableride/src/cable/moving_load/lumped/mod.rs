@@ -66,13 +66,17 @@
 //! The load moves along the unstretched cable (its speed is ṡ; the stretched speed is
 //! ṡ(1 + T/EA), a 1e-3 difference for these conductors).
 
+pub mod crossing;
+
+pub use crossing::{Crossing, CrossingSettings, simulate_crossing};
+
 use crate::cable::ElasticCatenary;
-use crate::numerics::banded::{BandedMatrix, EigenFailure, inverse_iteration, lowest_eigenvalues};
-use crate::cable::elastic::{CableProperties, ElasticCatenaryError};
+use crate::cable::elastic::CableProperties;
+use crate::error::Error;
 use crate::error::{ParameterError, require_finite, require_non_negative, require_positive};
+use crate::numerics::banded::{BandedMatrix, EigenFailure, inverse_iteration, lowest_eigenvalues};
 use crate::numerics::brent;
 use cableride_shaping::Command;
-use thiserror::Error;
 
 /// Inputs of the lumped-mass cable.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -120,68 +124,9 @@ impl LumpedCableParams {
     }
 }
 
-/// Why a lumped-mass computation failed. Every variant says where and why; none hides a NaN.
-#[derive(Debug, Clone, PartialEq, Error)]
-pub enum LumpedCableError {
-    /// An input outside its domain.
-    #[error(transparent)]
-    Parameter(#[from] ParameterError),
-    /// The elastic catenary used as a starting shape could not be built.
-    #[error(transparent)]
-    Elastic(#[from] ElasticCatenaryError),
-    /// Newton's method for the static state did not converge.
-    #[error(
-        "static state did not converge after {iterations} Newton iterations (largest \
-         out-of-balance force {residual_n} N); the cable may be slack or the load too large"
-    )]
-    StaticNotConverged {
-        /// Iterations used.
-        iterations: usize,
-        /// Largest remaining nodal force imbalance, N.
-        residual_n: f64,
-    },
-    /// A Newton matrix had a zero or non-finite pivot (a slack, unsupported cable).
-    #[error(
-        "singular stiffness at t = {time_s} s (pivot {row}): part of the cable is slack and \
-         carries no load"
-    )]
-    Singular {
-        /// Simulation time, s (0 for statics).
-        time_s: f64,
-        /// Row of the zero pivot.
-        row: usize,
-    },
-    /// A time step's Newton iteration did not converge.
-    #[error(
-        "time step at t = {time_s} s did not converge after {iterations} Newton iterations \
-         (last velocity update {update_m_per_s} m/s); try a smaller max_step"
-    )]
-    StepNotConverged {
-        /// Start time of the failed step, s.
-        time_s: f64,
-        /// Iterations used.
-        iterations: usize,
-        /// Size of the last Newton update, m/s.
-        update_m_per_s: f64,
-    },
-    /// The state stopped being finite.
-    #[error("the simulation state became non-finite at t = {time_s} s")]
-    NonFinite {
-        /// Time, s.
-        time_s: f64,
-    },
-    /// The run would need more steps than allowed.
-    #[error(
-        "the run needs about {steps} steps, more than the limit {limit}; raise the largest time \
-         step (max_step) or shorten the run"
-    )]
-    TooManySteps {
-        /// Steps the run would take.
-        steps: f64,
-        /// Allowed maximum.
-        limit: usize,
-    },
-}
+/// Errors of the lumped-mass cable: the crate's [`Error`] (kept under its former name so
+/// existing callers compile; prefer [`crate::Error`]).
+pub type LumpedCableError = Error;
 
 /// Positions and velocities of all N + 1 nodes (supports included), m and m/s, (x, y) with y up.
 #[derive(Debug, Clone, PartialEq)]
@@ -479,7 +424,7 @@ const ROUNDOFF_TOLERANCE: f64 = 1e-8;
 
 impl LumpedCable {
     /// A model from its parameters.
-    pub fn new(params: LumpedCableParams) -> Result<Self, LumpedCableError> {
+    pub fn new(params: LumpedCableParams) -> Result<Self, Error> {
         params.validate()?;
         let rest = params.unstretched_length / params.segments as f64;
         Ok(Self {
@@ -497,7 +442,7 @@ impl LumpedCable {
         segments: usize,
         mass_damping: f64,
         axial_damping: f64,
-    ) -> Result<Self, LumpedCableError> {
+    ) -> Result<Self, Error> {
         let p = cable.properties();
         Self::new(LumpedCableParams {
             span: cable.span(),
@@ -630,10 +575,7 @@ impl LumpedCable {
     /// // Lumping the weight at the nodes costs O(l_r²): 0.2 mm of sag with 80 segments.
     /// assert!((state.midspan_sag() - 2.5).abs() < 1e-3);
     /// ```
-    pub fn static_state(
-        &self,
-        load: Option<StationaryMass>,
-    ) -> Result<CableState, LumpedCableError> {
+    pub fn static_state(&self, load: Option<StationaryMass>) -> Result<CableState, Error> {
         let q0 = self.initial_positions();
         self.static_state_from(q0, load)
     }
@@ -642,7 +584,7 @@ impl LumpedCable {
         &self,
         mut q: Vec<f64>,
         load: Option<StationaryMass>,
-    ) -> Result<CableState, LumpedCableError> {
+    ) -> Result<CableState, Error> {
         let load = self.validate_stationary(load)?;
         let n = self.n_dofs();
         let g = self.params.gravity;
@@ -671,7 +613,7 @@ impl LumpedCable {
             k.clear();
             self.add_tangent(&q, &q, 1.0, 0.0, &mut k);
             k.factorize()
-                .map_err(|row| LumpedCableError::Singular { time_s: 0.0, row })?;
+                .map_err(|row| Error::LumpedSingular { time_s: 0.0, row })?;
             let mut dq = r.clone();
             k.solve_in_place(&mut dq);
             let mut step = 1.0;
@@ -699,7 +641,7 @@ impl LumpedCable {
         if norm <= 1e3 * tol {
             return Ok(self.to_state(&q, &vec![0.0; n]));
         }
-        Err(LumpedCableError::StaticNotConverged {
+        Err(Error::LumpedStaticNotConverged {
             iterations: MAX_ITER,
             residual_n: norm,
         })
@@ -929,7 +871,7 @@ impl LumpedCable {
         state: &CableState,
         load: Option<StationaryMass>,
         count: usize,
-    ) -> Result<(Vec<LumpedMode>, Vec<f64>), LumpedCableError> {
+    ) -> Result<(Vec<LumpedMode>, Vec<f64>), Error> {
         let load = self.validate_stationary(load)?;
         let (q, _) = self.split_state(state);
         let n = self.n_dofs();
@@ -942,7 +884,8 @@ impl LumpedCable {
         });
         self.add_mass(&mut m, weights);
         let count = count.min(n / 2);
-        let in_plane_omega2 = lowest_eigenvalues(&k, &m, LOAD_BANDWIDTH, count, 0.0).map_err(eigen_error)?;
+        let in_plane_omega2 =
+            lowest_eigenvalues(&k, &m, LOAD_BANDWIDTH, count, 0.0).map_err(eigen_error)?;
         let mut modes = Vec::with_capacity(count);
         for &lam in &in_plane_omega2 {
             let vector = inverse_iteration(&k, &m, LOAD_BANDWIDTH, lam).map_err(eigen_error)?;
@@ -1058,13 +1001,13 @@ impl LumpedCable {
         load: Option<StationaryMass>,
         duration: f64,
         max_step: f64,
-    ) -> Result<FreeResponse, LumpedCableError> {
+    ) -> Result<FreeResponse, Error> {
         require_non_negative("duration", duration, "s")?;
         require_positive("max_step", max_step, "s")?;
         let load = self.validate_stationary(load)?;
         let steps = (duration / max_step).ceil();
         if steps > 5e6 {
-            return Err(LumpedCableError::TooManySteps {
+            return Err(Error::LumpedTooManySteps {
                 steps,
                 limit: 5_000_000,
             });
@@ -1110,7 +1053,7 @@ impl LumpedCable {
         dt: f64,
         load: Option<SegmentLoad>,
         work: &mut StepWork,
-    ) -> Result<usize, LumpedCableError> {
+    ) -> Result<usize, Error> {
         let n = self.n_dofs();
         let StepWork {
             q1,
@@ -1166,7 +1109,7 @@ impl LumpedCable {
                 r[i] -= dt * f[i];
             }
             if r.iter().any(|x| !x.is_finite()) {
-                return Err(LumpedCableError::NonFinite { time_s: t0 });
+                return Err(Error::LumpedNonFinite { time_s: t0 });
             }
             // Modified Newton: one factorisation per step, refreshed when the last update
             // shrank by less than REFRESH_RATIO (the Jacobian has drifted from the iterate).
@@ -1184,7 +1127,7 @@ impl LumpedCable {
                     self.add_load_jacobian(l, dt, jac);
                 }
                 jac.factorize()
-                    .map_err(|row| LumpedCableError::Singular { time_s: t0, row })?;
+                    .map_err(|row| Error::LumpedSingular { time_s: t0, row })?;
             }
             jac.solve_in_place(r);
             let mut update: f64 = 0.0;
@@ -1193,7 +1136,7 @@ impl LumpedCable {
                 update = update.max(r[i].abs());
             }
             if !update.is_finite() {
-                return Err(LumpedCableError::NonFinite { time_s: t0 });
+                return Err(Error::LumpedNonFinite { time_s: t0 });
             }
             // Converged, or stalled at the round-off floor (axial forces of size EA·ε carry
             // ~1e-16 EA of noise into the transverse equations; the update stops shrinking).
@@ -1208,7 +1151,7 @@ impl LumpedCable {
                 return Ok(iter + 1);
             }
         }
-        Err(LumpedCableError::StepNotConverged {
+        Err(Error::LumpedStepNotConverged {
             time_s: t0,
             iterations: MAX_ITER,
             update_m_per_s: last_update,
@@ -1367,7 +1310,7 @@ impl LumpedCable {
         mass: f64,
         motion: &LoadMotion,
         settings: &SimulationSettings,
-    ) -> Result<MovingMassResponse, LumpedCableError> {
+    ) -> Result<MovingMassResponse, Error> {
         require_non_negative("load_mass", mass, "kg")?;
         settings.validate()?;
         motion.validate(self.params.unstretched_length)?;
@@ -1376,7 +1319,7 @@ impl LumpedCable {
         let t_end = t_motion + settings.settle_time;
         let estimate = t_end / settings.max_step + self.params.segments as f64;
         if estimate > settings.max_steps as f64 {
-            return Err(LumpedCableError::TooManySteps {
+            return Err(Error::LumpedTooManySteps {
                 steps: estimate,
                 limit: settings.max_steps,
             });
@@ -1585,10 +1528,10 @@ fn add_pair_block(m: &mut BandedMatrix, a: Option<usize>, b: Option<usize>, bloc
 }
 
 /// A failed eigen solve of the static state (no time: it happens before any step).
-fn eigen_error(e: EigenFailure) -> LumpedCableError {
+fn eigen_error(e: EigenFailure) -> Error {
     match e {
-        EigenFailure::Singular { row } => LumpedCableError::Singular { time_s: 0.0, row },
-        EigenFailure::NonFinite => LumpedCableError::NonFinite { time_s: 0.0 },
+        EigenFailure::Singular { row } => Error::LumpedSingular { time_s: 0.0, row },
+        EigenFailure::NonFinite => Error::LumpedNonFinite { time_s: 0.0 },
     }
 }
 

@@ -2,6 +2,7 @@
 
 use super::*;
 use crate::cable::irvine::IrvineCable;
+use crate::error::Error;
 use std::f64::consts::PI;
 
 /// Thesis Table 1 / Table 4 steel rod: r = 0.025 m, E = 180 GPa, ρ = 7847 kg/m³.
@@ -349,7 +350,7 @@ fn bad_inputs_are_rejected_with_names() {
         distance: 10.0,
     };
     match cable.simulate_moving_mass(90.0, &bad_speed, &settings) {
-        Err(LumpedCableError::Parameter(e)) => assert_eq!(e.name, "speed"),
+        Err(Error::Parameter(e)) => assert_eq!(e.name, "speed"),
         other => panic!("{other:?}"),
     }
     let past_end = LoadMotion::ConstantSpeed {
@@ -358,7 +359,7 @@ fn bad_inputs_are_rejected_with_names() {
         distance: 100.0,
     };
     match cable.simulate_moving_mass(90.0, &past_end, &settings) {
-        Err(LumpedCableError::Parameter(e)) => assert_eq!(e.name, "start + distance"),
+        Err(Error::Parameter(e)) => assert_eq!(e.name, "start + distance"),
         other => panic!("{other:?}"),
     }
     let tiny_steps = SimulationSettings {
@@ -372,12 +373,12 @@ fn bad_inputs_are_rejected_with_names() {
     };
     assert!(matches!(
         cable.simulate_moving_mass(90.0, &ok_motion, &tiny_steps),
-        Err(LumpedCableError::TooManySteps { .. })
+        Err(Error::LumpedTooManySteps { .. })
     ));
     let mut params = *cable.params();
     params.segments = 1;
     assert_eq!(
         LumpedCable::new(params).unwrap_err(),
-        LumpedCableError::Parameter(ParameterError::new("segments", 1.0, "", "[2, 1000000]"))
+        Error::Parameter(ParameterError::new("segments", 1.0, "", "[2, 1000000]"))
     );
 }
