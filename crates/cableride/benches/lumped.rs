@@ -3,17 +3,13 @@
 
 use cableride::cable::lumped::{LoadMotion, LumpedCable, SimulationSettings};
 use cableride::cable::{CableProperties, ElasticCatenary};
+use cableride::reference;
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 
 /// Thesis Table 1 steel rod (r = 0.025 m, E = 180 GPa, 7847 kg/m³), the case of the tests.
 fn thesis_rod() -> CableProperties {
-    let area = std::f64::consts::PI * 0.025_f64.powi(2);
-    CableProperties {
-        mass_per_length: 7847.0 * area,
-        axial_stiffness: 180e9 * area,
-        gravity: 9.81,
-    }
+    reference::thesis_rod_properties(reference::ROUNDED_STEEL_MASS_DENSITY)
 }
 
 /// ASTER570 all-aluminium-alloy conductor (μ = 1.571 kg/m, EA = 3.65e7 N; physics.md §5).

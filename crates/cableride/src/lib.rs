@@ -14,6 +14,7 @@ pub mod error;
 pub mod numerics;
 pub mod ode;
 pub mod path;
+pub mod reference;
 pub mod robot;
 pub mod rocking;
 pub mod scenario;

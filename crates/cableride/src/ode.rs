@@ -19,6 +19,7 @@
 //! interpolates the solution anywhere inside the step.
 
 mod dop853;
+pub mod rk4;
 
 use crate::error::{ParameterError, require_positive};
 use core::cell::OnceCell;
@@ -418,19 +419,7 @@ pub fn integrate<const N: usize, S: System<N>>(
                 };
                 let hh = t_next - t;
                 let (y_new, f_new, stages) = if settings.method == Method::Rk4 {
-                    let k2 = system.derivative(t + 0.5 * hh, &axpy(&y, hh, &[(0.5, &f)]));
-                    let k3 = system.derivative(t + 0.5 * hh, &axpy(&y, hh, &[(0.5, &k2)]));
-                    let k4 = system.derivative(t + hh, &axpy(&y, hh, &[(1.0, &k3)]));
-                    let y_new = axpy(
-                        &y,
-                        hh,
-                        &[
-                            (1.0 / 6.0, &f),
-                            (1.0 / 3.0, &k2),
-                            (1.0 / 3.0, &k3),
-                            (1.0 / 6.0, &k4),
-                        ],
-                    );
+                    let y_new = rk4::step_fixed(system, t, &y, &f, hh);
                     let f_new = system.derivative(t_next, &y_new);
                     run.statistics.rhs_evaluations += 4;
                     (y_new, f_new, None)

@@ -1,9 +1,11 @@
 //! Validation of the inextensible catenary against closed forms, independent quadrature and
 //! finite differences (physics.md §1).
 
-use cableride::cable::{Catenary, CatenaryError};
+use cableride::Error;
+use cableride::cable::Catenary;
 use cableride::numerics::gauss_legendre;
 use cableride::path::Path;
+use cableride::reference::TABLE2_SET1_SPAN;
 use proptest::prelude::*;
 
 /// Sag-to-span ratios spanning the required range 1e-6 ..= 1 and beyond.
@@ -17,7 +19,7 @@ fn rel(a: f64, b: f64) -> f64 {
 fn sag_equation_holds_to_1e_12() {
     // Defining equation s = a (cosh(L/2a) − 1), evaluated as 2a sinh²(L/4a) to avoid the
     // cancellation of cosh − 1 (an identity, not the library's code path).
-    for span in [1.0, 137.1, 457.2] {
+    for span in [1.0, TABLE2_SET1_SPAN, 457.2] {
         for r in RATIOS {
             let sag = r * span;
             let c = Catenary::from_span_sag(span, sag).unwrap();
@@ -49,14 +51,17 @@ fn arc_length_matches_independent_quadrature() {
 #[test]
 fn inverse_arc_length_round_trips() {
     for r in RATIOS {
-        let c = Catenary::from_span_sag(137.1, 137.1 * r).unwrap();
+        let c = Catenary::from_span_sag(TABLE2_SET1_SPAN, TABLE2_SET1_SPAN * r).unwrap();
         for i in 0..=100 {
-            let x = 137.1 * i as f64 / 100.0;
+            let x = TABLE2_SET1_SPAN * i as f64 / 100.0;
             let back = c.x_at_arc_length(c.arc_length_to(x));
-            assert!((back - x).abs() < 1e-9 * 137.1, "s/L {r}, x {x}: {back}");
+            assert!(
+                (back - x).abs() < 1e-9 * TABLE2_SET1_SPAN,
+                "s/L {r}, x {x}: {back}"
+            );
             let p = c.point_at_arc_length(c.arc_length_to(x));
-            assert!((p.x - x).abs() < 1e-9 * 137.1);
-            assert!((p.y - c.height(x)).abs() < 1e-9 * 137.1);
+            assert!((p.x - x).abs() < 1e-9 * TABLE2_SET1_SPAN);
+            assert!((p.y - c.height(x)).abs() < 1e-9 * TABLE2_SET1_SPAN);
         }
     }
 }
@@ -129,12 +134,12 @@ fn level_span_is_symmetric() {
 
 #[test]
 fn constructions_agree_with_each_other() {
-    let c = Catenary::from_span_sag(137.1, 2.5).unwrap();
-    let by_length = Catenary::from_span_length(137.1, c.length()).unwrap();
+    let c = Catenary::from_span_sag(TABLE2_SET1_SPAN, 2.5).unwrap();
+    let by_length = Catenary::from_span_length(TABLE2_SET1_SPAN, c.length()).unwrap();
     assert!(rel(by_length.a(), c.a()) < 1e-9);
     assert!(rel(by_length.sag(), 2.5) < 1e-9);
     let by_length_sag = Catenary::from_length_sag(c.length(), 2.5).unwrap();
-    assert!(rel(by_length_sag.span(), 137.1) < 1e-12);
+    assert!(rel(by_length_sag.span(), TABLE2_SET1_SPAN) < 1e-12);
     assert!(rel(by_length_sag.a(), c.a()) < 1e-10);
 }
 
@@ -195,15 +200,15 @@ fn inclined_reduces_to_level_at_zero_height() {
 
 #[test]
 fn straight_path_and_catenary_path_agree_on_length() {
-    let c = Catenary::from_span_sag(137.1, 2.5).unwrap();
+    let c = Catenary::from_span_sag(TABLE2_SET1_SPAN, 2.5).unwrap();
     assert!(rel(Path::length(&c), c.length()) < 1e-15);
     let end = c.point_at(c.length());
-    assert!((end.x - 137.1).abs() < 1e-9);
+    assert!((end.x - TABLE2_SET1_SPAN).abs() < 1e-9);
 }
 
-fn param_name(e: CatenaryError) -> String {
+fn param_name(e: Error) -> String {
     match e {
-        CatenaryError::Parameter(p) => p.name,
+        Error::Parameter(p) => p.name,
         other => panic!("expected a parameter error, got {other}"),
     }
 }

@@ -7,18 +7,23 @@ use crate::output::{emit, emit_json};
 use anyhow::bail;
 use cableride::cable::{Catenary, CatenaryError};
 use cableride::error::require_positive;
+use cableride::reference;
 use serde_json::json;
 use std::path::PathBuf;
 
-/// Thesis Table 1 / Table 2 set 1: 450 ft ≈ 137.1 m span, 8.1 ft ≈ 2.5 m sag.
-const TABLE1_SPAN_M: f64 = 137.1;
-const TABLE1_SAG_M: f64 = 2.5;
+/// The 450 ft span as Table 2 set 1 prints it (137.1 m), 8.1 ft ≈ 2.5 m sag (reference.rs
+/// names the three printings of this span).
+const TABLE1_SPAN_M: f64 = reference::TABLE2_SET1_SPAN;
+const TABLE1_SAG_M: f64 = reference::TABLE1_SAG;
 /// Thesis Table 1 conductor: solid steel rod, radius 0.025 m, mass density 7847 kg/m³
-/// (the 76 980 N/m³ weight density of Table 4 divided by 9.81 m/s²): μ = π r² ρ.
-const TABLE1_MASS_PER_LENGTH: f64 = std::f64::consts::PI * 0.025 * 0.025 * 7847.0;
+/// (the 76 980 N/m³ weight density of Table 4 divided by 9.81 m/s², rounded): μ = π r² ρ.
+const TABLE1_MASS_PER_LENGTH: f64 = std::f64::consts::PI
+    * reference::TABLE1_RADIUS
+    * reference::TABLE1_RADIUS
+    * reference::ROUNDED_STEEL_MASS_DENSITY;
 
 /// Flags of `cableride catenary`. Give two of `--span`, `--sag`, `--length` (or none for the
-/// thesis's Table 1 span: 137.1 m, sag 2.5 m).
+/// thesis's 450 ft span as Table 2 set 1 prints it: 137.1 m, sag 2.5 m).
 #[derive(clap::Args, Debug)]
 pub struct Args {
     /// Horizontal distance between the supports, m.

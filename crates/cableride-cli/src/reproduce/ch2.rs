@@ -11,6 +11,7 @@ use cableride::cable::case::{Case, CaseOverrides};
 use cableride::cable::compare::compare;
 use cableride::cable::response::{ModelResponse, ResponseModel, ResponseOptions, respond};
 use cableride::cable::two_spring::{StiffnessModel, TwoSpringModel};
+use cableride::reference::ACROBATIC_SPAN;
 
 pub(super) fn figures() -> Vec<(&'static str, &'static [&'static str], Generator)> {
     vec![
@@ -409,11 +410,16 @@ fn fig30() -> anyhow::Result<Figure> {
 
 /// Thesis Fig. 32–35 cases: (id, distance to the clamp m, speed m/s).
 fn acrobatic(id: &str, distance: f64, speed: f64) -> anyhow::Result<Figure> {
-    let c = case("table1", Some(137.16), Some(speed), Some(distance))?;
+    let c = case("table1", Some(ACROBATIC_SPAN), Some(speed), Some(distance))?;
     let published = run_model(ResponseModel::TwoSpring, &c, &numerics(50))?;
     let corrected = run_model(ResponseModel::TwoSpringCorrected, &c, &numerics(50))?;
     let printed = run_model(ResponseModel::BeamAsPublished, &c, &numerics(1))?;
-    let vs_printed = compare(&printed.trajectory, &published.trajectory, 137.16, 2001)?;
+    let vs_printed = compare(
+        &printed.trajectory,
+        &published.trajectory,
+        ACROBATIC_SPAN,
+        2001,
+    )?;
     let (x, y) = thin(
         &published.trajectory.load_x,
         &published.trajectory.deflection_down,
@@ -491,7 +497,7 @@ fn fig35() -> anyhow::Result<Figure> {
 }
 
 fn rmse_surface(id: &str, speed: f64) -> anyhow::Result<Figure> {
-    let spans = [137.16, 200.0, 300.0, 400.0, 472.0];
+    let spans = [ACROBATIC_SPAN, 200.0, 300.0, 400.0, 472.0];
     let distances = [2.0, 2.5, 3.0, 3.5];
     let mut z = vec![vec![f64::NAN; spans.len()]; distances.len()];
     let (mut sp, mut ds, mut rm, mut pct, mut rm17) = (vec![], vec![], vec![], vec![], vec![]);

@@ -439,4 +439,23 @@ mod tests {
         assert!(ratio > 0.995 && ratio < 1.11, "{ratio}");
         assert!(many.max_abs_deflection() > 10.0 * one.max_abs_deflection());
     }
+
+    /// Issue 12 bug: `ModalOptions.modes` was silently ignored (the model's N used instead).
+    #[test]
+    fn response_refuses_a_number_of_modes_other_than_the_models() {
+        let p = preset("table4").unwrap();
+        let beam = BeamModel::new(&p.conductor, 4).unwrap();
+        let e = beam
+            .response(
+                &p.load,
+                ModalOptions {
+                    modes: 50,
+                    ..ModalOptions::default()
+                },
+            )
+            .unwrap_err();
+        assert_eq!(e.name, "modes");
+        assert_eq!(e.value, 50.0);
+        assert!(beam.response(&p.load, beam.modal_options()).is_ok());
+    }
 }

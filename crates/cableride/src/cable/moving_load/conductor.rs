@@ -32,8 +32,8 @@ use crate::error::{ParameterError, require_non_negative, require_positive};
 use std::f64::consts::PI;
 
 /// Steel mass density implied by the thesis's Table 4 weight density, kg/m³
-/// (76980 N/m³ / 9.81 m/s², physics.md §3).
-pub const THESIS_STEEL_MASS_DENSITY: f64 = 76980.0 / STANDARD_GRAVITY;
+/// (76980 N/m³ / 9.81 m/s², physics.md §3; defined in [`crate::reference`]).
+pub use crate::reference::THESIS_STEEL_MASS_DENSITY;
 
 /// Mass density ρ = γ / g, kg/m³, from a weight density γ (N/m³) and gravity g (m/s²).
 ///
@@ -269,44 +269,12 @@ impl Preset {
     }
 }
 
-/// Thesis Table 1 radius (0.025 m), Young's modulus (180 GPa) and load mass (90 kg).
-const TABLE1_RADIUS: f64 = 0.025;
-const THESIS_YOUNGS_MODULUS: f64 = 180e9;
-const THESIS_LOAD_MASS: f64 = 90.0;
-const THESIS_LOWEST_SPEED: f64 = 0.3;
-
-/// Table 2 (thesis §2.2), metres as printed: (span, sag).
-pub const TABLE2_SETS: [(f64, f64); 7] = [
-    (137.1, 2.5),
-    (198.1, 5.0),
-    (228.6, 6.8),
-    (259.0, 8.2),
-    (289.6, 10.2),
-    (350.5, 15.3),
-    (457.2, 23.8),
-];
-
-/// Table 4 has no sag; the two spring-mass model needs one, so Table 1's sag-to-span ratio
-/// (2.5 / 137) is used: 131 × 2.5 / 137 = 2.39 m.
-const TABLE4_SPAN: f64 = 131.0;
-const TABLE4_SAG: f64 = TABLE4_SPAN * 2.5 / 137.0;
-
-fn rod(span: f64, sag: f64, radius: f64) -> Conductor {
-    let area = PI * radius * radius;
-    Conductor {
-        span,
-        sag,
-        area,
-        second_moment_of_area: 0.25 * PI * radius.powi(4),
-        youngs_modulus: THESIS_YOUNGS_MODULUS,
-        mass_density: THESIS_STEEL_MASS_DENSITY,
-        damping_ratio: 0.0,
-    }
-}
-
-fn thesis_load(span: f64) -> MovingLoad {
-    MovingLoad::whole_span(THESIS_LOAD_MASS, THESIS_LOWEST_SPEED, span)
-}
+/// Table 2 (thesis §2.2), metres as printed: (span, sag) (defined in [`crate::reference`]).
+pub use crate::reference::TABLE2_SETS;
+use crate::reference::{
+    TABLE1_RADIUS, TABLE1_SAG, TABLE1_SPAN, TABLE4_RADIUS, TABLE4_SAG, TABLE4_SPAN, thesis_load,
+    thesis_rod as rod,
+};
 
 /// Every named preset, in a fixed order:
 ///
@@ -323,8 +291,8 @@ pub fn presets() -> Vec<Preset> {
         name: "table1",
         description: "thesis Table 1: 137 m span, 2.5 m sag, steel rod r = 0.025 m, E = 180 GPa, \
                       90 kg (density 7847 kg/m³ from Table 4)",
-        conductor: rod(137.0, 2.5, TABLE1_RADIUS),
-        load: thesis_load(137.0),
+        conductor: rod(TABLE1_SPAN, TABLE1_SAG, TABLE1_RADIUS),
+        load: thesis_load(TABLE1_SPAN),
     }];
     const SET_NAMES: [&str; 7] = [
         "table2-set1",
@@ -358,7 +326,7 @@ pub fn presets() -> Vec<Preset> {
         name: "table4",
         description: "thesis Table 4: 131 m steel rod r = 0.05 m, E = 180 GPa, 76980 N/m³ \
                       (7847 kg/m³), 90 kg; sag 2.39 m assumed (Table 1's sag/span ratio)",
-        conductor: rod(TABLE4_SPAN, TABLE4_SAG, 0.05),
+        conductor: rod(TABLE4_SPAN, TABLE4_SAG, TABLE4_RADIUS),
         load: thesis_load(TABLE4_SPAN),
     });
     all.extend(real_conductor_presets());
@@ -464,33 +432,20 @@ mod tests {
 /// stiffness: I is that of a solid rod of the same area (π r⁴/4 with A = π r²), an upper bound
 /// used only by the beam model.
 pub fn real_conductor_presets() -> Vec<Preset> {
-    let stranded = |area: f64, mass_per_length: f64, youngs_modulus: f64| Conductor {
-        span: 137.0,
-        sag: 2.5,
-        area,
-        second_moment_of_area: area * area / (4.0 * PI),
-        youngs_modulus,
-        mass_density: mass_per_length / area,
-        damping_ratio: 0.0,
-    };
     vec![
         Preset {
             name: "aster570",
             description: "ASTER 570 all-aluminium-alloy conductor (61 × 3.45 mm, 570.22 mm², \
                           1.571 kg/m, E = 64 GPa) on Table 1's 137 m span, 2.5 m sag, 90 kg",
-            conductor: stranded(570.22e-6, 1.571, 64e9),
-            load: thesis_load(137.0),
+            conductor: crate::reference::aster570(),
+            load: thesis_load(TABLE1_SPAN),
         },
         Preset {
             name: "drake",
             description: "ACSR Drake 795 kcmil 26/7 (468.45 mm², 1.6266 kg/m, E = 77 GPa; \
                           CPUC GO 95 Table 23) on Table 1's 137 m span, 2.5 m sag, 90 kg",
-            conductor: stranded(
-                468.45e-6,
-                1.093 * 4.448_221_615_260_5 / 9.80665 / 0.3048,
-                77e9,
-            ),
-            load: thesis_load(137.0),
+            conductor: crate::reference::drake(),
+            load: thesis_load(TABLE1_SPAN),
         },
     ]
 }

@@ -31,6 +31,8 @@ use crate::cable::compare::LoadTrajectory;
 use crate::cable::conductor::MovingLoad;
 use crate::error::ParameterError;
 use crate::numerics::sdof::decayed_cos_sin;
+use crate::ode::rk4::{self, DynSystem, Rk4Workspace};
+use core::cell::RefCell;
 use std::f64::consts::PI;
 
 /// Largest moving-mass work (RK4 steps × modes) per ride.
@@ -355,10 +357,6 @@ impl SimplySupported {
         let mut shapes = Workspace::new(n);
         let mut q = self.static_modes(weight, load.start_x);
         let mut p = vec![0.0; n];
-        let mut k_q = [vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]];
-        let mut k_p = [vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]];
-        let mut q_tmp = vec![0.0; n];
-        let mut p_tmp = vec![0.0; n];
         let mut time = Vec::with_capacity(points);
         let mut load_x = Vec::with_capacity(points);
         let mut deflection = Vec::with_capacity(points);
@@ -393,64 +391,22 @@ impl SimplySupported {
             &mut deflection,
             &mut half,
         );
-        let rhs = |t: f64,
-                   q: &[f64],
-                   p: &[f64],
-                   shapes: &mut Workspace,
-                   out_q: &mut [f64],
-                   out_p: &mut [f64]| {
-            let x = load.start_x + load.speed * t;
-            shapes.evaluate(PI * x / self.span, PI / self.span);
-            let v = load.speed;
-            let mut convective = 0.0;
-            for i in 0..n {
-                convective += 2.0 * v * shapes.dphi[i] * p[i] + v * v * shapes.ddphi[i] * q[i];
-            }
-            let point_force = weight - load.mass * convective;
-            // r = D(−2σ p − ω² q) + φ F_point, then M⁻¹ r by Sherman–Morrison.
-            let mut phi_r = 0.0;
-            let mut phi_phi = 0.0;
-            for i in 0..n {
-                let w2 = self.omegas[i] * self.omegas[i];
-                let r = diag * (-2.0 * self.damping_rate * p[i] - w2 * q[i])
-                    + shapes.phi[i] * point_force;
-                out_p[i] = r;
-                phi_r += shapes.phi[i] * r;
-                phi_phi += shapes.phi[i] * shapes.phi[i];
-            }
-            let correction = load.mass * phi_r / (diag + load.mass * phi_phi);
-            for i in 0..n {
-                out_p[i] = (out_p[i] - shapes.phi[i] * correction) / diag;
-                out_q[i] = p[i];
-            }
+        let system = MovingMass {
+            modes: self,
+            load,
+            weight,
+            diag,
+            shapes: RefCell::new(Workspace::new(n)),
         };
+        let mut state: Vec<f64> = q.iter().chain(&p).copied().collect();
+        let mut work = Rk4Workspace::new(2 * n);
         let mut t = 0.0;
         for k in 1..points {
             for s in 0..substeps {
                 let t0 = (k - 1) as f64 * dt_out + s as f64 * h;
-                let [k1q, k2q, k3q, k4q] = &mut k_q;
-                let [k1p, k2p, k3p, k4p] = &mut k_p;
-                rhs(t0, &q, &p, &mut shapes, k1q, k1p);
-                for i in 0..n {
-                    q_tmp[i] = q[i] + 0.5 * h * k1q[i];
-                    p_tmp[i] = p[i] + 0.5 * h * k1p[i];
-                }
-                rhs(t0 + 0.5 * h, &q_tmp, &p_tmp, &mut shapes, k2q, k2p);
-                for i in 0..n {
-                    q_tmp[i] = q[i] + 0.5 * h * k2q[i];
-                    p_tmp[i] = p[i] + 0.5 * h * k2p[i];
-                }
-                rhs(t0 + 0.5 * h, &q_tmp, &p_tmp, &mut shapes, k3q, k3p);
-                for i in 0..n {
-                    q_tmp[i] = q[i] + h * k3q[i];
-                    p_tmp[i] = p[i] + h * k3p[i];
-                }
-                rhs(t0 + h, &q_tmp, &p_tmp, &mut shapes, k4q, k4p);
-                for i in 0..n {
-                    q[i] += h / 6.0 * (k1q[i] + 2.0 * k2q[i] + 2.0 * k3q[i] + k4q[i]);
-                    p[i] += h / 6.0 * (k1p[i] + 2.0 * k2p[i] + 2.0 * k3p[i] + k4p[i]);
-                }
+                rk4::step(&system, t0, &mut state, h, &mut work);
             }
+            q.copy_from_slice(&state[..n]);
             t = k as f64 * dt_out;
             record(
                 t,
@@ -473,6 +429,7 @@ impl SimplySupported {
             load_x,
             deflection_down: deflection,
         };
+        p.copy_from_slice(&state[n..]);
         let final_state = q.into_iter().zip(p).collect();
         Ok(self.finish(load, trajectory, final_state, truncation_change))
     }
@@ -556,6 +513,57 @@ impl SimplySupported {
             residual_amplitude,
             residual_mode_amplitudes: amplitudes,
             left_span,
+        }
+    }
+}
+
+/// The coupled Galerkin equations of a moving mass on N modes as a first-order system in
+/// (q, p = q̇), 2N components, for the slice RK4: M(x) p' = D(−2σ p − ω² q) + φ F_point with
+/// M = D + m φ φᵀ inverted by Sherman–Morrison (module docs).
+struct MovingMass<'a> {
+    modes: &'a SimplySupported,
+    load: &'a MovingLoad,
+    weight: f64,
+    diag: f64,
+    shapes: RefCell<Workspace>,
+}
+
+impl DynSystem for MovingMass<'_> {
+    fn dimension(&self) -> usize {
+        2 * self.modes.omegas.len()
+    }
+
+    fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) {
+        let n = self.modes.omegas.len();
+        let (q, p) = y.split_at(n);
+        let (out_q, out_p) = dy.split_at_mut(n);
+        let load = self.load;
+        let span = self.modes.span;
+        let diag = self.diag;
+        let mut shapes = self.shapes.borrow_mut();
+        let x = load.start_x + load.speed * t;
+        shapes.evaluate(PI * x / span, PI / span);
+        let v = load.speed;
+        let mut convective = 0.0;
+        for i in 0..n {
+            convective += 2.0 * v * shapes.dphi[i] * p[i] + v * v * shapes.ddphi[i] * q[i];
+        }
+        let point_force = self.weight - load.mass * convective;
+        // r = D(−2σ p − ω² q) + φ F_point, then M⁻¹ r by Sherman–Morrison.
+        let mut phi_r = 0.0;
+        let mut phi_phi = 0.0;
+        for i in 0..n {
+            let w2 = self.modes.omegas[i] * self.modes.omegas[i];
+            let r = diag * (-2.0 * self.modes.damping_rate * p[i] - w2 * q[i])
+                + shapes.phi[i] * point_force;
+            out_p[i] = r;
+            phi_r += shapes.phi[i] * r;
+            phi_phi += shapes.phi[i] * shapes.phi[i];
+        }
+        let correction = load.mass * phi_r / (diag + load.mass * phi_phi);
+        for i in 0..n {
+            out_p[i] = (out_p[i] - shapes.phi[i] * correction) / diag;
+            out_q[i] = p[i];
         }
     }
 }

@@ -256,4 +256,28 @@ mod tests {
         assert!(g1 > 1e-4, "{g1}");
         assert!((g1 / g2 - 10.0).abs() < 2.0, "{g1} {g2}");
     }
+
+    /// Issue 12 bug: `ModalOptions.modes` was silently ignored (the model's N used instead).
+    #[test]
+    fn response_refuses_a_number_of_modes_other_than_the_models() {
+        let p = preset("table1").unwrap();
+        let string = StringModel::new(&p.conductor, 9.81, 6).unwrap();
+        let options = ModalOptions {
+            modes: 7,
+            points: 11,
+            ..ModalOptions::default()
+        };
+        let e = string.response(&p.load, options).unwrap_err();
+        assert_eq!(e.name, "modes");
+        let ok = string
+            .response(
+                &p.load,
+                ModalOptions {
+                    modes: 6,
+                    ..options
+                },
+            )
+            .unwrap();
+        assert_eq!(ok.modes, 6);
+    }
 }

@@ -50,6 +50,7 @@ use crate::error::Error;
 use crate::error::{ParameterError, require_non_negative, require_positive};
 pub use crate::numerics::sdof::propagate_segment;
 use crate::numerics::sdof::{free_vibration_semi_amplitude, small_sin_cos};
+use crate::ode::rk4::{self, DynSystem, Rk4Workspace};
 
 /// Largest number of stepping segments (or continuous-model output samples) per ride.
 const MAX_SEGMENTS: f64 = 1e7;
@@ -539,17 +540,18 @@ impl TwoSpringModel {
         }
         let outputs = outputs as usize;
         let d = load.distance / outputs as f64;
-        let weight = self.mass * self.gravity;
-        let rhs = |t: f64, y: f64, v: f64| -> (f64, f64) {
-            let stiffness = self.stiffness(load.start_x + load.speed * t);
-            let c = self.damping_coefficient(stiffness);
-            (v, (weight - c * v - stiffness * y) / self.mass)
+        let ride = ContinuousRide {
+            model: self,
+            load,
+            weight: self.mass * self.gravity,
         };
+        let mut work = Rk4Workspace::new(2);
         let mut time = vec![0.0];
         let mut load_x = vec![load.start_x];
         let mut deflection = vec![self.static_deflection(load.start_x)];
         let mut velocity = vec![0.0];
-        let (mut t, mut y, mut v) = (0.0, deflection[0], 0.0);
+        let mut t = 0.0;
+        let mut state = [deflection[0], 0.0];
         for k in 1..=outputs {
             let t_end = d * k as f64 / load.speed;
             while t < t_end {
@@ -560,18 +562,13 @@ impl TwoSpringModel {
                     .omega(x_now)
                     .max(self.omega((x_now + 0.5 * d).min(load.end_x())));
                 let h = (1.0 / (steps_per_radian * omega)).min(t_end - t);
-                let (k1y, k1v) = rhs(t, y, v);
-                let (k2y, k2v) = rhs(t + 0.5 * h, y + 0.5 * h * k1y, v + 0.5 * h * k1v);
-                let (k3y, k3v) = rhs(t + 0.5 * h, y + 0.5 * h * k2y, v + 0.5 * h * k2v);
-                let (k4y, k4v) = rhs(t + h, y + h * k3y, v + h * k3v);
-                y += h / 6.0 * (k1y + 2.0 * k2y + 2.0 * k3y + k4y);
-                v += h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+                rk4::step(&ride, t, &mut state, h, &mut work);
                 t = if t_end - t <= h { t_end } else { t + h };
             }
             time.push(t_end);
             load_x.push(load.start_x + d * k as f64);
-            deflection.push(y);
-            velocity.push(v);
+            deflection.push(state[0]);
+            velocity.push(state[1]);
         }
         Ok(self.finish(
             LoadTrajectory {
@@ -602,6 +599,29 @@ impl TwoSpringModel {
             residual_amplitude,
             final_static_deflection: self.static_deflection(end_x),
         }
+    }
+}
+
+/// The continuous two spring-mass ride m ÿ + c(x) ẏ + K(x₀ + v t) y = m g as a first-order
+/// system in (y, ẏ) for the slice RK4.
+struct ContinuousRide<'a> {
+    model: &'a TwoSpringModel,
+    load: &'a MovingLoad,
+    weight: f64,
+}
+
+impl DynSystem for ContinuousRide<'_> {
+    fn dimension(&self) -> usize {
+        2
+    }
+
+    fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) {
+        let stiffness = self
+            .model
+            .stiffness(self.load.start_x + self.load.speed * t);
+        let c = self.model.damping_coefficient(stiffness);
+        dy[0] = y[1];
+        dy[1] = (self.weight - c * y[1] - stiffness * y[0]) / self.model.mass;
     }
 }
 
@@ -1042,5 +1062,49 @@ mod tests {
             .unwrap();
         assert_eq!(r.trajectory.deflection_down[0], 0.0);
         assert!(r.trajectory.deflection_down.iter().all(|y| y.is_finite()));
+    }
+
+    /// Issue 12 bug: `TwoSpringModel::new` took a mass and g and then ignored the load's; now
+    /// the model takes them from the load, and a ride with another mass or g is refused.
+    #[test]
+    fn the_model_uses_the_loads_mass_and_gravity() {
+        let p = preset("table1").unwrap();
+        let light = MovingLoad {
+            mass: 45.0,
+            ..p.load
+        };
+        let m = TwoSpringModel::new(&p.conductor, &light, StiffnessModel::AsPublished).unwrap();
+        assert_eq!(m.mass(), 45.0);
+        // Static deflection m g / K: half the load, half the deflection.
+        let heavy =
+            TwoSpringModel::new(&p.conductor, &p.load, StiffnessModel::AsPublished).unwrap();
+        let ratio = m.static_deflection(60.0) / heavy.static_deflection(60.0);
+        assert!((ratio - 0.5).abs() < 1e-15, "{ratio}");
+        let ride = MovingLoad {
+            start_x: 60.0,
+            distance: 1.0,
+            ..p.load
+        };
+        let e = m
+            .response_stepped(&ride, SteppingOptions::default())
+            .unwrap_err();
+        assert!(
+            matches!(&e, Error::Parameter(q) if q.name == "load_mass"),
+            "{e}"
+        );
+        let e = m
+            .response_stepped(
+                &MovingLoad {
+                    mass: 45.0,
+                    gravity: 9.8,
+                    ..ride
+                },
+                SteppingOptions::default(),
+            )
+            .unwrap_err();
+        assert!(
+            matches!(&e, Error::Parameter(q) if q.name == "gravity"),
+            "{e}"
+        );
     }
 }

@@ -557,14 +557,9 @@ mod tests {
     use super::*;
 
     fn thesis_rod() -> CableProperties {
-        // Thesis Table 1 / Table 4 steel rod: r = 0.025 m, E = 180 GPa, mass density
-        // 76980 N/m³ / 9.81 = 7847 kg/m³ (physics.md §3).
-        let area = std::f64::consts::PI * 0.025_f64.powi(2);
-        CableProperties {
-            mass_per_length: 7847.0 * area,
-            axial_stiffness: 180e9 * area,
-            gravity: 9.81,
-        }
+        // Thesis Table 1 steel rod: r = 0.025 m, E = 180 GPa, mass density
+        // 76980 N/m³ / 9.81 ≈ 7847 kg/m³ (physics.md §3; reference.rs).
+        crate::reference::thesis_rod_properties(crate::reference::ROUNDED_STEEL_MASS_DENSITY)
     }
 
     #[test]

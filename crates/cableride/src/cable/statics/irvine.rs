@@ -227,7 +227,6 @@ pub fn symmetric_root(lambda2: f64, k: usize) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::cable::CableProperties;
 
     /// A cable whose λ² is exactly `lambda2` (EA chosen from the definition).
     fn with_lambda2(lambda2: f64) -> IrvineCable {
@@ -292,12 +291,8 @@ mod tests {
     #[test]
     fn linear_point_load_matches_the_exact_elastic_catenary_for_small_loads() {
         // Thesis Table 1 rod; a load of 1 % of the cable weight at x/L = 0.3.
-        let area = PI * 0.025_f64.powi(2);
-        let props = CableProperties {
-            mass_per_length: 7847.0 * area,
-            axial_stiffness: 180e9 * area,
-            gravity: 9.81,
-        };
+        let props =
+            crate::reference::thesis_rod_properties(crate::reference::ROUNDED_STEEL_MASS_DENSITY);
         let exact = ElasticCatenary::from_span_sag(&props, 137.0, 2.5).unwrap();
         let irvine = IrvineCable::from_elastic(&exact);
         let weight = props.weight_per_length() * 137.0;

@@ -5,14 +5,9 @@ use crate::cable::irvine::IrvineCable;
 use crate::error::Error;
 use std::f64::consts::PI;
 
-/// Thesis Table 1 / Table 4 steel rod: r = 0.025 m, E = 180 GPa, ρ = 7847 kg/m³.
+/// Thesis Table 1 steel rod: r = 0.025 m, E = 180 GPa, ρ = 7847 kg/m³ (reference.rs).
 fn thesis_rod() -> CableProperties {
-    let area = PI * 0.025_f64.powi(2);
-    CableProperties {
-        mass_per_length: 7847.0 * area,
-        axial_stiffness: 180e9 * area,
-        gravity: 9.81,
-    }
+    crate::reference::thesis_rod_properties(crate::reference::ROUNDED_STEEL_MASS_DENSITY)
 }
 
 fn rod_cable(segments: usize) -> (ElasticCatenary, LumpedCable) {
