@@ -46,13 +46,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         beam.residual_amplitude
     );
 
-    // 3. Lumped-mass cable (40 segments), the robot crossing the last 20 m of the Table 1
-    //    span at 0.43 m/s with 1 % damping.
+    // 3. Lumped-mass cable (40 segments), the robot riding 20 m up to mid-span of the Table 1
+    //    cable at 0.43 m/s with 1 % damping, then 5 s of residual vibration.
     let near_support = Case::from_preset(
         "table1",
         &CaseOverrides {
             speed: Some(0.43),
-            start_x: Some(reference::TABLE1_SPAN - 20.0),
+            start_x: Some(0.5 * reference::TABLE1_SPAN - 20.0),
+            distance: Some(20.0),
             damping_ratio: Some(0.01),
             ..CaseOverrides::default()
         },
@@ -68,7 +69,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     };
     let lumped = respond(ResponseModel::LumpedMass, &near_support, &lumped_options)?;
     println!(
-        "lumped mass (40 segments, last 20 m): max deflection under the load {:.4} m, \
+        "lumped mass (40 segments, 20 m to mid-span): max deflection under the load {:.4} m, \
          f1 = {:.4} Hz, residual {:.3e} m",
         lumped.trajectory.max_deflection_down(),
         lumped.fundamental_frequency_hz(),
