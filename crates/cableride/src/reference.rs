@@ -166,12 +166,15 @@ mod tests {
     #[test]
     fn the_450_ft_span_is_printed_three_ways() {
         // 450 ft × 0.3048 m/ft = 137.16 m; Table 1 rounds it to 137, Table 2 truncates it to
-        // 137.1.
-        assert!((450.0 * 0.3048 - ACROBATIC_SPAN).abs() < 1e-12);
-        assert!((ACROBATIC_SPAN - TABLE1_SPAN).abs() < 0.5);
-        assert!(ACROBATIC_SPAN - TABLE2_SET1_SPAN > 0.0 && ACROBATIC_SPAN - TABLE2_SET1_SPAN < 0.1);
-        // Table 4's assumed sag: 131 × 2.5 / 137 = 2.3905 m.
-        assert!((TABLE4_SAG - 2.3905).abs() < 1e-4);
+        // 137.1 (checked at compile time: all are constants).
+        const {
+            assert!((450.0 * 0.3048 - ACROBATIC_SPAN).abs() < 1e-12);
+            assert!((ACROBATIC_SPAN - TABLE1_SPAN).abs() < 0.5);
+            assert!(ACROBATIC_SPAN - TABLE2_SET1_SPAN > 0.0);
+            assert!(ACROBATIC_SPAN - TABLE2_SET1_SPAN < 0.1);
+            // Table 4's assumed sag: 131 × 2.5 / 137 = 2.3905 m.
+            assert!((TABLE4_SAG - 2.3905).abs() < 1e-4);
+        }
     }
 
     #[test]

@@ -8,6 +8,7 @@
 /// largest |u| still ahead, now or at the single turning point u̇ = 0, where
 /// v₀ C = (σ v₀ + ω² u₀) S, i.e. tanh(μt)/μ (over-damped) or t (critical) equals
 /// r = v₀ / (σ v₀ + ω² u₀).
+#[inline]
 pub(crate) fn free_vibration_semi_amplitude(
     mass: f64,
     damping: f64,
@@ -58,6 +59,7 @@ pub(crate) fn free_vibration_semi_amplitude(
 /// let (y, _v) = propagate_segment(m, 0.0, k, 0.0, 0.01, 0.0, quarter);
 /// assert!(y.abs() < 1e-15);
 /// ```
+#[inline]
 pub fn propagate_segment(
     mass: f64,
     damping: f64,
@@ -82,6 +84,7 @@ pub fn propagate_segment(
 /// rounding), the library `sin_cos` otherwise. Per-step phases ω d/v are mostly small
 /// (0.04 rad at mid-span for Table 1 at 0.3 m/s), where this is several times faster. The
 /// polynomials in θ² are evaluated in Estrin's scheme (short dependency chains).
+#[inline]
 pub(crate) fn small_sin_cos(theta: f64) -> (f64, f64) {
     if theta.abs() >= 0.25 {
         return theta.sin_cos();
@@ -117,6 +120,7 @@ pub(crate) fn small_sin_cos(theta: f64) -> (f64, f64) {
 }
 
 /// (e^{−σt} C, e^{−σt} S) for [`propagate_segment`].
+#[inline]
 pub(crate) fn decayed_cos_sin(sigma: f64, lambda2: f64, t: f64) -> (f64, f64) {
     let phase2 = lambda2 * t * t; // (λt)², negative when over-damped
     if phase2.abs() < 1e-6 {

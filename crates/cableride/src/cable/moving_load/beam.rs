@@ -395,31 +395,13 @@ mod tests {
             points: 101,
             ..beam.modal_options()
         };
-        let force = beam.response(&force_load, options).unwrap();
-        let peak = force.trajectory.max_abs_deflection();
         let gap = |mass: f64| {
-            let load = MovingLoad {
+            crate::cable::modal::inertia_gap(
+                |load, o| beam.response(load, o).unwrap(),
+                &force_load,
+                options,
                 mass,
-                gravity: force_load.weight() / mass,
-                ..force_load
-            };
-            let r = beam
-                .response(
-                    &load,
-                    ModalOptions {
-                        moving_mass: true,
-                        steps_per_radian: 20.0,
-                        ..options
-                    },
-                )
-                .unwrap();
-            r.trajectory
-                .deflection_down
-                .iter()
-                .zip(&force.trajectory.deflection_down)
-                .map(|(a, b)| (a - b).abs())
-                .fold(0.0, f64::max)
-                / peak
+            )
         };
         let (g1, g2) = (gap(9.0), gap(0.9));
         assert!(g1 > 1e-6, "the inertia must matter at 9 kg: {g1}");

@@ -598,6 +598,40 @@ impl Workspace {
     }
 }
 
+/// Shared by the beam and string tests: the largest gap between the moving-mass and the
+/// moving-force responses, relative to the moving-force peak, for a load of inertia `mass`
+/// (kg) with the same weight as `force_load` (g scaled so m g is unchanged).
+#[cfg(test)]
+pub(crate) fn inertia_gap(
+    respond: impl Fn(&MovingLoad, ModalOptions) -> ModalResponse,
+    force_load: &MovingLoad,
+    options: ModalOptions,
+    mass: f64,
+) -> f64 {
+    let force = respond(force_load, options);
+    let peak = force.trajectory.max_abs_deflection();
+    let load = MovingLoad {
+        mass,
+        gravity: force_load.weight() / mass,
+        ..*force_load
+    };
+    let r = respond(
+        &load,
+        ModalOptions {
+            moving_mass: true,
+            steps_per_radian: 20.0,
+            ..options
+        },
+    );
+    r.trajectory
+        .deflection_down
+        .iter()
+        .zip(&force.trajectory.deflection_down)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max)
+        / peak
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
