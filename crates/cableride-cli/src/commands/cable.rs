@@ -5,9 +5,12 @@
 //! - `cable compare`: two models on one grid, RMSE as published (÷ span) and ÷ reference peak;
 //!   optional sweeps over speeds, spans and acrobatic distances (Table 5, Figs. 30, 36–37).
 //!
+//! The models, the case resolution, the comparison and the sweep are the library's
+//! (`cableride::cable::{case, response, study}`); this module parses, calls, formats and plots.
 //! Extending: a new subcommand is one [`CableCommand`] variant plus one match arm in [`run`];
-//! a new response model is one [`ResponseModel`] variant plus one arm in [`run_model`]. The
-//! conductor/load flags ([`CaseArgs`]) and model flags ([`ModelArgs`]) are shared by all.
+//! a new response model is one variant of the library's `ResponseModel` (and its arm in
+//! `respond`) plus one value of this command's [`ResponseModel`] flag. The conductor/load flags
+//! ([`CaseArgs`]) and model flags ([`ModelArgs`]) live in `cable_args`, shared by all.
 
 use crate::commands::cable_args::write_shapes;
 pub use crate::commands::cable_args::{

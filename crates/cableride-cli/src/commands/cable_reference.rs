@@ -1,6 +1,7 @@
 //! The reference cable in the `cable` command (issue 6): `cable static` (elastic catenary
 //! under the robot), `cable modes` (Irvine's linear theory, optionally the lumped-mass cable's
-//! own small-oscillation frequencies) and the `lumped-mass` response model.
+//! own small-oscillation frequencies) and `cable study` (the library's reference study,
+//! `cableride::cable::study`, written as a table and plots).
 
 use crate::args::check_count;
 use crate::commands::cable_args::{CaseArgs, cable_error};
