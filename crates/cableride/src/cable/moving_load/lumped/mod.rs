@@ -571,11 +571,13 @@ impl StepWork {
     }
 }
 
+#[inline]
 fn mid(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
     [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])]
 }
 
 /// Adds a segment's 2×2 block B to the matrix as [[B, −B], [−B, B]] over its end nodes' dofs.
+#[inline]
 fn add_pair_block(m: &mut BandedMatrix, a: Option<usize>, b: Option<usize>, block: &[[f64; 2]; 2]) {
     for (p, row) in block.iter().enumerate() {
         for (c, &v) in row.iter().enumerate() {
