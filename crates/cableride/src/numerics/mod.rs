@@ -2,7 +2,7 @@
 //!
 //! - [`roots`]: bracketing root finders ([`brent`]).
 //! - [`quadrature`]: composite Gauss–Legendre quadrature ([`gauss_legendre`]).
-//! - [`banded`]: a banded matrix, its LU factorisation and the generalised banded eigen count.
+//! - `banded` (crate-private): a banded matrix, its LU factorisation and the generalised banded eigen count.
 //! - [`sdof`]: closed forms of the damped single-degree oscillator m ü + c u̇ + k u = f.
 
 pub(crate) mod banded;
