@@ -5,11 +5,13 @@
 //! docs/validation.md (Chapter II) explains each difference from the thesis.
 
 use super::{Figure, Generator, Plot, claims};
-use crate::commands::cable::{Case, CaseArgs, ModelArgs, ResponseModel, RuleArg, run_model};
 use crate::output::plot::{Heatmap, LinePlot, Series};
 use crate::output::table::Table;
+use cableride::cable::case::{Case, CaseOverrides};
 use cableride::cable::compare::compare;
+use cableride::cable::response::{ModelResponse, ResponseModel, ResponseOptions, respond};
 use cableride::cable::two_spring::{StiffnessModel, TwoSpringModel};
+use cableride::reference::ACROBATIC_SPAN;
 
 pub(super) fn figures() -> Vec<(&'static str, &'static [&'static str], Generator)> {
     vec![
@@ -29,40 +31,25 @@ pub(super) fn figures() -> Vec<(&'static str, &'static [&'static str], Generator
     ]
 }
 
-/// A case from a preset with optional overrides (the CLI's own resolution and validation).
+/// A case from a preset with optional overrides (the library's resolution and validation).
 fn case(
     preset: &str,
     span: Option<f64>,
     speed: Option<f64>,
     to_support: Option<f64>,
 ) -> anyhow::Result<Case> {
-    // The preset as it stands (span None), so a changed span can scale its sag.
-    let base = CaseArgs {
-        preset: preset.into(),
-        span: None,
-        sag: None,
-        radius: None,
-        area: None,
-        second_moment_of_area: None,
-        youngs_modulus: None,
-        density: None,
-        weight_density: None,
-        mass_per_length: None,
-        axial_stiffness: None,
-        damping_ratio: None,
-        load_mass: None,
+    let base = CaseOverrides {
         speed,
-        start_x: None,
-        distance: None,
-        gravity: None,
+        ..CaseOverrides::default()
     };
-    let preset_conductor = base.resolve()?.conductor;
-    let mut args = base;
+    // The preset as it stands (span None), so a changed span can scale its sag.
+    let preset_conductor = Case::from_preset(preset, &base)?.conductor;
+    let mut overrides = base;
     let span = match span {
         // A changed span keeps the preset's sag-to-span ratio (as `cable compare --spans`).
         Some(new_span) => {
-            args.span = Some(new_span);
-            args.sag = Some(preset_conductor.sag * new_span / preset_conductor.span);
+            overrides.span = Some(new_span);
+            overrides.sag = Some(preset_conductor.sag * new_span / preset_conductor.span);
             new_span
         }
         None => preset_conductor.span,
@@ -70,26 +57,27 @@ fn case(
     if let Some(d) = to_support {
         // Ride the last d metres, ending one thesis step (1 mm) before the clamp, where the
         // two spring-mass springs become infinitely stiff.
-        args.start_x = Some(span - d);
-        args.distance = Some(d - 1e-3);
+        overrides.start_x = Some(span - d);
+        overrides.distance = Some(d - 1e-3);
     }
-    args.resolve()
+    Ok(Case::from_preset(preset, &overrides)?)
 }
 
-fn numerics(modes: usize) -> ModelArgs {
-    ModelArgs {
-        step: 1e-3,
-        segment_rule: RuleArg::End,
-        continuous: false,
+/// The library's default numerics (1 mm steps, 2001 samples, 200 lumped segments) with
+/// `modes` modes.
+fn numerics(modes: usize) -> ResponseOptions {
+    ResponseOptions {
         modes,
-        points: 2001,
-        moving_mass: false,
-        segments: 200,
-        max_step: 0.02,
-        settle_time: 10.0,
-        shapes_out: None,
-        shape_interval: 1.0,
+        ..ResponseOptions::default()
     }
+}
+
+fn run_model(
+    model: ResponseModel,
+    case: &Case,
+    options: &ResponseOptions,
+) -> anyhow::Result<ModelResponse> {
+    Ok(respond(model, case, options)?)
 }
 
 fn x_grid() -> Vec<f64> {
@@ -98,7 +86,7 @@ fn x_grid() -> Vec<f64> {
 
 fn frequency_series(preset: &str, model: StiffnessModel) -> anyhow::Result<(Vec<f64>, Vec<f64>)> {
     let c = case(preset, None, None, None)?;
-    let m = TwoSpringModel::new(&c.conductor, c.load.mass, c.load.gravity, model)?;
+    let m = TwoSpringModel::new(&c.conductor, &c.load, model)?;
     let xs = x_grid();
     let points = m.frequency_map(&xs);
     Ok((xs, points.iter().map(|p| p.frequency_hz).collect()))
@@ -430,11 +418,16 @@ fn fig30() -> anyhow::Result<Figure> {
 
 /// Thesis Fig. 32–35 cases: (id, distance to the clamp m, speed m/s).
 fn acrobatic(id: &str, distance: f64, speed: f64) -> anyhow::Result<Figure> {
-    let c = case("table1", Some(137.16), Some(speed), Some(distance))?;
+    let c = case("table1", Some(ACROBATIC_SPAN), Some(speed), Some(distance))?;
     let published = run_model(ResponseModel::TwoSpring, &c, &numerics(50))?;
     let corrected = run_model(ResponseModel::TwoSpringCorrected, &c, &numerics(50))?;
     let printed = run_model(ResponseModel::BeamAsPublished, &c, &numerics(1))?;
-    let vs_printed = compare(&printed.trajectory, &published.trajectory, 137.16, 2001)?;
+    let vs_printed = compare(
+        &printed.trajectory,
+        &published.trajectory,
+        ACROBATIC_SPAN,
+        2001,
+    )?;
     // Fig. 32 is the one the thesis gives an RMSE against the beam for (§2.4).
     let beam_rmse = if id == "fig32" {
         let (r, p, _) = rmse(&c, ResponseModel::Beam, 50)?;
@@ -519,7 +512,7 @@ fn fig35() -> anyhow::Result<Figure> {
 }
 
 fn rmse_surface(id: &str, speed: f64) -> anyhow::Result<Figure> {
-    let spans = [137.16, 200.0, 300.0, 400.0, 472.0];
+    let spans = [ACROBATIC_SPAN, 200.0, 300.0, 400.0, 472.0];
     let distances = [2.0, 2.5, 3.0, 3.5];
     let mut z = vec![vec![f64::NAN; spans.len()]; distances.len()];
     let (mut sp, mut ds, mut rm, mut pct, mut rm17) = (vec![], vec![], vec![], vec![], vec![]);

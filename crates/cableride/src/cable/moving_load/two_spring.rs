@@ -43,11 +43,14 @@
 //! c(x) = 2 ζ √(K(x) m); [`TwoSpringDamping::Coefficient`] fixes c in N·s/m, so the local ratio
 //! varies with K and can exceed 1 near mid-span.
 
-use crate::cable::catenary::{Catenary, CatenaryError};
+use crate::cable::catenary::Catenary;
 use crate::cable::compare::LoadTrajectory;
 use crate::cable::conductor::{Conductor, MovingLoad};
+use crate::error::Error;
 use crate::error::{ParameterError, require_non_negative, require_positive};
-use thiserror::Error;
+pub use crate::numerics::sdof::propagate_segment;
+use crate::numerics::sdof::{free_vibration_semi_amplitude, small_sin_cos};
+use crate::ode::rk4::{self, DynSystem, Rk4Workspace};
 
 /// Largest number of stepping segments (or continuous-model output samples) per ride.
 const MAX_SEGMENTS: f64 = 1e7;
@@ -105,16 +108,9 @@ impl Default for SteppingOptions {
     }
 }
 
-/// Why a two spring-mass model or response could not be built.
-#[derive(Debug, Clone, PartialEq, Error)]
-pub enum TwoSpringError {
-    /// An input outside its domain.
-    #[error(transparent)]
-    Parameter(#[from] ParameterError),
-    /// The conductor's catenary could not be solved.
-    #[error(transparent)]
-    Catenary(#[from] CatenaryError),
-}
+/// Errors of the two spring-mass model: the crate's [`Error`] (kept under its former name so
+/// existing callers compile; prefer [`crate::Error`]).
+pub type TwoSpringError = Error;
 
 /// Stiffness and frequency of the load at one position (thesis Figs. 22–23).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -142,17 +138,21 @@ pub struct TwoSpringModel {
 }
 
 impl TwoSpringModel {
-    /// The model for `conductor` carrying a load of mass `mass` (kg) under gravity `gravity`
-    /// (m/s²), damping ratio from `conductor.damping_ratio`.
+    /// The model for `conductor` carrying `load` (its mass m and gravity g; the ride's speed,
+    /// start and distance are given to the response methods), damping ratio from
+    /// `conductor.damping_ratio`.
+    ///
+    /// # Errors
+    /// [`Error::Parameter`] naming the first input outside its domain, or
+    /// [`Error::CatenaryNoSolution`].
     pub fn new(
         conductor: &Conductor,
-        mass: f64,
-        gravity: f64,
+        load: &MovingLoad,
         stiffness_model: StiffnessModel,
-    ) -> Result<Self, TwoSpringError> {
+    ) -> Result<Self, Error> {
         conductor.validate()?;
-        require_positive("load_mass", mass, "kg")?;
-        require_positive("gravity", gravity, "m/s²")?;
+        let mass = require_positive("load_mass", load.mass, "kg")?;
+        let gravity = require_positive("gravity", load.gravity, "m/s²")?;
         let catenary = conductor.catenary()?;
         Ok(Self {
             catenary,
@@ -166,7 +166,7 @@ impl TwoSpringModel {
     }
 
     /// Same model with another damping law (validated here: ratio in [0, 1), coefficient ≥ 0).
-    pub fn with_damping(mut self, damping: TwoSpringDamping) -> Result<Self, TwoSpringError> {
+    pub fn with_damping(mut self, damping: TwoSpringDamping) -> Result<Self, Error> {
         match damping {
             TwoSpringDamping::Ratio(z) => {
                 require_non_negative("damping_ratio", z, "")?;
@@ -295,9 +295,29 @@ impl TwoSpringModel {
         }
     }
 
-    fn check_ride(&self, load: &MovingLoad) -> Result<(), TwoSpringError> {
+    fn check_ride(&self, load: &MovingLoad) -> Result<(), Error> {
         let span = self.span();
         load.validate(span)?;
+        // The model was built for one mass and g; a ride with others would silently use the
+        // model's (one home per input).
+        if load.mass != self.mass {
+            return Err(ParameterError::new(
+                "load_mass",
+                load.mass,
+                "kg",
+                format!("{{{}}} kg (the mass the model was built with)", self.mass),
+            )
+            .into());
+        }
+        if load.gravity != self.gravity {
+            return Err(ParameterError::new(
+                "gravity",
+                load.gravity,
+                "m/s²",
+                format!("{{{}}} m/s² (the g the model was built with)", self.gravity),
+            )
+            .into());
+        }
         let room = span - load.start_x;
         if load.distance >= room {
             return Err(ParameterError::new(
@@ -321,7 +341,7 @@ impl TwoSpringModel {
         &self,
         load: &MovingLoad,
         options: SteppingOptions,
-    ) -> Result<TwoSpringResponse, TwoSpringError> {
+    ) -> Result<TwoSpringResponse, Error> {
         self.check_ride(load)?;
         require_positive("step", options.step, "m")?;
         let steps = ((load.distance / options.step) * (1.0 - 1e-12))
@@ -468,7 +488,7 @@ impl TwoSpringModel {
         load: &MovingLoad,
         output_step: f64,
         steps_per_radian: f64,
-    ) -> Result<TwoSpringResponse, TwoSpringError> {
+    ) -> Result<TwoSpringResponse, Error> {
         self.check_ride(load)?;
         require_positive("output_step", output_step, "m")?;
         require_positive("steps_per_radian", steps_per_radian, "")?;
@@ -520,17 +540,18 @@ impl TwoSpringModel {
         }
         let outputs = outputs as usize;
         let d = load.distance / outputs as f64;
-        let weight = self.mass * self.gravity;
-        let rhs = |t: f64, y: f64, v: f64| -> (f64, f64) {
-            let stiffness = self.stiffness(load.start_x + load.speed * t);
-            let c = self.damping_coefficient(stiffness);
-            (v, (weight - c * v - stiffness * y) / self.mass)
+        let ride = ContinuousRide {
+            model: self,
+            load,
+            weight: self.mass * self.gravity,
         };
+        let mut work = Rk4Workspace::new(2);
         let mut time = vec![0.0];
         let mut load_x = vec![load.start_x];
         let mut deflection = vec![self.static_deflection(load.start_x)];
         let mut velocity = vec![0.0];
-        let (mut t, mut y, mut v) = (0.0, deflection[0], 0.0);
+        let mut t = 0.0;
+        let mut state = [deflection[0], 0.0];
         for k in 1..=outputs {
             let t_end = d * k as f64 / load.speed;
             while t < t_end {
@@ -541,18 +562,13 @@ impl TwoSpringModel {
                     .omega(x_now)
                     .max(self.omega((x_now + 0.5 * d).min(load.end_x())));
                 let h = (1.0 / (steps_per_radian * omega)).min(t_end - t);
-                let (k1y, k1v) = rhs(t, y, v);
-                let (k2y, k2v) = rhs(t + 0.5 * h, y + 0.5 * h * k1y, v + 0.5 * h * k1v);
-                let (k3y, k3v) = rhs(t + 0.5 * h, y + 0.5 * h * k2y, v + 0.5 * h * k2v);
-                let (k4y, k4v) = rhs(t + h, y + h * k3y, v + h * k3v);
-                y += h / 6.0 * (k1y + 2.0 * k2y + 2.0 * k3y + k4y);
-                v += h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+                rk4::step(&ride, t, &mut state, h, &mut work);
                 t = if t_end - t <= h { t_end } else { t + h };
             }
             time.push(t_end);
             load_x.push(load.start_x + d * k as f64);
-            deflection.push(y);
-            velocity.push(v);
+            deflection.push(state[0]);
+            velocity.push(state[1]);
         }
         Ok(self.finish(
             LoadTrajectory {
@@ -586,6 +602,29 @@ impl TwoSpringModel {
     }
 }
 
+/// The continuous two spring-mass ride m ÿ + c(x) ẏ + K(x₀ + v t) y = m g as a first-order
+/// system in (y, ẏ) for the slice RK4.
+struct ContinuousRide<'a> {
+    model: &'a TwoSpringModel,
+    load: &'a MovingLoad,
+    weight: f64,
+}
+
+impl DynSystem for ContinuousRide<'_> {
+    fn dimension(&self) -> usize {
+        2
+    }
+
+    fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) {
+        let stiffness = self
+            .model
+            .stiffness(self.load.start_x + self.load.speed * t);
+        let c = self.model.damping_coefficient(stiffness);
+        dy[0] = y[1];
+        dy[1] = (self.weight - c * y[1] - stiffness * y[0]) / self.model.mass;
+    }
+}
+
 /// A two spring-mass moving-load response.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TwoSpringResponse {
@@ -599,143 +638,6 @@ pub struct TwoSpringResponse {
     pub residual_amplitude: f64,
     /// Static deflection at the end point, m (the residual vibration's centre).
     pub final_static_deflection: f64,
-}
-
-/// Semi-amplitude of the free motion m ü + c u̇ + k u = 0 from (u₀, v₀): the initial amplitude
-/// √(u₀² + ((v₀ + σu₀)/ω_d)²) of the decaying oscillation when under-damped; otherwise the
-/// largest |u| still ahead, now or at the single turning point u̇ = 0, where
-/// v₀ C = (σ v₀ + ω² u₀) S, i.e. tanh(μt)/μ (over-damped) or t (critical) equals
-/// r = v₀ / (σ v₀ + ω² u₀).
-fn free_vibration_semi_amplitude(mass: f64, damping: f64, stiffness: f64, u: f64, v: f64) -> f64 {
-    let sigma = damping / (2.0 * mass);
-    let omega2 = stiffness / mass;
-    let omega_d2 = omega2 - sigma * sigma;
-    if omega_d2 > 0.0 {
-        return u.hypot((v + sigma * u) / omega_d2.sqrt());
-    }
-    let r = v / (sigma * v + omega2 * u);
-    let mu = (-omega_d2).sqrt();
-    let turning = if r > 0.0 && mu * r < 1.0 {
-        Some(if mu * r < 1e-8 {
-            r
-        } else {
-            (mu * r).atanh() / mu
-        })
-    } else {
-        None
-    };
-    let later = turning.map_or(0.0, |t| {
-        propagate_segment(mass, damping, stiffness, 0.0, u, v, t)
-            .0
-            .abs()
-    });
-    u.abs().max(later)
-}
-
-/// Exact state (y, ẏ) after time `t` (s) of m ÿ + c ẏ + k y = f with constant mass m (kg),
-/// damping c ≥ 0 (N·s/m), stiffness k > 0 (N/m) and force f (N), from (y0, v0) (m, m/s).
-///
-/// With u = y − f/k, σ = c/2m, ω² = k/m and λ² = ω² − σ²:
-/// u(t) = e^{−σt}[u₀ C + (v₀ + σ u₀) S], u̇(t) = e^{−σt}[v₀ C − (σ v₀ + ω² u₀) S], where
-/// C = cos λt and S = sin(λt)/λ when λ² > 0 (under-damped), C = 1 and S = t when λ² = 0
-/// (critical), C = cosh μt and S = sinh(μt)/μ with μ² = −λ² (over-damped). The forms are
-/// evaluated without cancellation or overflow in every case and are continuous across
-/// critical damping.
-///
-/// ```
-/// use cableride::cable::two_spring::propagate_segment;
-/// // Undamped, released 1 cm from equilibrium: a quarter period later it passes through it.
-/// let (m, k) = (90.0f64, 1.0e4f64);
-/// let quarter = 0.25 * 2.0 * std::f64::consts::PI * (m / k).sqrt();
-/// let (y, _v) = propagate_segment(m, 0.0, k, 0.0, 0.01, 0.0, quarter);
-/// assert!(y.abs() < 1e-15);
-/// ```
-pub fn propagate_segment(
-    mass: f64,
-    damping: f64,
-    stiffness: f64,
-    force: f64,
-    y0: f64,
-    v0: f64,
-    t: f64,
-) -> (f64, f64) {
-    let y_eq = force / stiffness;
-    let u0 = y0 - y_eq;
-    let sigma = damping / (2.0 * mass);
-    let omega2 = stiffness / mass;
-    let lambda2 = omega2 - sigma * sigma;
-    let (ec, es) = decayed_cos_sin(sigma, lambda2, t);
-    let u = u0 * ec + (v0 + sigma * u0) * es;
-    let v = v0 * ec - (sigma * v0 + omega2 * u0) * es;
-    (y_eq + u, v)
-}
-
-/// (sin θ, cos θ): Taylor polynomials for |θ| < 0.25 (truncation < 0.25¹⁴/14! ≈ 4e-20, below
-/// rounding), the library `sin_cos` otherwise. Per-step phases ω d/v are mostly small
-/// (0.04 rad at mid-span for Table 1 at 0.3 m/s), where this is several times faster. The
-/// polynomials in θ² are evaluated in Estrin's scheme (short dependency chains).
-fn small_sin_cos(theta: f64) -> (f64, f64) {
-    if theta.abs() >= 0.25 {
-        return theta.sin_cos();
-    }
-    let t2 = theta * theta;
-    let t4 = t2 * t2;
-    let t8 = t4 * t4;
-    // sin θ / θ = Σ_{n=0}^{6} (−θ²)ⁿ/(2n+1)!, cos θ = Σ_{n=0}^{6} (−θ²)ⁿ/(2n)!.
-    const S: [f64; 7] = [
-        1.0,
-        -1.0 / 6.0,
-        1.0 / 120.0,
-        -1.0 / 5040.0,
-        1.0 / 362_880.0,
-        -1.0 / 39_916_800.0,
-        1.0 / 6_227_020_800.0,
-    ];
-    const C: [f64; 7] = [
-        1.0,
-        -1.0 / 2.0,
-        1.0 / 24.0,
-        -1.0 / 720.0,
-        1.0 / 40_320.0,
-        -1.0 / 3_628_800.0,
-        1.0 / 479_001_600.0,
-    ];
-    let estrin = |k: &[f64; 7]| {
-        let low = (k[0] + k[1] * t2) + t4 * (k[2] + k[3] * t2);
-        let high = (k[4] + k[5] * t2) + t4 * k[6];
-        low + t8 * high
-    };
-    (theta * estrin(&S), estrin(&C))
-}
-
-/// (e^{−σt} C, e^{−σt} S) for [`propagate_segment`].
-pub(crate) fn decayed_cos_sin(sigma: f64, lambda2: f64, t: f64) -> (f64, f64) {
-    let phase2 = lambda2 * t * t; // (λt)², negative when over-damped
-    if phase2.abs() < 1e-6 {
-        // Near-critical: Taylor series in (λt)² (error < 1e-19 relative).
-        let decay = (-sigma * t).exp();
-        let c = 1.0 - phase2 / 2.0 * (1.0 - phase2 / 12.0);
-        let s = t * (1.0 - phase2 / 6.0 * (1.0 - phase2 / 20.0));
-        return (decay * c, decay * s);
-    }
-    if lambda2 > 0.0 {
-        let lambda = lambda2.sqrt();
-        let decay = if sigma == 0.0 {
-            1.0
-        } else {
-            (-sigma * t).exp()
-        };
-        let (sin, cos) = (lambda * t).sin_cos();
-        (decay * cos, decay * sin / lambda)
-    } else {
-        // Over-damped: e^{−σt} cosh μt = ½(e^{−(σ−μ)t} + e^{−(σ+μ)t}), with σ − μ = ω²/(σ + μ)
-        // (no cancellation, no overflow).
-        let mu = (-lambda2).sqrt();
-        let omega2 = lambda2 + sigma * sigma;
-        let slow = (-(omega2 / (sigma + mu)) * t).exp();
-        let fast = (-(sigma + mu) * t).exp();
-        (0.5 * (slow + fast), 0.5 * (slow - fast) / mu)
-    }
 }
 
 #[cfg(test)]
@@ -757,7 +659,7 @@ mod tests {
 
     fn table1(model: StiffnessModel) -> TwoSpringModel {
         let p = preset("table1").unwrap();
-        TwoSpringModel::new(&p.conductor, 90.0, 9.81, model).unwrap()
+        TwoSpringModel::new(&p.conductor, &p.load, model).unwrap()
     }
 
     /// RK4 on m ÿ + c ẏ + k y = f with `n` steps: an independent reference for the closed form.
@@ -849,7 +751,12 @@ mod tests {
             sag: 1e-4,
             ..p.conductor
         };
-        let model = TwoSpringModel::new(&shallow, 90.0, 9.81, StiffnessModel::Corrected).unwrap();
+        let model = TwoSpringModel::new(
+            &shallow,
+            &MovingLoad::whole_span(90.0, 0.3, shallow.span),
+            StiffnessModel::Corrected,
+        )
+        .unwrap();
         let h = shallow.horizontal_tension(9.81).unwrap();
         let x = 40.0;
         let string = h / x + h / (137.0 - x);
@@ -881,7 +788,7 @@ mod tests {
         // The exact propagation against RK4 run through the same piecewise-constant stiffness
         // (fine steps inside every segment, breaking at each segment boundary).
         let p = preset("table1").unwrap();
-        let model = TwoSpringModel::new(&p.conductor, 90.0, 9.81, StiffnessModel::AsPublished)
+        let model = TwoSpringModel::new(&p.conductor, &p.load, StiffnessModel::AsPublished)
             .unwrap()
             .with_damping(TwoSpringDamping::Ratio(0.02))
             .unwrap();
@@ -1105,7 +1012,7 @@ mod tests {
             c.sag = sag;
             c.damping_ratio = zeta;
             let load = MovingLoad { mass: 90.0, speed, start_x: start, distance, gravity: 9.81 };
-            match TwoSpringModel::new(&c, 90.0, 9.81, StiffnessModel::Corrected) {
+            match TwoSpringModel::new(&c, &MovingLoad::whole_span(90.0, 0.3, c.span), StiffnessModel::Corrected) {
                 Err(_) => proptest::prop_assert!(c.validate().is_err()),
                 Ok(model) => {
                     let options = SteppingOptions { step: 0.05, ..SteppingOptions::default() };
@@ -1114,7 +1021,7 @@ mod tests {
                             proptest::prop_assert!(r.trajectory.deflection_down.iter().all(|y| y.is_finite()));
                             proptest::prop_assert!(r.residual_amplitude.is_finite());
                         }
-                        Err(TwoSpringError::Parameter(e)) => {
+                        Err(Error::Parameter(e)) => {
                             proptest::prop_assert!(["speed", "start_x", "distance"].contains(&e.name.as_str()));
                         }
                         Err(e) => proptest::prop_assert!(false, "unexpected {e}"),
@@ -1131,7 +1038,7 @@ mod tests {
         let e = model
             .response_stepped(&p.load, SteppingOptions::default())
             .unwrap_err();
-        assert!(matches!(e, TwoSpringError::Parameter(ref p) if p.name == "distance"));
+        assert!(matches!(e, Error::Parameter(ref p) if p.name == "distance"));
         let e = model
             .response_stepped(
                 &MovingLoad {
@@ -1141,7 +1048,7 @@ mod tests {
                 SteppingOptions::default(),
             )
             .unwrap_err();
-        assert!(matches!(e, TwoSpringError::Parameter(ref p) if p.name == "speed"));
+        assert!(matches!(e, Error::Parameter(ref p) if p.name == "speed"));
         assert!(model.with_damping(TwoSpringDamping::Ratio(1.0)).is_err());
         // From the left support (K = ∞ there: static deflection 0) is fine for stepping.
         let r = model
@@ -1155,5 +1062,49 @@ mod tests {
             .unwrap();
         assert_eq!(r.trajectory.deflection_down[0], 0.0);
         assert!(r.trajectory.deflection_down.iter().all(|y| y.is_finite()));
+    }
+
+    /// Issue 12 bug: `TwoSpringModel::new` took a mass and g and then ignored the load's; now
+    /// the model takes them from the load, and a ride with another mass or g is refused.
+    #[test]
+    fn the_model_uses_the_loads_mass_and_gravity() {
+        let p = preset("table1").unwrap();
+        let light = MovingLoad {
+            mass: 45.0,
+            ..p.load
+        };
+        let m = TwoSpringModel::new(&p.conductor, &light, StiffnessModel::AsPublished).unwrap();
+        assert_eq!(m.mass(), 45.0);
+        // Static deflection m g / K: half the load, half the deflection.
+        let heavy =
+            TwoSpringModel::new(&p.conductor, &p.load, StiffnessModel::AsPublished).unwrap();
+        let ratio = m.static_deflection(60.0) / heavy.static_deflection(60.0);
+        assert!((ratio - 0.5).abs() < 1e-15, "{ratio}");
+        let ride = MovingLoad {
+            start_x: 60.0,
+            distance: 1.0,
+            ..p.load
+        };
+        let e = m
+            .response_stepped(&ride, SteppingOptions::default())
+            .unwrap_err();
+        assert!(
+            matches!(&e, Error::Parameter(q) if q.name == "load_mass"),
+            "{e}"
+        );
+        let e = m
+            .response_stepped(
+                &MovingLoad {
+                    mass: 45.0,
+                    gravity: 9.8,
+                    ..ride
+                },
+                SteppingOptions::default(),
+            )
+            .unwrap_err();
+        assert!(
+            matches!(&e, Error::Parameter(q) if q.name == "gravity"),
+            "{e}"
+        );
     }
 }

@@ -2,16 +2,12 @@
 
 use super::*;
 use crate::cable::irvine::IrvineCable;
+use crate::error::Error;
 use std::f64::consts::PI;
 
-/// Thesis Table 1 / Table 4 steel rod: r = 0.025 m, E = 180 GPa, ρ = 7847 kg/m³.
+/// Thesis Table 1 steel rod: r = 0.025 m, E = 180 GPa, ρ = 7847 kg/m³ (reference.rs).
 fn thesis_rod() -> CableProperties {
-    let area = PI * 0.025_f64.powi(2);
-    CableProperties {
-        mass_per_length: 7847.0 * area,
-        axial_stiffness: 180e9 * area,
-        gravity: 9.81,
-    }
+    crate::reference::thesis_rod_properties(crate::reference::ROUNDED_STEEL_MASS_DENSITY)
 }
 
 fn rod_cable(segments: usize) -> (ElasticCatenary, LumpedCable) {
@@ -349,7 +345,7 @@ fn bad_inputs_are_rejected_with_names() {
         distance: 10.0,
     };
     match cable.simulate_moving_mass(90.0, &bad_speed, &settings) {
-        Err(LumpedCableError::Parameter(e)) => assert_eq!(e.name, "speed"),
+        Err(Error::Parameter(e)) => assert_eq!(e.name, "speed"),
         other => panic!("{other:?}"),
     }
     let past_end = LoadMotion::ConstantSpeed {
@@ -358,7 +354,7 @@ fn bad_inputs_are_rejected_with_names() {
         distance: 100.0,
     };
     match cable.simulate_moving_mass(90.0, &past_end, &settings) {
-        Err(LumpedCableError::Parameter(e)) => assert_eq!(e.name, "start + distance"),
+        Err(Error::Parameter(e)) => assert_eq!(e.name, "start + distance"),
         other => panic!("{other:?}"),
     }
     let tiny_steps = SimulationSettings {
@@ -372,12 +368,12 @@ fn bad_inputs_are_rejected_with_names() {
     };
     assert!(matches!(
         cable.simulate_moving_mass(90.0, &ok_motion, &tiny_steps),
-        Err(LumpedCableError::TooManySteps { .. })
+        Err(Error::LumpedTooManySteps { .. })
     ));
     let mut params = *cable.params();
     params.segments = 1;
     assert_eq!(
         LumpedCable::new(params).unwrap_err(),
-        LumpedCableError::Parameter(ParameterError::new("segments", 1.0, "", "[2, 1000000]"))
+        Error::Parameter(ParameterError::new("segments", 1.0, "", "[2, 1000000]"))
     );
 }
