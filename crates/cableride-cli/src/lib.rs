@@ -6,4 +6,3 @@ pub mod args;
 pub mod commands;
 pub mod output;
 pub mod reproduce;
-pub mod sweep_io;

@@ -230,6 +230,17 @@ fn bad_axes_are_rejected_with_the_key_path() {
         &["sweep", file.to_str().unwrap(), "--out", out],
         "sweep.axes[0]",
     );
+    // Regression (issue 12): errors give the line of the file as written (it used to be
+    // re-serialised first, losing comments and blank lines). `bogus` is on line 5 below.
+    std::fs::write(
+        &file,
+        "# a sweep\n\n[command]\n# the thesis's acceleration\nbogus = 1.0\n\n[sweep]\naxes = [{ key = \"command.distance\", values = [2.0] }]\n",
+    )
+    .unwrap();
+    assert_rejected(
+        &["sweep", file.to_str().unwrap(), "--out", out],
+        "command.bogus (line 5)",
+    );
 }
 
 #[test]

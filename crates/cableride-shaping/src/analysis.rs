@@ -7,6 +7,7 @@
 use crate::error::{ShapingError, require_positive, require_unit_open};
 use crate::math;
 use crate::mode::Mode;
+use crate::roots::{self, Bracket};
 use crate::shaper::Shaper;
 use alloc::vec::Vec;
 
@@ -356,35 +357,8 @@ pub(crate) fn bands_in(
 /// regula falsi (superlinear; V is smooth where it crosses V_tol > 0), returned 1e-12 inside
 /// the good side, so that g(result) ≤ 0 holds with a margin that survives the rounding of a
 /// later rescaling (r → f_d r).
-fn crossing(g: &impl Fn(f64) -> f64, mut good: f64, mut bad: f64) -> f64 {
-    let (mut g_good, mut g_bad) = (g(good), g(bad));
-    let mut side = 0i8;
-    for _ in 0..100 {
-        if math::abs(bad - good) < 1e-12 {
-            break;
-        }
-        let mut x = (good * g_bad - bad * g_good) / (g_bad - g_good);
-        // Keep strictly inside the bracket (fall back to bisection on degenerate steps).
-        if !(x.is_finite() && (x - good) * (x - bad) < 0.0) {
-            x = 0.5 * (good + bad);
-        }
-        let gx = g(x);
-        if gx <= 0.0 {
-            good = x;
-            g_good = gx;
-            if side == -1 {
-                g_bad *= 0.5;
-            }
-            side = -1;
-        } else {
-            bad = x;
-            g_bad = gx;
-            if side == 1 {
-                g_good *= 0.5;
-            }
-            side = 1;
-        }
-    }
+fn crossing(g: &impl Fn(f64) -> f64, good: f64, bad: f64) -> f64 {
+    let Bracket { good, bad } = roots::illinois(g, (good, g(good)), (bad, g(bad)), 1e-12, 100);
     let inward = if good > bad { 1e-12 } else { -1e-12 };
     let nudged = good + inward;
     if g(nudged) <= 0.0 { nudged } else { good }

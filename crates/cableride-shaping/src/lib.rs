@@ -15,6 +15,7 @@
 //! | the shortest shaper for an uncertain band | [`Shaper::si`], [`recommend()`] |
 //! | robustness numbers | [`analysis`]: sensitivity curves, insensitivity, worst case on a band, time penalty |
 //! | exact shaped moves | [`Command::bang_coast_bang`], [`Command::shaped`] |
+//! | bracketing root finding (Illinois regula falsi) | [`roots::illinois`] |
 //! | shaping on a controller | [`StreamingShaper`] (one buffer, no allocation per sample), [`shape_samples`] |
 //!
 //! ```
@@ -48,6 +49,7 @@ pub mod kind;
 pub mod math;
 pub mod mode;
 pub mod recommend;
+pub mod roots;
 pub mod shaper;
 pub mod si;
 #[cfg(feature = "std")]

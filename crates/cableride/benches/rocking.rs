@@ -3,7 +3,7 @@
 //! Targets (issue #4): one default ride to 1e-6° residual accuracy in ≤ 100 µs; the
 //! closed-form linear residual in ≤ 1 µs.
 
-use cableride::rocking::{
+use cableride::robot::{
     SimulationOptions, linear_residual, linear_residual_amplitude, simulate_ride,
 };
 use cableride::scenario::{Scenario, simulate};
@@ -13,9 +13,13 @@ use std::hint::black_box;
 
 fn rocking(c: &mut Criterion) {
     let resolved = Scenario::default().resolve().unwrap();
-    let unshaped = resolved.ride(resolved.command.clone());
+    let unshaped = resolved
+        .ride(resolved.command.clone())
+        .expect("the ride is valid");
     let (_, zv) = resolved.shaper.clone().unwrap();
-    let shaped = resolved.ride(resolved.command.shaped(&zv));
+    let shaped = resolved
+        .ride(resolved.command.shaped(&zv))
+        .expect("the ride is valid");
     // Default scenario solver: DOP853, rtol = atol = 1e-9: residual within 2e-8° of a 1e-14
     // reference (docs/performance.md).
     let options = resolved.options;

@@ -29,9 +29,9 @@
 use cableride::STANDARD_GRAVITY;
 use cableride::cable::conductor::{MovingLoad, preset};
 use cableride::cable::two_spring::{SteppingOptions, StiffnessModel, TwoSpringModel};
-use cableride::rocking::simulate_ride;
+use cableride::robot::simulate_ride;
 use cableride::scenario::Scenario;
-use cableride::sweep::{Axis, AxisValue, Cell, RideSweep, Sweep};
+use cableride::sweep::{Axis, AxisValue, RideSweep, Sweep};
 use std::hint::black_box;
 use std::io::Write;
 use std::time::Instant;
@@ -95,8 +95,18 @@ fn ride(reps: usize, tolerances: &[f64]) {
         .clone()
         .expect("default scenario has a ZV shaper");
     let rides = [
-        ("none", resolved.ride(resolved.command.clone())),
-        ("zv", resolved.ride(resolved.command.shaped(&zv))),
+        (
+            "none",
+            resolved
+                .ride(resolved.command.clone())
+                .expect("the ride is valid"),
+        ),
+        (
+            "zv",
+            resolved
+                .ride(resolved.command.shaped(&zv))
+                .expect("the ride is valid"),
+        ),
     ];
     // The scenario's default tolerance first, then any others asked for (rtol = atol).
     let default_tolerance = resolved.options.ode.relative_tolerance;
@@ -152,7 +162,6 @@ fn sweep(threads: usize, reps: usize, csv: Option<&str>) {
     let (best, cpu, results) = best_of(reps, process_cpu_s, || {
         pool.install(|| sweep.run(&RideSweep, 0..sweep.len(), |_| false, |_| {}))
     });
-    let residual_column = 5; // RideSweep::columns(): residual_amplitude_deg
     let mut rides = 0;
     let mut failed = 0;
     let mut out = csv.map(|p| std::io::BufWriter::new(std::fs::File::create(p).expect("csv")));
@@ -164,21 +173,18 @@ fn sweep(threads: usize, reps: usize, csv: Option<&str>) {
         .unwrap();
     }
     for r in &results {
-        if r.message.is_empty() {
-            rides += r.rows.len();
-        } else {
-            failed += 1;
+        match &r.outcome {
+            Ok(records) => rides += records.len(),
+            Err(_) => failed += 1,
         }
         let num = |v: &AxisValue| match v {
             AxisValue::Number(x) => *x,
             AxisValue::Text(_) => f64::NAN,
         };
         if let Some(w) = out.as_mut() {
-            for row in &r.rows {
-                let (Cell::Text(shaper), Cell::Number(res)) = (&row[0], &row[residual_column])
-                else {
-                    continue;
-                };
+            for row in r.outcome.as_deref().unwrap_or_default() {
+                let shaper = row.shaper.map_or("none", |k| k.name());
+                let res = row.residual_amplitude.to_degrees();
                 writeln!(
                     w,
                     "{:?},{:?},{shaper},{res:.17e}",

@@ -6,7 +6,7 @@
 //! for the CPU; this example reads the thread's own on-CPU time from
 //! `/proc/thread-self/schedstat` (Linux), so its numbers are robust to other load.
 use cableride::ode::{Method, Settings};
-use cableride::rocking::{Ride, SimulationOptions, linear_residual_amplitude, simulate_ride};
+use cableride::robot::{Ride, SimulationOptions, linear_residual_amplitude, simulate_ride};
 use cableride::scenario::Scenario;
 use std::hint::black_box;
 
@@ -25,9 +25,13 @@ fn time_per_call(n: u32, mut f: impl FnMut()) -> Option<f64> {
 
 fn main() {
     let resolved = Scenario::default().resolve().unwrap();
-    let unshaped = resolved.ride(resolved.command.clone());
+    let unshaped = resolved
+        .ride(resolved.command.clone())
+        .expect("the ride is valid");
     let (_, zv) = resolved.shaper.clone().unwrap();
-    let shaped = resolved.ride(resolved.command.shaped(&zv));
+    let shaped = resolved
+        .ride(resolved.command.shaped(&zv))
+        .expect("the ride is valid");
     let reference_options = SimulationOptions {
         ode: Settings {
             method: Method::Dop853,

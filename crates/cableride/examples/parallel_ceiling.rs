@@ -13,7 +13,7 @@
 //! It also runs the 1-thread case beside a busy neighbour (a thread spinning on the same FP
 //! chain), so that the penalty is in both numbers: 2 × (that time) / (2-thread time) is the
 //! speed-up of the work itself (2.0 = perfect scaling).
-use cableride::rocking::simulate_ride;
+use cableride::robot::simulate_ride;
 use cableride::scenario::Scenario;
 use std::hint::black_box;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -30,7 +30,9 @@ fn chain(iterations: u64) -> f64 {
 
 fn rides(count: u32) -> f64 {
     let resolved = Scenario::default().resolve().expect("default scenario");
-    let ride = resolved.ride(resolved.command.clone());
+    let ride = resolved
+        .ride(resolved.command.clone())
+        .expect("the ride is valid");
     let mut sum = 0.0;
     for _ in 0..count {
         sum += simulate_ride(black_box(&ride), &resolved.options)

@@ -26,7 +26,108 @@ pub enum Error {
     // (variants of the cable half go here)
 
     // ---- integrators, robot, scenario, sweep -----------------------------------------------
-    // (variants of the robot half go here)
+    /// The ODE integrator gave up (see [`crate::ode::IntegrationFailure`]).
+    #[error("integration failed: {0}")]
+    Integration(crate::ode::IntegrationFailure),
+    /// A scenario's TOML text is malformed, has an unknown key or a value of the wrong type.
+    #[error("invalid scenario: {}", toml_message(.key, .line, .message))]
+    Toml {
+        /// The dotted key of the offending line, if it is a `key = value` or `[section]` line.
+        key: Option<String>,
+        /// The 1-based line of the error in the text as given, if the parser located it.
+        line: Option<usize>,
+        /// The TOML parser's message.
+        message: String,
+    },
+    /// A dotted scenario key that does not exist.
+    #[error("unknown key `{key}`: {reason}")]
+    UnknownKey {
+        /// The dotted key.
+        key: String,
+        /// What was expected.
+        reason: String,
+    },
+    /// A value a scenario key cannot take.
+    #[error("{key} = {value}: {reason}")]
+    InvalidValue {
+        /// The dotted key.
+        key: String,
+        /// The value as given.
+        value: String,
+        /// Why it was rejected.
+        reason: String,
+    },
+    /// A key required by another key's value is missing.
+    #[error("{key} is required: {reason}")]
+    MissingKey {
+        /// The dotted key.
+        key: String,
+        /// Which setting needs it.
+        reason: &'static str,
+    },
+    /// All three of `cable.span`, `cable.length` and `cable.sag` were given.
+    #[error("cable: give at most two of cable.span, cable.length, cable.sag (got all three)")]
+    OverdeterminedCable,
+    /// `shaper.kind` names no shaper.
+    #[error("shaper.kind = \"{kind}\" is not a shaper; expected one of: none, {allowed}")]
+    UnknownShaper {
+        /// The name given.
+        kind: String,
+        /// The accepted names.
+        allowed: String,
+    },
+    /// The scenario's shaper could not be designed.
+    #[error("shaper: {0}")]
+    ShaperDesign(ShapingError),
+    /// The scenario's cable (a catenary) could not be built.
+    #[error("cable: {0}")]
+    Cable(crate::cable::CatenaryError),
+    /// A sweep axis specification that does not parse.
+    #[error("axis {key}: cannot read {spec:?}: {reason}")]
+    AxisSyntax {
+        /// The key (or the whole spec when no key could be read).
+        key: String,
+        /// The offending text.
+        spec: String,
+        /// What is expected.
+        reason: &'static str,
+    },
+    /// A sweep axis without values (see [`crate::sweep::EmptyAxis`]).
+    #[error("axis {key}: {reason}")]
+    EmptyAxis {
+        /// The key.
+        key: String,
+        /// Why the axis has no usable values.
+        reason: crate::sweep::EmptyAxis,
+    },
+    /// The cartesian product of the sweep axes has more points than a sweep may have.
+    #[error("the axes {keys} give {points} points, more than the limit of {limit}")]
+    TooManyPoints {
+        /// The axis keys, comma-separated.
+        keys: String,
+        /// The product of the axis lengths (saturated at `u128::MAX`).
+        points: u128,
+        /// [`crate::sweep::MAX_SWEEP_POINTS`].
+        limit: usize,
+    },
+    /// The sweep's model does not accept an axis key or its first value.
+    #[error("axis {key}: {error}")]
+    AxisRejected {
+        /// The key.
+        key: String,
+        /// The model's error (names the key, value and allowed range).
+        error: Box<Error>,
+    },
+    /// A sweep file's `[sweep]` table is malformed (the TOML parser accepted it).
+    #[error("{}", sweep_file_message(.at, .line, .reason))]
+    SweepFile {
+        /// Where: `sweep`, `sweep.axes[0]`, `sweep.axes[0] (command.distance)`.
+        at: String,
+        /// The 1-based line in the file, when known.
+        line: Option<usize>,
+        /// What is wrong.
+        reason: &'static str,
+    },
 }
 
 impl Error {
@@ -54,6 +155,21 @@ pub struct ParameterError {
     pub unit: &'static str,
     /// The allowed domain in words, e.g. `(0, ∞)`.
     pub allowed: String,
+}
+
+fn toml_message(key: &Option<String>, line: &Option<usize>, message: &str) -> String {
+    match (key, line) {
+        (Some(key), Some(line)) => format!("{key} (line {line}): {message}"),
+        (None, Some(line)) => format!("line {line}: {message}"),
+        _ => message.to_string(),
+    }
+}
+
+fn sweep_file_message(at: &str, line: &Option<usize>, reason: &str) -> String {
+    match line {
+        Some(line) => format!("{at} (line {line}): {reason}"),
+        None => format!("{at}: {reason}"),
+    }
 }
 
 fn unit_suffix(unit: &str) -> String {

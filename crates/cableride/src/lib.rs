@@ -1,7 +1,8 @@
 //! cableride: models of cable-riding robots.
 //!
 //! - [`cable`]: catenary statics and cable models.
-//! - [`path`]: the curve a robot's pivot follows, parametrised by arc length.
+//! - [`robot`]: the rocking robot (parameters, path, ride, simulation, linear closed forms,
+//!   metrics).
 //! - [`numerics`]: small, tested numerical building blocks (root finding, quadrature).
 //!
 //! Conventions (see `docs/conventions.md`): SI units inside (m, s, kg, N, rad); world frame x
@@ -13,13 +14,13 @@ pub mod cable;
 pub mod error;
 pub mod numerics;
 pub mod ode;
-pub mod path;
 pub mod robot;
-pub mod rocking;
 pub mod scenario;
 pub mod sweep;
 
 pub use error::{Error, ParameterError, Result};
+/// The curve a robot's pivot follows (moved to [`robot::path`]; kept here for the cable models).
+pub use robot::path;
 
 /// Standard gravity used as the default g, m/s².
 pub const STANDARD_GRAVITY: f64 = 9.81;

@@ -4,14 +4,16 @@
 //! Each point is a pure function of its scenario, so a sweep gives the same rows in the same
 //! order whatever the thread count, and any point can be replayed on its own from its index.
 //! Points are numbered row-major: the **last** axis varies fastest. A point whose model run
-//! fails becomes rows with `status = error` and the message, not an aborted sweep.
+//! fails becomes a [`PointResult`] carrying its error (a table row with `status = error` and
+//! the message), not an aborted sweep. Points return typed records ([`RideRecord`] for the
+//! ride); tables are made from them at the edge ([`SweepModel::cells`]).
 //!
 //! The engine knows nothing about files: it hands each finished point to a callback (the CLI
 //! journals it to disk so an interrupted sweep keeps its finished points and can resume).
 
+use crate::error::Error;
 use rayon::prelude::*;
 use std::fmt;
-use thiserror::Error;
 
 /// One value of an axis: a number, or text (e.g. a shaper kind).
 #[derive(Debug, Clone, PartialEq)]
@@ -41,45 +43,59 @@ pub struct Axis {
     pub values: Vec<AxisValue>,
 }
 
-/// A malformed axis specification. Every variant names the key.
-#[derive(Debug, Clone, PartialEq, Error)]
-pub enum AxisError {
-    /// The specification does not parse.
-    #[error("axis {key}: cannot read {spec:?}: {reason}")]
-    Syntax {
-        /// The key (or the whole spec when no key could be read).
-        key: String,
-        /// The offending text.
-        spec: String,
-        /// What is expected.
-        reason: &'static str,
+/// Why an axis has no usable values (carried by [`Error::EmptyAxis`], which names the key).
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+pub enum EmptyAxis {
+    /// An explicit list with no values.
+    #[error("no values given")]
+    NoValues,
+    /// An explicit value that is not finite.
+    #[error("value {value} is not finite")]
+    NotFinite {
+        /// The value.
+        value: f64,
     },
-    /// The range has no values or a non-positive step.
-    #[error("axis {key}: {reason}")]
-    EmptyRange {
-        /// The key.
-        key: String,
-        /// Why the range is empty.
-        reason: String,
+    /// A range step that is not finite and positive.
+    #[error("step = {step} is outside (0, ∞)")]
+    BadStep {
+        /// The step.
+        step: f64,
     },
-    /// The cartesian product of the axes has more points than a sweep may have.
-    #[error("the axes {keys} give {points} points, more than the limit of {limit}")]
-    TooManyPoints {
-        /// The axis keys, comma-separated.
-        keys: String,
-        /// The product of the axis lengths (saturated at `u128::MAX`).
-        points: u128,
-        /// [`MAX_SWEEP_POINTS`].
-        limit: usize,
+    /// A range with more values than [`MAX_AXIS_VALUES`].
+    #[error("{count} values exceed the limit of {MAX_AXIS_VALUES}")]
+    TooManyValues {
+        /// The number of values the range would have.
+        count: f64,
     },
-    /// The model does not accept the key or one of its values.
-    #[error("axis {key}: {message}")]
-    Rejected {
-        /// The key.
-        key: String,
-        /// The model's message (names the key, value and allowed range).
-        message: String,
+    /// A `points` count outside [2, [`MAX_AXIS_VALUES`]].
+    #[error("points = {points} is outside [2, {MAX_AXIS_VALUES}]")]
+    BadPoints {
+        /// The count.
+        points: usize,
     },
+    /// A range end that is not finite.
+    #[error("from = {from}, to = {to} must be finite")]
+    EndsNotFinite {
+        /// First value.
+        from: f64,
+        /// Last value.
+        to: f64,
+    },
+    /// A range whose start is after its end.
+    #[error("from = {from} is greater than to = {to}: the range is empty")]
+    Reversed {
+        /// First value.
+        from: f64,
+        /// Last value.
+        to: f64,
+    },
+}
+
+fn empty(key: &str, reason: EmptyAxis) -> Error {
+    Error::EmptyAxis {
+        key: key.into(),
+        reason,
+    }
 }
 
 /// Largest number of values one range axis may expand to (guards against typos such as a
@@ -92,21 +108,15 @@ pub const MAX_SWEEP_POINTS: usize = 100_000_000;
 
 impl Axis {
     /// An axis with explicit values.
-    pub fn values(key: &str, values: Vec<AxisValue>) -> Result<Self, AxisError> {
+    pub fn values(key: &str, values: Vec<AxisValue>) -> Result<Self, Error> {
         if values.is_empty() {
-            return Err(AxisError::EmptyRange {
-                key: key.into(),
-                reason: "no values given".into(),
-            });
+            return Err(empty(key, EmptyAxis::NoValues));
         }
         if let Some(bad) = values.iter().find_map(|v| match v {
             AxisValue::Number(x) if !x.is_finite() => Some(*x),
             _ => None,
         }) {
-            return Err(AxisError::EmptyRange {
-                key: key.into(),
-                reason: format!("value {bad} is not finite"),
-            });
+            return Err(empty(key, EmptyAxis::NotFinite { value: bad }));
         }
         Ok(Self {
             key: key.into(),
@@ -116,20 +126,14 @@ impl Axis {
 
     /// `from, from + step, …` up to `to` inclusive (a last value within 1e-9 step of `to`
     /// counts as reaching it; values are computed as from + i·step, not accumulated).
-    pub fn range_step(key: &str, from: f64, to: f64, step: f64) -> Result<Self, AxisError> {
+    pub fn range_step(key: &str, from: f64, to: f64, step: f64) -> Result<Self, Error> {
         check_ends(key, from, to)?;
         if !(step.is_finite() && step > 0.0) {
-            return Err(AxisError::EmptyRange {
-                key: key.into(),
-                reason: format!("step = {step} is outside (0, ∞)"),
-            });
+            return Err(empty(key, EmptyAxis::BadStep { step }));
         }
         let count = ((to - from) / step + 1e-9).floor() + 1.0;
         if count > MAX_AXIS_VALUES as f64 {
-            return Err(AxisError::EmptyRange {
-                key: key.into(),
-                reason: format!("{count} values exceed the limit of {MAX_AXIS_VALUES}"),
-            });
+            return Err(empty(key, EmptyAxis::TooManyValues { count }));
         }
         let values = (0..count as usize)
             .map(|i| AxisValue::Number(from + i as f64 * step))
@@ -139,14 +143,11 @@ impl Axis {
 
     /// `points` evenly spaced values from `from` to `to` inclusive (`points` ≥ 2, or 1 when
     /// `from` = `to`).
-    pub fn range_points(key: &str, from: f64, to: f64, points: usize) -> Result<Self, AxisError> {
+    pub fn range_points(key: &str, from: f64, to: f64, points: usize) -> Result<Self, Error> {
         check_ends(key, from, to)?;
         let ok = (points >= 2 || (points == 1 && from == to)) && points <= MAX_AXIS_VALUES;
         if !ok {
-            return Err(AxisError::EmptyRange {
-                key: key.into(),
-                reason: format!("points = {points} is outside [2, {MAX_AXIS_VALUES}]"),
-            });
+            return Err(empty(key, EmptyAxis::BadPoints { points }));
         }
         let values = (0..points)
             .map(|i| {
@@ -177,9 +178,9 @@ impl Axis {
     }
 
     /// Parses the CLI form `KEY=FROM:TO:STEP` or `KEY=V1,V2,...` (numbers or words).
-    pub fn parse(spec: &str) -> Result<Self, AxisError> {
+    pub fn parse(spec: &str) -> Result<Self, Error> {
         let Some((key, rest)) = spec.split_once('=') else {
-            return Err(AxisError::Syntax {
+            return Err(Error::AxisSyntax {
                 key: spec.into(),
                 spec: spec.into(),
                 reason: "expected KEY=FROM:TO:STEP or KEY=V1,V2,...",
@@ -187,14 +188,14 @@ impl Axis {
         };
         let key = key.trim();
         if key.is_empty() {
-            return Err(AxisError::Syntax {
+            return Err(Error::AxisSyntax {
                 key: spec.into(),
                 spec: spec.into(),
                 reason: "the key before '=' is empty",
             });
         }
         let number = |s: &str| {
-            s.trim().parse::<f64>().map_err(|_| AxisError::Syntax {
+            s.trim().parse::<f64>().map_err(|_| Error::AxisSyntax {
                 key: key.into(),
                 spec: rest.into(),
                 reason: "FROM, TO and STEP must be numbers",
@@ -215,7 +216,7 @@ impl Axis {
                     .collect();
                 Self::values(key, values)
             }
-            _ => Err(AxisError::Syntax {
+            _ => Err(Error::AxisSyntax {
                 key: key.into(),
                 spec: rest.into(),
                 reason: "a range is FROM:TO:STEP (three numbers)",
@@ -224,37 +225,45 @@ impl Axis {
     }
 }
 
-fn check_ends(key: &str, from: f64, to: f64) -> Result<(), AxisError> {
+fn check_ends(key: &str, from: f64, to: f64) -> Result<(), Error> {
     if !(from.is_finite() && to.is_finite()) {
-        return Err(AxisError::EmptyRange {
-            key: key.into(),
-            reason: format!("from = {from}, to = {to} must be finite"),
-        });
+        return Err(empty(key, EmptyAxis::EndsNotFinite { from, to }));
     }
     if from > to {
-        return Err(AxisError::EmptyRange {
-            key: key.into(),
-            reason: format!("from = {from} is greater than to = {to}: the range is empty"),
-        });
+        return Err(empty(key, EmptyAxis::Reversed { from, to }));
     }
     Ok(())
 }
 
 /// A model that a sweep can drive: it applies `key = value` overrides to a scenario and runs
-/// one scenario into rows of output cells.
+/// one scenario into typed records (one per output row); [`SweepModel::cells`] turns a record
+/// into the cells of a table row, at the edge.
 pub trait SweepModel: Sync {
     /// The scenario type (cheap to clone).
     type Scenario: Clone + Send + Sync;
 
-    /// Applies `key = value` (the text form a `--set` flag would take) to `scenario`; the
-    /// error message names the key, the value and the allowed range.
-    fn set(&self, scenario: &mut Self::Scenario, key: &str, value: &str) -> Result<(), String>;
+    /// One output row of a point, typed (e.g. [`RideRecord`]).
+    type Record: Clone + Send + core::fmt::Debug + PartialEq;
 
-    /// Names and units of the output columns, in order (units empty for text columns).
+    /// Applies `key = value` (the text form a `--set` flag would take) to `scenario`; the
+    /// error names the key, the value and the allowed range.
+    ///
+    /// # Errors
+    /// The model's error for an unknown key or a value the key cannot take.
+    fn set(&self, scenario: &mut Self::Scenario, key: &str, value: &str) -> Result<(), Error>;
+
+    /// Names and units of the table columns of a record, in order (units empty for text
+    /// columns).
     fn columns(&self) -> Vec<(String, String)>;
 
-    /// Runs one scenario into one or more rows, each with one cell per column.
-    fn run(&self, scenario: &Self::Scenario) -> Result<Vec<Vec<Cell>>, String>;
+    /// Runs one scenario into one or more records.
+    ///
+    /// # Errors
+    /// The model's error when the scenario is rejected or the run fails.
+    fn run(&self, scenario: &Self::Scenario) -> Result<Vec<Self::Record>, Error>;
+
+    /// The table cells of `record`, one per column of [`SweepModel::columns`].
+    fn cells(&self, record: &Self::Record) -> Vec<Cell>;
 }
 
 /// One output cell.
@@ -285,19 +294,42 @@ impl Status {
     }
 }
 
-/// All the rows of one sweep point.
+/// The outcome of one sweep point: its records, or the error that stopped it.
 #[derive(Debug, Clone, PartialEq)]
-pub struct PointResult {
+pub struct PointResult<R> {
     /// Index of the point in the full (unsharded) sweep.
     pub point: usize,
     /// The axis values of this point, in axis order.
     pub axis_values: Vec<AxisValue>,
-    /// Whether it ran.
-    pub status: Status,
-    /// Empty when ok; the error otherwise.
-    pub message: String,
-    /// Output rows (one row of NaN cells when the point failed).
-    pub rows: Vec<Vec<Cell>>,
+    /// The records (one per output row), or why the point did not run.
+    pub outcome: Result<Vec<R>, Error>,
+}
+
+impl<R> PointResult<R> {
+    /// Whether the point ran.
+    pub fn status(&self) -> Status {
+        match self.outcome {
+            Ok(_) => Status::Ok,
+            Err(_) => Status::Error,
+        }
+    }
+
+    /// The error message, empty when the point ran.
+    pub fn message(&self) -> String {
+        match &self.outcome {
+            Ok(_) => String::new(),
+            Err(e) => e.to_string(),
+        }
+    }
+
+    /// The table rows of this point for `model`: one per record, or one row of NaN cells
+    /// when the point failed.
+    pub fn cells<M: SweepModel<Record = R>>(&self, model: &M) -> Vec<Vec<Cell>> {
+        match &self.outcome {
+            Ok(records) => records.iter().map(|r| model.cells(r)).collect(),
+            Err(_) => vec![vec![Cell::Number(f64::NAN); model.columns().len()]],
+        }
+    }
 }
 
 /// A sweep: base scenario, axes, and an optional shard.
@@ -314,12 +346,12 @@ impl<S: Clone + Send + Sync> Sweep<S> {
         model: &M,
         base: S,
         axes: Vec<Axis>,
-    ) -> Result<Self, AxisError> {
+    ) -> Result<Self, Error> {
         let points = axes
             .iter()
             .fold(1u128, |p, a| p.saturating_mul(a.values.len() as u128));
         if points > MAX_SWEEP_POINTS as u128 {
-            return Err(AxisError::TooManyPoints {
+            return Err(Error::TooManyPoints {
                 keys: axes
                     .iter()
                     .map(|a| a.key.as_str())
@@ -333,9 +365,9 @@ impl<S: Clone + Send + Sync> Sweep<S> {
             let mut probe = base.clone();
             model
                 .set(&mut probe, &axis.key, &axis.values[0].to_string())
-                .map_err(|message| AxisError::Rejected {
+                .map_err(|error| Error::AxisRejected {
                     key: axis.key.clone(),
-                    message,
+                    error: Box::new(error),
                 })?;
         }
         Ok(Self { base, axes })
@@ -378,7 +410,11 @@ impl<S: Clone + Send + Sync> Sweep<S> {
     }
 
     /// Runs one point (pure: depends only on the base scenario, the axes and `index`).
-    pub fn run_point<M: SweepModel<Scenario = S>>(&self, model: &M, index: usize) -> PointResult {
+    pub fn run_point<M: SweepModel<Scenario = S>>(
+        &self,
+        model: &M,
+        index: usize,
+    ) -> PointResult<M::Record> {
         let axis_values = self.axis_values(index);
         let mut scenario = self.base.clone();
         let outcome = self
@@ -387,21 +423,10 @@ impl<S: Clone + Send + Sync> Sweep<S> {
             .zip(&axis_values)
             .try_for_each(|(axis, value)| model.set(&mut scenario, &axis.key, &value.to_string()))
             .and_then(|()| model.run(&scenario));
-        match outcome {
-            Ok(rows) => PointResult {
-                point: index,
-                axis_values,
-                status: Status::Ok,
-                message: String::new(),
-                rows,
-            },
-            Err(message) => PointResult {
-                point: index,
-                axis_values,
-                status: Status::Error,
-                message,
-                rows: vec![vec![Cell::Number(f64::NAN); model.columns().len()]],
-            },
+        PointResult {
+            point: index,
+            axis_values,
+            outcome,
         }
     }
 
@@ -414,8 +439,8 @@ impl<S: Clone + Send + Sync> Sweep<S> {
         model: &M,
         points: std::ops::Range<usize>,
         skip: impl Fn(usize) -> bool + Sync,
-        on_done: impl Fn(&PointResult) + Sync,
-    ) -> Vec<PointResult> {
+        on_done: impl Fn(&PointResult<M::Record>) + Sync,
+    ) -> Vec<PointResult<M::Record>> {
         let results = std::sync::Mutex::new(Vec::new());
         self.run_each(model, points, skip, |r| {
             on_done(&r);
@@ -434,7 +459,7 @@ impl<S: Clone + Send + Sync> Sweep<S> {
         model: &M,
         points: std::ops::Range<usize>,
         skip: impl Fn(usize) -> bool + Sync,
-        on_done: impl Fn(PointResult) + Sync,
+        on_done: impl Fn(PointResult<M::Record>) + Sync,
     ) {
         let min_len = batch_len(points.len());
         points
@@ -466,31 +491,37 @@ mod tests {
     }
     impl SweepModel for Toy {
         type Scenario = ToyScenario;
-        fn set(&self, s: &mut ToyScenario, key: &str, value: &str) -> Result<(), String> {
+        type Record = (f64, String);
+        fn set(&self, s: &mut ToyScenario, key: &str, value: &str) -> Result<(), Error> {
             let num = || {
-                value
-                    .parse::<f64>()
-                    .map_err(|_| format!("{key} = {value:?} is not a number"))
+                value.parse::<f64>().map_err(|_| Error::InvalidValue {
+                    key: key.into(),
+                    value: value.into(),
+                    reason: "not a number".into(),
+                })
             };
             match key {
                 "x" => s.x = num()?,
                 "a" => s.a = num()?,
                 "label" => s.label = value.into(),
-                _ => return Err(format!("unknown key {key}")),
+                _ => {
+                    return Err(Error::UnknownKey {
+                        key: key.into(),
+                        reason: "the keys are x, a, label".into(),
+                    });
+                }
             }
             Ok(())
         }
         fn columns(&self) -> Vec<(String, String)> {
             vec![("y_m".into(), "m".into()), ("label".into(), String::new())]
         }
-        fn run(&self, s: &ToyScenario) -> Result<Vec<Vec<Cell>>, String> {
-            if s.x < 0.0 {
-                return Err(format!("x = {} is outside [0, ∞)", s.x));
-            }
-            Ok(vec![vec![
-                Cell::Number(s.a * s.x * s.x),
-                Cell::Text(s.label.clone()),
-            ]])
+        fn run(&self, s: &ToyScenario) -> Result<Vec<(f64, String)>, Error> {
+            crate::error::require_non_negative("x", s.x, "")?;
+            Ok(vec![(s.a * s.x * s.x, s.label.clone())])
+        }
+        fn cells(&self, r: &(f64, String)) -> Vec<Cell> {
+            vec![Cell::Number(r.0), Cell::Text(r.1.clone())]
         }
     }
 
@@ -517,10 +548,7 @@ mod tests {
         let results = sweep.run(&Toy, 0..6, |_| false, |_| {});
         let y: Vec<f64> = results
             .iter()
-            .map(|r| match r.rows[0][0] {
-                Cell::Number(v) => v,
-                _ => f64::NAN,
-            })
+            .map(|r| r.outcome.as_ref().map_or(f64::NAN, |rows| rows[0].0))
             .collect();
         // a·x² with x = 0, 0.1, 0.2 computed as 0 + i·0.1.
         let expect = [0.0, 0.01, 0.04, 0.0, 0.02, 0.08];
@@ -546,16 +574,23 @@ mod tests {
         let (one, two) = (run(1), run(2));
         // NaN cells of failed points compare unequal; compare their debug form instead.
         assert_eq!(format!("{one:?}"), format!("{two:?}"));
-        assert_eq!(one.iter().filter(|r| r.status == Status::Error).count(), 8);
+        assert_eq!(
+            one.iter().filter(|r| r.status() == Status::Error).count(),
+            8
+        );
     }
 
     #[test]
     fn failing_point_is_a_row_not_an_abort() {
         let sweep = Sweep::new(&Toy, base(), vec![Axis::parse("x=-1,1").unwrap()]).unwrap();
         let r = sweep.run(&Toy, 0..2, |_| false, |_| {});
-        assert_eq!(r[0].status, Status::Error);
-        assert!(r[0].message.contains("x = -1"));
-        assert_eq!(r[1].status, Status::Ok);
+        assert_eq!(r[0].status(), Status::Error);
+        assert!(r[0].message().contains("x = -1"));
+        assert_eq!(r[1].status(), Status::Ok);
+        // A failed point is one row of NaN cells in a table.
+        let cells = r[0].cells(&Toy);
+        assert_eq!(cells.len(), 1);
+        assert!(matches!(cells[0][0], Cell::Number(x) if x.is_nan()));
     }
 
     #[test]
@@ -568,7 +603,7 @@ mod tests {
 
     #[test]
     fn bad_axes_name_their_key() {
-        let msg = |r: Result<Axis, AxisError>| r.unwrap_err().to_string();
+        let msg = |r: Result<Axis, Error>| r.unwrap_err().to_string();
         assert!(msg(Axis::parse("command.distance=3:2:0.1")).contains("command.distance"));
         assert!(msg(Axis::parse("command.distance=2:3:0")).contains("step = 0"));
         assert!(msg(Axis::parse("command.distance=2:3:-1")).contains("step = -1"));
@@ -587,7 +622,7 @@ mod tests {
             "{e}"
         );
         let e = Sweep::new(&Toy, base(), vec![Axis::parse("y=1,2").unwrap()]).unwrap_err();
-        assert!(e.to_string().contains("axis y: unknown key y"));
+        assert!(e.to_string().contains("axis y: unknown key `y`"), "{e}");
     }
 
     #[test]
@@ -600,16 +635,39 @@ mod tests {
     }
 }
 
-/// The rocking-robot ride ([`crate::scenario`]) as a sweep model: one row per run (unshaped
-/// and/or shaped) with the summary metrics of `cableride simulate --json`.
+/// One row of a ride sweep: one run (unshaped or shaped) of a scenario, with the summary
+/// metrics of `cableride simulate --json`. Angles in rad (the table shows degrees).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RideRecord {
+    /// The run's shaper (`None`: the unshaped command).
+    pub shaper: Option<cableride_shaping::ShaperKind>,
+    /// Linearised natural frequency at the riding l_act, Hz.
+    pub natural_frequency_hz: f64,
+    /// Duration of the ride command, s.
+    pub command_duration: f64,
+    /// The shaper's time penalty, s.
+    pub time_penalty: f64,
+    /// Largest |θ − θ_eq| while the command runs, rad.
+    pub transient_peak: f64,
+    /// Residual semi-amplitude, rad.
+    pub residual_amplitude: f64,
+    /// Residual peak-to-peak, rad.
+    pub residual_peak_to_peak: f64,
+    /// Linearised closed-form residual semi-amplitude, rad.
+    pub linear_residual_amplitude: f64,
+}
+
+/// The rocking-robot ride ([`crate::scenario`]) as a sweep model: one [`RideRecord`] per run
+/// (unshaped and/or shaped).
 #[derive(Debug, Clone, Copy, Default)]
 pub struct RideSweep;
 
 impl SweepModel for RideSweep {
     type Scenario = crate::scenario::Scenario;
+    type Record = RideRecord;
 
-    fn set(&self, scenario: &mut Self::Scenario, key: &str, value: &str) -> Result<(), String> {
-        scenario.set(key, value).map_err(|e| e.to_string())
+    fn set(&self, scenario: &mut Self::Scenario, key: &str, value: &str) -> Result<(), Error> {
+        scenario.set(key, value)
     }
 
     fn columns(&self) -> Vec<(String, String)> {
@@ -628,24 +686,37 @@ impl SweepModel for RideSweep {
         .collect()
     }
 
-    fn run(&self, scenario: &Self::Scenario) -> Result<Vec<Vec<Cell>>, String> {
-        let result = crate::scenario::simulate(scenario).map_err(|e| e.to_string())?;
+    fn run(&self, scenario: &Self::Scenario) -> Result<Vec<RideRecord>, Error> {
+        let result = crate::scenario::simulate(scenario)?;
         Ok(result
             .runs
             .iter()
             .map(|run| {
                 let m = &run.metrics;
-                vec![
-                    Cell::Text(run.shaper.clone()),
-                    Cell::Number(result.natural_frequency_hz),
-                    Cell::Number(m.command_duration),
-                    Cell::Number(run.time_penalty),
-                    Cell::Number(m.transient_peak.to_degrees()),
-                    Cell::Number(m.residual_amplitude.to_degrees()),
-                    Cell::Number(m.residual_peak_to_peak.to_degrees()),
-                    Cell::Number(run.linear_residual_amplitude.to_degrees()),
-                ]
+                RideRecord {
+                    shaper: run.shaper,
+                    natural_frequency_hz: result.natural_frequency_hz,
+                    command_duration: m.command_duration,
+                    time_penalty: run.time_penalty,
+                    transient_peak: m.transient_peak,
+                    residual_amplitude: m.residual_amplitude,
+                    residual_peak_to_peak: m.residual_peak_to_peak,
+                    linear_residual_amplitude: run.linear_residual_amplitude,
+                }
             })
             .collect())
+    }
+
+    fn cells(&self, r: &RideRecord) -> Vec<Cell> {
+        vec![
+            Cell::Text(r.shaper.map_or("none", |k| k.name()).to_owned()),
+            Cell::Number(r.natural_frequency_hz),
+            Cell::Number(r.command_duration),
+            Cell::Number(r.time_penalty),
+            Cell::Number(r.transient_peak.to_degrees()),
+            Cell::Number(r.residual_amplitude.to_degrees()),
+            Cell::Number(r.residual_peak_to_peak.to_degrees()),
+            Cell::Number(r.linear_residual_amplitude.to_degrees()),
+        ]
     }
 }

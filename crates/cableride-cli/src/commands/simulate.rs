@@ -52,7 +52,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     }
     let resolved = scenario.resolve()?;
     if args.dump_scenario {
-        return emit(&dump(&resolved));
+        return emit(&dump(&resolved)?);
     }
     let result = resolved.simulate()?;
     if args.json {
@@ -66,10 +66,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     Ok(())
 }
 
-fn dump(resolved: &ResolvedScenario) -> String {
+fn dump(resolved: &ResolvedScenario) -> anyhow::Result<String> {
     let r = &resolved.robot;
     let mut s = String::from("# Resolved cableride scenario (every default filled in).\n");
-    if let cableride::rocking::PathModel::Catenary(c) = resolved.path.model() {
+    if let cableride::robot::PathModel::Catenary(c) = resolved.path.model() {
         s += &format!(
             "# cable: span {:.6} m, arc length {:.6} m, sag {:.6} m, support slopes {:.4}°\n",
             c.span(),
@@ -88,14 +88,14 @@ fn dump(resolved: &ResolvedScenario) -> String {
         "# ride starts at arc length {:.6} m from the left support\n\n",
         resolved.path.cable_arc_length(resolved.start)
     );
-    s += &resolved.filled.to_toml_string();
-    s
+    s += &resolved.filled.to_toml_string()?;
+    Ok(s)
 }
 
 fn run_json(run: &Run) -> serde_json::Value {
     let m = &run.metrics;
     json!({
-        "shaper": run.shaper,
+        "shaper": run.shaper_name(),
         "command_duration_s": json_number(m.command_duration),
         "time_penalty_s": json_number(run.time_penalty),
         "transient_peak_deg": json_number(m.transient_peak.to_degrees()),
@@ -133,8 +133,8 @@ fn summary_text(resolved: &ResolvedScenario, result: &RideResult) -> String {
         sc.command.max_velocity,
         sc.command.max_acceleration,
         match sc.command.direction {
-            cableride::rocking::Direction::Forward => "forward",
-            cableride::rocking::Direction::Backward => "backward",
+            cableride::robot::Direction::Forward => "forward",
+            cableride::robot::Direction::Backward => "backward",
         },
         result.start_arc_length
     );
@@ -154,7 +154,7 @@ fn summary_text(resolved: &ResolvedScenario, result: &RideResult) -> String {
         let m = &run.metrics;
         s += &format!(
             "  {:<6}  {:>10.4}  {:>9.4}  {:>18.4}  {:>22.6}  {:>16.6}  {:>19.6}{}\n",
-            run.shaper,
+            run.shaper_name(),
             m.command_duration,
             run.time_penalty,
             m.transient_peak.to_degrees(),
@@ -211,12 +211,12 @@ fn write_outputs(dir: &Path, result: &RideResult) -> anyhow::Result<()> {
         let Some(table) = series_table(run) else {
             continue;
         };
-        table.write_csv(&dir.join(format!("rocking_{}.csv", run.shaper)))?;
+        table.write_csv(&dir.join(format!("rocking_{}.csv", run.shaper_name())))?;
         let ts = run.series.as_ref().expect("table implies series");
-        let label = if run.shaper == "none" {
+        let label = if run.shaper.is_none() {
             "unshaped".to_string()
         } else {
-            format!("{}-shaped", run.shaper.to_uppercase())
+            format!("{}-shaped", run.shaper_name().to_uppercase())
         };
         theta.push(Series {
             label: label.clone(),

@@ -16,11 +16,11 @@
 //! Axes may also be given as `--axis KEY=FROM:TO:STEP` or `--axis KEY=V1,V2,...`.
 
 use crate::output::plot::{Format, Heatmap, LinePlot, Series};
+use crate::output::sweep_journal::{RunOptions, TableFormat, merge, run_to_disk};
 use crate::output::{emit, emit_json};
-use crate::sweep_io::{RunOptions, TableFormat, merge, run_to_disk};
 use anyhow::{Context, bail};
-use cableride::scenario::Scenario;
-use cableride::sweep::{Axis, AxisValue, RideSweep, Sweep};
+use cableride::scenario::{Scenario, SweepFile};
+use cableride::sweep::{Axis, RideSweep, Sweep};
 use serde_json::json;
 use std::path::{Path, PathBuf};
 
@@ -114,7 +114,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     // Fail on a bad base scenario before any point runs.
     scenario.resolve().map_err(|e| anyhow::anyhow!("{e}"))?;
     let sweep = Sweep::new(&RideSweep, scenario.clone(), axes)?;
-    let fingerprint = fingerprint(&scenario, &sweep);
+    let fingerprint = fingerprint(&scenario, &sweep)?;
     let options = RunOptions {
         out_dir: args.out.clone(),
         threads: args.threads,
@@ -159,7 +159,7 @@ fn parse_shard(spec: &str) -> anyhow::Result<(usize, usize)> {
 }
 
 /// Identifies a sweep definition for `--resume`: the resolved base scenario and the axes.
-fn fingerprint(scenario: &Scenario, sweep: &Sweep<Scenario>) -> String {
+fn fingerprint(scenario: &Scenario, sweep: &Sweep<Scenario>) -> anyhow::Result<String> {
     let axes: Vec<String> = sweep
         .axes()
         .iter()
@@ -169,103 +169,20 @@ fn fingerprint(scenario: &Scenario, sweep: &Sweep<Scenario>) -> String {
         })
         .collect();
     // FNV-1a over the text: short, stable across runs and platforms.
-    let text = format!("{}\n{}", scenario.to_toml_string(), axes.join(";"));
+    let text = format!("{}\n{}", scenario.to_toml_string()?, axes.join(";"));
     let hash = text.bytes().fold(0xcbf2_9ce4_8422_2325_u64, |h, b| {
         (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
     });
-    format!("{hash:016x}")
+    Ok(format!("{hash:016x}"))
 }
 
-/// Reads a sweep file: the scenario sections plus `[sweep] axes = [...]`.
+/// Reads a sweep file ([`SweepFile`]: the scenario sections plus `[sweep] axes = [...]`).
 pub fn read_sweep_file(path: &Path) -> anyhow::Result<(Scenario, Vec<Axis>)> {
     let text =
         std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
-    parse_sweep_text(&text).with_context(|| format!("in sweep file {}", path.display()))
-}
-
-/// Parses sweep-file text: the scenario sections plus an optional `[sweep] axes = [...]`.
-pub fn parse_sweep_text(text: &str) -> anyhow::Result<(Scenario, Vec<Axis>)> {
-    let mut table: toml::Table = toml::from_str(text).context("not valid TOML")?;
-    let sweep = table.remove("sweep");
-    let scenario = Scenario::from_toml_str(&toml::to_string(&table)?)?;
-    let axes = match sweep {
-        None => Vec::new(),
-        Some(value) => parse_axes(&value)?,
-    };
-    Ok((scenario, axes))
-}
-
-fn parse_axes(sweep: &toml::Value) -> anyhow::Result<Vec<Axis>> {
-    let Some(table) = sweep.as_table() else {
-        bail!("sweep must be a table with an `axes` array");
-    };
-    if let Some(unknown) = table.keys().find(|k| k.as_str() != "axes") {
-        bail!("sweep.{unknown}: unknown key (allowed: axes)");
-    }
-    let Some(list) = table.get("axes").and_then(|a| a.as_array()) else {
-        bail!(
-            "sweep.axes must be an array of {{ key = ..., values = [...] }} or {{ key, from, to, step|points }}"
-        );
-    };
-    list.iter()
-        .enumerate()
-        .map(|(i, item)| parse_axis(i, item))
-        .collect()
-}
-
-fn parse_axis(i: usize, item: &toml::Value) -> anyhow::Result<Axis> {
-    let at = format!("sweep.axes[{i}]");
-    let Some(t) = item.as_table() else {
-        bail!("{at} must be a table");
-    };
-    for k in t.keys() {
-        if !["key", "values", "from", "to", "step", "points"].contains(&k.as_str()) {
-            bail!("{at}.{k}: unknown key (allowed: key, values, from, to, step, points)");
-        }
-    }
-    let Some(key) = t.get("key").and_then(|k| k.as_str()) else {
-        bail!("{at}.key must be a string such as \"command.distance\"");
-    };
-    let number = |name: &str| -> anyhow::Result<Option<f64>> {
-        match t.get(name) {
-            None => Ok(None),
-            Some(v) => v
-                .as_float()
-                .or_else(|| v.as_integer().map(|i| i as f64))
-                .map(Some)
-                .with_context(|| format!("{at}.{name} ({key}) must be a number")),
-        }
-    };
-    let axis = match (t.get("values"), number("from")?, number("to")?) {
-        (Some(values), None, None) => {
-            let Some(values) = values.as_array() else {
-                bail!("{at}.values ({key}) must be an array");
-            };
-            let values = values
-                .iter()
-                .map(|v| match v {
-                    toml::Value::Float(x) => Ok(AxisValue::Number(*x)),
-                    toml::Value::Integer(n) => Ok(AxisValue::Number(*n as f64)),
-                    toml::Value::String(s) => Ok(AxisValue::Text(s.clone())),
-                    other => bail!("{at}.values ({key}): {other} is neither a number nor a string"),
-                })
-                .collect::<anyhow::Result<Vec<_>>>()?;
-            Axis::values(key, values)
-        }
-        (None, Some(from), Some(to)) => match (number("step")?, t.get("points")) {
-            (Some(step), None) => Axis::range_step(key, from, to, step),
-            (None, Some(p)) => {
-                let points = p
-                    .as_integer()
-                    .filter(|p| *p >= 0)
-                    .with_context(|| format!("{at}.points ({key}) must be a whole number"))?;
-                Axis::range_points(key, from, to, points as usize)
-            }
-            _ => bail!("{at} ({key}): give exactly one of step or points with from/to"),
-        },
-        _ => bail!("{at} ({key}): give either values = [...] or from, to and step|points"),
-    };
-    Ok(axis?)
+    let file = SweepFile::from_toml_str(&text)
+        .with_context(|| format!("in sweep file {}", path.display()))?;
+    Ok((file.scenario, file.axes))
 }
 
 /// An axis label with the unit of a scenario key (keys are SI; see docs/conventions.md).

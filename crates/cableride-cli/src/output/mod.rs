@@ -4,6 +4,7 @@ pub mod atomic;
 #[cfg(feature = "parquet")]
 pub mod parquet;
 pub mod plot;
+pub mod sweep_journal;
 pub mod table;
 
 use std::io::Write;

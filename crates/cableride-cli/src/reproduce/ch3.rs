@@ -5,7 +5,7 @@ use crate::output::plot::{Heatmap, LinePlot, Series};
 use crate::output::table::Table;
 use anyhow::Context;
 use cableride::scenario::{RideResult, Run, Scenario};
-use cableride::sweep::{Axis, Cell, RideSweep, Sweep, SweepModel};
+use cableride::sweep::{Axis, RideRecord, RideSweep, Sweep};
 
 /// The scenario files (also run by the test suite), compiled in so the binary is
 /// self-contained.
@@ -54,7 +54,10 @@ pub(super) fn scenario(
     text: &str,
     overrides: &[(&str, &str)],
 ) -> anyhow::Result<(Scenario, Vec<Axis>)> {
-    let (mut s, axes) = crate::commands::sweep::parse_sweep_text(text)?;
+    let cableride::scenario::SweepFile {
+        scenario: mut s,
+        axes,
+    } = cableride::scenario::SweepFile::from_toml_str(text)?;
     for (k, v) in overrides {
         s.set(k, v)?;
     }
@@ -71,10 +74,10 @@ fn deg(v: &[f64]) -> Vec<f64> {
 }
 
 fn label(run: &Run) -> String {
-    if run.shaper == "none" {
+    if run.shaper.is_none() {
         "unshaped".into()
     } else {
-        format!("{}-shaped", run.shaper.to_uppercase())
+        format!("{}-shaped", run.shaper_name().to_uppercase())
     }
 }
 
@@ -151,7 +154,7 @@ fn series_figure(
         let mut padded = v.clone();
         padded.resize(first.time.len(), f64::NAN);
         padded.truncate(first.time.len());
-        table = table.with_f64(&format!("{name}_{}", run.shaper), unit, padded);
+        table = table.with_f64(&format!("{name}_{}", run.shaper_name()), unit, padded);
         series.push(Series {
             label: label(run),
             x: run
@@ -176,7 +179,7 @@ fn thesis_ride() -> anyhow::Result<RideResult> {
 }
 
 fn unshaped(r: &Run) -> bool {
-    r.shaper == "none"
+    r.shaper.is_none()
 }
 
 /// What the thesis says about a figure, and how our result relates to it.
@@ -209,11 +212,7 @@ fn ride_figure(
 }
 
 /// Largest |value| of a time series of the run named `shaper`.
-fn peak(
-    r: &RideResult,
-    shaper: &str,
-    pick: fn(&cableride::rocking::TimeSeries) -> &Vec<f64>,
-) -> f64 {
+fn peak(r: &RideResult, shaper: &str, pick: fn(&cableride::robot::TimeSeries) -> &Vec<f64>) -> f64 {
     run_of(r, shaper)
         .and_then(|u| u.series.as_ref())
         .map_or(f64::NAN, |s| {
@@ -222,7 +221,7 @@ fn peak(
 }
 
 fn run_of<'a>(r: &'a RideResult, shaper: &str) -> Option<&'a Run> {
-    r.runs.iter().find(|run| run.shaper == shaper)
+    r.runs.iter().find(|run| run.shaper_name() == shaper)
 }
 
 fn fig47() -> anyhow::Result<Figure> {
@@ -439,8 +438,8 @@ fn fig60() -> anyhow::Result<Figure> {
     distance_figure("fig60", 3.17, "3.17 m: low unshaped residual.")
 }
 
-/// The numeric axis values of one sweep point and its output rows.
-type PointRows = (Vec<f64>, Vec<Vec<Cell>>);
+/// The numeric axis values of one sweep point and its records (unshaped, shaped).
+type PointRows = (Vec<f64>, Vec<RideRecord>);
 
 /// Runs a sweep in memory and returns (axis values, rows) per point.
 fn sweep_rows(base: Scenario, axes: Vec<Axis>) -> anyhow::Result<Vec<PointRows>> {
@@ -449,9 +448,6 @@ fn sweep_rows(base: Scenario, axes: Vec<Axis>) -> anyhow::Result<Vec<PointRows>>
     results
         .into_iter()
         .map(|r| {
-            if r.status != cableride::sweep::Status::Ok {
-                anyhow::bail!("point {}: {}", r.point, r.message);
-            }
             let axes = r
                 .axis_values
                 .iter()
@@ -460,32 +456,18 @@ fn sweep_rows(base: Scenario, axes: Vec<Axis>) -> anyhow::Result<Vec<PointRows>>
                     cableride::sweep::AxisValue::Text(_) => f64::NAN,
                 })
                 .collect();
-            Ok((axes, r.rows))
+            let records = r
+                .outcome
+                .map_err(|e| anyhow::anyhow!("point {}: {e}", r.point))?;
+            Ok((axes, records))
         })
         .collect()
 }
 
-/// Index of a RideSweep column.
-fn col(name: &str) -> usize {
-    RideSweep
-        .columns()
-        .iter()
-        .position(|(n, _)| n == name)
-        .unwrap_or(usize::MAX)
-}
-
-fn num(cells: &[Cell], i: usize) -> f64 {
-    match cells.get(i) {
-        Some(Cell::Number(x)) => *x,
-        _ => f64::NAN,
-    }
-}
-
-fn text(cells: &[Cell], i: usize) -> String {
-    match cells.get(i) {
-        Some(Cell::Text(s)) => s.clone(),
-        _ => String::new(),
-    }
+/// The residual semi-amplitude of a sweep record, degrees (the sweep table's
+/// `residual_amplitude_deg`).
+fn residual_deg(r: &RideRecord) -> f64 {
+    r.residual_amplitude.to_degrees()
 }
 
 /// Residual (unshaped, ZV) against distance at one speed.
@@ -494,16 +476,15 @@ fn residual_vs_distance(v: f64) -> anyhow::Result<(Vec<f64>, Vec<f64>, Vec<f64>)
     base.set("command.max_velocity", &v.to_string())?;
     let axes = vec![Axis::range_step("command.distance", 2.0, 3.5, 0.01)?];
     let rows = sweep_rows(base, axes)?;
-    let (shaper, residual) = (col("shaper"), col("residual_amplitude_deg"));
     let mut d = Vec::new();
     let mut none = Vec::new();
     let mut zv = Vec::new();
     for (axis, point_rows) in rows {
         d.push(axis[0]);
         for row in point_rows {
-            match text(&row, shaper).as_str() {
-                "none" => none.push(num(&row, residual)),
-                _ => zv.push(num(&row, residual)),
+            match row.shaper {
+                None => none.push(residual_deg(&row)),
+                Some(_) => zv.push(residual_deg(&row)),
             }
         }
     }
@@ -606,7 +587,6 @@ fn fig65() -> anyhow::Result<Figure> {
     let xs: Vec<f64> = axis_numbers(&axes[0]);
     let ys: Vec<f64> = axis_numbers(&axes[1]);
     let rows = sweep_rows(base, axes)?;
-    let (shaper, residual) = (col("shaper"), col("residual_amplitude_deg"));
     let mut z_none = vec![vec![f64::NAN; xs.len()]; ys.len()];
     let mut z_zv = z_none.clone();
     let (mut d, mut v, mut cn, mut cz) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
@@ -615,8 +595,8 @@ fn fig65() -> anyhow::Result<Figure> {
         d.push(axis[0]);
         v.push(axis[1]);
         for row in point_rows {
-            let value = num(row, residual);
-            if text(row, shaper) == "none" {
+            let value = residual_deg(row);
+            if row.shaper.is_none() {
                 z_none[j][i] = value;
                 cn.push(value);
             } else {
@@ -714,7 +694,6 @@ fn fig67() -> anyhow::Result<Figure> {
 fn fig68() -> anyhow::Result<Figure> {
     let (base, axes) = scenario(CABLE_SETS, &[])?;
     let speeds = axis_numbers(&axes[0]);
-    let (shaper, residual) = (col("shaper"), col("residual_amplitude_deg"));
     let (mut set_col, mut v_col, mut none_col, mut zv_col) =
         (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     for (k, (span, sag)) in TABLE9.iter().enumerate() {
@@ -724,10 +703,10 @@ fn fig68() -> anyhow::Result<Figure> {
         for (_, rows) in sweep_rows(s, axes.clone())? {
             set_col.push((k + 1) as f64);
             for row in rows {
-                if text(&row, shaper) == "none" {
-                    none_col.push(num(&row, residual));
+                if row.shaper.is_none() {
+                    none_col.push(residual_deg(&row));
                 } else {
-                    zv_col.push(num(&row, residual));
+                    zv_col.push(residual_deg(&row));
                 }
             }
         }

@@ -4,7 +4,7 @@ use super::ch3::{TABLE7_RIDE, scenario};
 use super::{Figure, Generator, Plot, Verdict};
 use crate::output::plot::{LinePlot, Series};
 use crate::output::table::Table;
-use cableride::rocking::simulate_ride;
+use cableride::robot::simulate_ride;
 use cableride_shaping::analysis::sensitivity_curve;
 use cableride_shaping::{Mode, Shaper};
 
@@ -103,7 +103,7 @@ fn frequency_error() -> anyhow::Result<Figure> {
     let (s, _) = scenario(TABLE7_RIDE, &[("solver.sample_interval", "0")])?;
     let resolved = s.resolve()?;
     let errors: Vec<f64> = (0..=40).map(|i| -0.2 + 0.01 * i as f64).collect();
-    let unshaped = simulate_ride(&resolved.ride(resolved.command.clone()), &resolved.options)?
+    let unshaped = simulate_ride(&resolved.ride(resolved.command.clone())?, &resolved.options)?
         .metrics
         .residual_amplitude
         .to_degrees();
@@ -121,12 +121,11 @@ fn frequency_error() -> anyhow::Result<Figure> {
             .iter()
             .map(|e| {
                 let scaled = shaper.time_scaled(1.0 / (1.0 + e));
-                simulate_ride(
-                    &resolved.ride(resolved.command.shaped(&scaled)),
-                    &resolved.options,
-                )
-                .map(|o| o.metrics.residual_amplitude.to_degrees())
-                .unwrap_or(f64::NAN)
+                resolved
+                    .ride(resolved.command.shaped(&scaled))
+                    .and_then(|ride| simulate_ride(&ride, &resolved.options))
+                    .map(|o| o.metrics.residual_amplitude.to_degrees())
+                    .unwrap_or(f64::NAN)
             })
             .collect();
         let worst = |lim: f64| {

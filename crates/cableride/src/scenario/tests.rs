@@ -1,6 +1,7 @@
 //! Scenario parsing, overrides, resolution errors and the thesis's qualitative findings.
 
 use super::*;
+use crate::robot::PathModel;
 
 fn linear() -> Scenario {
     let mut s = Scenario::default();
@@ -26,7 +27,7 @@ fn default_is_table7() {
     }
     assert!((r.start - (274.0 - 3.0)).abs() < 1e-9);
     assert!((r.shaper_mode.frequency_hz() - 0.4747).abs() < 1e-4);
-    assert_eq!(r.shaper.as_ref().unwrap().0, "zv");
+    assert_eq!(r.shaper.as_ref().unwrap().0, ShaperKind::Zv);
     assert!((r.command.end_time() - 10.3).abs() < 1e-12);
 }
 
@@ -48,7 +49,7 @@ fn toml_round_trip_and_dump_of_filled_scenario() {
     assert_eq!(s.cable.span, Some(300.0));
     assert_eq!(s.command.direction, Direction::Backward);
     let resolved = s.resolve().unwrap();
-    let dumped = resolved.filled.to_toml_string();
+    let dumped = resolved.filled.to_toml_string().unwrap();
     let again = Scenario::from_toml_str(&dumped).unwrap();
     assert_eq!(again, resolved.filled);
     assert_eq!(again.resolve().unwrap(), resolved);
@@ -66,14 +67,14 @@ fn unknown_keys_and_wrong_types_are_errors() {
     let mut s = Scenario::default();
     let e = s.set("robot.mass", "3").unwrap_err();
     assert!(
-        matches!(&e, ScenarioError::UnknownKey { key, .. } if key == "robot.mass"),
+        matches!(&e, Error::UnknownKey { key, .. } if key == "robot.mass"),
         "{e}"
     );
     let e = s.set("rocket.x", "3").unwrap_err();
-    assert!(matches!(e, ScenarioError::UnknownKey { .. }));
+    assert!(matches!(e, Error::UnknownKey { .. }));
     let e = s.set("command.distance", "abc").unwrap_err();
     assert!(
-        matches!(&e, ScenarioError::InvalidValue { key, .. } if key == "command.distance"),
+        matches!(&e, Error::InvalidValue { key, .. } if key == "command.distance"),
         "{e}"
     );
     let e = s.set("command.direction", "sideways").unwrap_err();
@@ -102,10 +103,7 @@ fn set_accepts_numbers_words_and_resets() {
     let r = s.resolve().unwrap();
     assert!(matches!(r.path.model(), PathModel::Catenary(c) if (c.span() - 260.0).abs() < 1e-9));
     s.set("cable.length", "270").unwrap();
-    assert!(matches!(
-        s.resolve(),
-        Err(ScenarioError::OverdeterminedCable)
-    ));
+    assert!(matches!(s.resolve(), Err(Error::OverdeterminedCable)));
     // Every key of the default scenario can be set to its own value.
     let table = toml::Table::try_from(Scenario::default()).unwrap();
     for (section, fields) in &table {
@@ -211,7 +209,7 @@ fn transition_and_lowering_phases_run_as_one_timeline() {
     let r = s.resolve().unwrap();
     assert!((r.initial_l_act - 0.0).abs() < 1e-15);
     let out = r.simulate().unwrap();
-    let ride = r.ride(r.command.clone());
+    let ride = r.ride(r.command.clone()).unwrap();
     // The quiet time is the end of the lowering: ride end + delay + counterweight move.
     let cw_move = 0.75 / 0.35 + 0.35;
     assert!((ride.quiet_time() - (5.0 + 3.5 / 0.3 + 0.3 + 1.0 + cw_move)).abs() < 1e-9);
@@ -235,7 +233,7 @@ fn every_shaper_kind_cancels_the_linear_residual() {
         let mut s = linear();
         s.set("shaper.kind", kind.name()).unwrap();
         let r = simulate(&s).unwrap();
-        assert_eq!(r.runs[1].shaper, kind.name());
+        assert_eq!(r.runs[1].shaper, Some(kind));
         let ratio = r.runs[1].metrics.residual_amplitude / r.runs[0].metrics.residual_amplitude;
         let bound = if kind.uses_vtol() { 0.05 + 1e-9 } else { 1e-9 };
         assert!(ratio <= bound, "{kind}: {ratio}");
@@ -348,8 +346,8 @@ fn counterweight_shaping_applies_to_the_shaped_run_only() {
     let shaped = s.resolve().unwrap();
     let command = shaped.command.shaped(&shaped.shaper.as_ref().unwrap().1);
     let (a, b) = (
-        plain.shaped_ride(command.clone()),
-        shaped.shaped_ride(command),
+        plain.shaped_ride(command.clone()).unwrap(),
+        shaped.shaped_ride(command).unwrap(),
     );
     let robot = RobotParameters::table7();
     let half = |l: f64| 0.5 / robot.natural_frequency_hz(l);
@@ -366,8 +364,8 @@ fn counterweight_shaping_applies_to_the_shaped_run_only() {
     assert!(((transition_end(&b) - transition_end(&a)) - half(0.75)).abs() < 1e-9);
     assert!(((b.quiet_time() - a.quiet_time()) - half(0.0)).abs() < 1e-9);
     assert_eq!(
-        plain.ride(plain.command.clone()),
-        shaped.ride(shaped.command.clone())
+        plain.ride(plain.command.clone()).unwrap(),
+        shaped.ride(shaped.command.clone()).unwrap()
     );
     // It needs a shaper.
     s.set("shaper.kind", "none").unwrap();
@@ -376,5 +374,133 @@ fn counterweight_shaping_applies_to_the_shaped_run_only() {
             .unwrap_err()
             .to_string()
             .contains("counterweight.shaped")
+    );
+}
+
+/// Regression (issue 12): sweep files were re-serialised before parsing, so errors pointed at
+/// lines of a text the user never wrote. The reference lines are those of the literal below,
+/// counted by hand (comments and blank lines included).
+#[test]
+fn sweep_file_errors_give_the_line_of_the_text_as_written() {
+    let text = "# sweep of the ride distance\n\
+                \n\
+                [command]\n\
+                # the thesis's acceleration\n\
+                max_acceleration = 1.0\n\
+                bogus = 2\n\
+                \n\
+                [sweep]\n\
+                axes = [{ key = \"command.distance\", values = [2.0, 3.0] }]\n";
+    let e = SweepFile::from_toml_str(text).unwrap_err();
+    assert!(
+        matches!(&e, Error::Toml { key: Some(k), line: Some(6), .. } if k == "command.bogus"),
+        "{e:?}"
+    );
+    assert!(e.to_string().contains("command.bogus (line 6)"), "{e}");
+
+    // Unknown key inside [sweep] and inside an axis: the line of that key's table.
+    let text = "[sweep]\n\naxes = [{ key = \"command.distance\", values = [2.0] }]\nstep = 1\n";
+    let e = SweepFile::from_toml_str(text).unwrap_err();
+    assert!(matches!(&e, Error::Toml { line: Some(4), .. }), "{e:?}");
+    let text = "[sweep]\n\n\naxes = [{ key = \"command.distance\", valuez = [2.0] }]\n";
+    let e = SweepFile::from_toml_str(text).unwrap_err();
+    assert!(matches!(&e, Error::Toml { line: Some(4), .. }), "{e:?}");
+    assert!(e.to_string().contains("valuez"), "{e}");
+
+    // An axis that describes no values: named by index and key, with its line.
+    let text = "[sweep]\naxes = [\n  { key = \"command.max_velocity\", values = [0.3] },\n  { key = \"command.distance\", from = 2.0, to = 3.0 },\n]\n";
+    let e = SweepFile::from_toml_str(text).unwrap_err();
+    assert!(
+        matches!(&e, Error::SweepFile { line: Some(4), at, .. } if at == "sweep.axes[1] (command.distance)"),
+        "{e:?}"
+    );
+
+    // A good file: scenario keys and axes as written.
+    let text = "[command]\nmax_velocity = 0.4\n[sweep]\naxes = [\n  { key = \"command.distance\", from = 2, to = 3, points = 3 },\n  { key = \"shaper.kind\", values = [\"zv\", \"zvd\"] },\n]\n";
+    let f = SweepFile::from_toml_str(text).unwrap();
+    assert_eq!(f.scenario.command.max_velocity, 0.4);
+    assert_eq!(f.axes.len(), 2);
+    assert_eq!(f.axes[0].numbers(), Some(vec![2.0, 2.5, 3.0]));
+    assert_eq!(
+        f.axes[1].values,
+        vec![
+            crate::sweep::AxisValue::Text("zv".into()),
+            crate::sweep::AxisValue::Text("zvd".into())
+        ]
+    );
+}
+
+/// Regression (issue 12): a `--set` value that was neither TOML nor a bare word was silently
+/// taken as a string (`"zvd` with its stray quote, `[1, 2` …); it is now an error naming the
+/// key. Bare words keep working.
+#[test]
+fn malformed_set_values_are_errors_not_strings() {
+    let mut s = Scenario::default();
+    for (key, value) in [
+        ("shaper.kind", "\"zvd"),
+        ("command.distance", "[1, 2"),
+        ("shaper.kind", "zv d"),
+    ] {
+        let e = s.set(key, value).unwrap_err();
+        assert!(
+            matches!(&e, Error::InvalidValue { key: k, .. } if k == key),
+            "{key}={value}: {e:?}"
+        );
+    }
+    assert_eq!(s, Scenario::default(), "a rejected value changes nothing");
+    s.set("shaper.kind", "um-zv").unwrap();
+    assert_eq!(
+        s.shaper.kind().unwrap(),
+        ShaperChoice::Shaper(ShaperKind::UmZv)
+    );
+    s.set("command.placement", "mid_span").unwrap();
+    assert_eq!(s.command.placement, PlacementKind::MidSpan);
+}
+
+/// Regression (issue 12): a catenary that cannot be solved was reported as
+/// "shaper: no catenary found"; it is a cable error.
+#[test]
+fn an_unsolvable_cable_is_a_cable_error() {
+    let e = resolve::cable_error(crate::cable::CatenaryError::NoSolution {
+        what: "length and sag",
+    });
+    assert!(matches!(e, Error::Cable(_)), "{e:?}");
+    assert!(e.to_string().starts_with("cable: no catenary found"), "{e}");
+    // Parameter errors of the catenary get the key path.
+    let mut s = Scenario::default();
+    s.set("cable.sag", "-1").unwrap();
+    let e = s.resolve().unwrap_err();
+    assert!(
+        matches!(&e, Error::Parameter(p) if p.name == "cable.sag"),
+        "{e:?}"
+    );
+}
+
+/// Issue 12: the library names its own parameters; only the scenario adds key paths.
+#[test]
+fn library_errors_name_parameters_and_scenarios_name_keys() {
+    let mut s = Scenario::default();
+    s.set("solver.sample_interval", "1e-9").unwrap();
+    let resolved = s.resolve().unwrap();
+    // Straight from the library: the option's own name.
+    let ride = resolved.ride(resolved.command.clone()).unwrap();
+    let e = simulate_ride(&ride, &resolved.options).unwrap_err();
+    assert!(
+        matches!(&e, Error::Parameter(p) if p.name == "sample_interval"),
+        "{e:?}"
+    );
+    // Through the scenario: the key path.
+    let e = resolved.simulate().unwrap_err();
+    assert!(
+        matches!(&e, Error::Parameter(p) if p.name == "solver.sample_interval"),
+        "{e:?}"
+    );
+    // Placement errors: `distance` in the library, `command.distance` in a scenario.
+    s.set("solver.sample_interval", "0").unwrap();
+    s.set("command.distance", "1000").unwrap();
+    let e = s.resolve().unwrap_err();
+    assert!(
+        matches!(&e, Error::Parameter(p) if p.name == "command.distance"),
+        "{e:?}"
     );
 }

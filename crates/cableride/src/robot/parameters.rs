@@ -36,9 +36,12 @@
 use crate::STANDARD_GRAVITY;
 use crate::error::{ParameterError, require_non_negative, require_positive};
 use core::f64::consts::PI;
+use serde::{Deserialize, Serialize};
 
-/// Parameters of the rocking robot (see the module table for units and domains).
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// Parameters of the rocking robot (see the module table for units and domains). In a
+/// scenario they are the `[robot]` section, key for key (missing keys from Table 7).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
 pub struct RobotParameters {
     /// Mass of the pulley units away from the cable, m_t, kg.
     pub m_t: f64,

@@ -6,6 +6,10 @@
 //! centre of curvature is on the e_n side, i.e. above a sagging cable. A point moving with
 //! speed v and path acceleration a then has the absolute acceleration
 //! a e_t + v² κ e_n (physics.md §8).
+//!
+//! These are cable (world) coordinates. A robot travelling toward the left support sees the
+//! path in its own mirrored frame (x forward): [`super::TravelPath`] handles that, flipping the
+//! slope's sign and keeping κ (the centre of curvature stays on the same side).
 
 use crate::cable::Catenary;
 
@@ -89,29 +93,6 @@ impl Path for StraightPath {
             cos_slope: c,
             sin_slope: s,
             curvature: 0.0,
-        }
-    }
-}
-
-/// A path traversed backwards: σ' = length − σ, tangent reversed. Used for travel toward the
-/// left support. Reversing the tangent also reverses the left normal e_n; the centre of
-/// curvature does not move, so κ changes sign and the product κ e_n is unchanged.
-#[derive(Debug, Clone, Copy)]
-pub struct Reversed<P>(pub P);
-
-impl<P: Path> Path for Reversed<P> {
-    fn length(&self) -> f64 {
-        self.0.length()
-    }
-
-    fn point_at(&self, sigma: f64) -> PathPoint {
-        let p = self.0.point_at(self.0.length() - sigma);
-        PathPoint {
-            x: p.x,
-            y: p.y,
-            cos_slope: -p.cos_slope,
-            sin_slope: -p.sin_slope,
-            curvature: -p.curvature,
         }
     }
 }

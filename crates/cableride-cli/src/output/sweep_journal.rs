@@ -119,16 +119,18 @@ fn axis_text(v: &AxisValue) -> String {
     }
 }
 
-/// The CSV rows of one point.
-fn point_rows(r: &PointResult) -> Vec<Vec<String>> {
-    r.rows
+/// The CSV rows of one point: its records' cells (one NaN row if it failed), framed by the
+/// point index, the axis values, the status and the message.
+fn point_rows<M: SweepModel>(model: &M, r: &PointResult<M::Record>) -> Vec<Vec<String>> {
+    let (status, message) = (r.status(), r.message());
+    r.cells(model)
         .iter()
         .map(|cells| {
             let mut row = vec![r.point.to_string()];
             row.extend(r.axis_values.iter().map(axis_text));
             row.extend(cells.iter().map(cell_text));
-            row.push(r.status.as_str().into());
-            row.push(r.message.clone());
+            row.push(status.as_str().into());
+            row.push(message.clone());
             row
         })
         .collect()
@@ -206,7 +208,7 @@ pub fn run_to_disk<M: SweepModel>(
                 let entry = JournalEntry {
                     sweep: fingerprint.to_owned(),
                     point: r.point,
-                    rows: point_rows(&r),
+                    rows: point_rows(model, &r),
                 };
                 // One write of one whole line per point: a kill can only tear the last line.
                 let mut line = serde_json::to_string(&entry).unwrap_or_default();
@@ -609,28 +611,37 @@ mod tests {
             Ok(())
         })
     }
+    use cableride::Error;
     use cableride::sweep::Axis;
 
     /// Toy model: y = a·x², fails for x < 0; two rows per point (like unshaped + shaped).
     struct Toy;
     impl SweepModel for Toy {
         type Scenario = (f64, f64);
-        fn set(&self, s: &mut (f64, f64), key: &str, value: &str) -> Result<(), String> {
-            let v: f64 = value.parse().map_err(|_| format!("{key}: not a number"))?;
+        type Record = Vec<Cell>;
+        fn set(&self, s: &mut (f64, f64), key: &str, value: &str) -> Result<(), Error> {
+            let v: f64 = value.parse().map_err(|_| Error::InvalidValue {
+                key: key.into(),
+                value: value.into(),
+                reason: "not a number".into(),
+            })?;
             match key {
                 "x" => s.0 = v,
                 "a" => s.1 = v,
-                _ => return Err(format!("unknown key {key}")),
+                _ => {
+                    return Err(Error::UnknownKey {
+                        key: key.into(),
+                        reason: "the keys are x and a".into(),
+                    });
+                }
             }
             Ok(())
         }
         fn columns(&self) -> Vec<(String, String)> {
             vec![("run".into(), String::new()), ("y_m".into(), "m".into())]
         }
-        fn run(&self, s: &(f64, f64)) -> Result<Vec<Vec<Cell>>, String> {
-            if s.0 < 0.0 {
-                return Err("x < 0".into());
-            }
+        fn run(&self, s: &(f64, f64)) -> Result<Vec<Vec<Cell>>, Error> {
+            cableride::error::require_non_negative("x", s.0, "")?;
             Ok(vec![
                 vec![Cell::Text("plain".into()), Cell::Number(s.1 * s.0 * s.0)],
                 vec![
@@ -638,6 +649,9 @@ mod tests {
                     Cell::Number(s.1 * s.0 * s.0 / 3.0),
                 ],
             ])
+        }
+        fn cells(&self, record: &Vec<Cell>) -> Vec<Cell> {
+            record.clone()
         }
     }
 
@@ -685,7 +699,7 @@ mod tests {
         let rows: Vec<Vec<String>> = s
             .run(&Toy, 0..s.len(), |_| false, |_| {})
             .iter()
-            .flat_map(point_rows)
+            .flat_map(|r| point_rows(&Toy, r))
             .collect();
         let expected = dir.path().join("expected.csv");
         write_rows(&expected, &header(&Toy, &s), rows.iter()).unwrap();
@@ -708,7 +722,7 @@ mod tests {
             let entry = JournalEntry {
                 sweep: "toy".into(),
                 point: p,
-                rows: point_rows(&r),
+                rows: point_rows(&Toy, &r),
             };
             text += &serde_json::to_string(&entry).unwrap();
             text.push('\n');
@@ -736,7 +750,7 @@ mod tests {
         let entry = JournalEntry {
             sweep: "other".into(),
             point: 1,
-            rows: point_rows(&r),
+            rows: point_rows(&Toy, &r),
         };
         fs::write(
             dir.path().join("sweep.journal.jsonl"),

@@ -1,8 +1,11 @@
 //! Validation tests of the rocking simulation against closed forms and symmetries.
 
+use super::simulate::Piece;
 use super::*;
-use crate::ode::{Method, Settings};
-use cableride_shaping::{Mode, Shaper};
+use crate::Error;
+use crate::cable::Catenary;
+use crate::ode::{self, Integration, Method, Settings, System};
+use cableride_shaping::{AccelerationStep, Command, Mode, Shaper};
 
 fn table7_cable() -> Catenary {
     // Thesis Table 7: "cable length 274 m, sag 9.7 m" read as arc length and mid-span sag.
@@ -367,16 +370,16 @@ fn bad_rides_are_rejected() {
     let cat = table7_cable();
     let path = TravelPath::new(PathModel::Catenary(cat), Direction::Forward);
     let e = Placement::EndAtFarSupport.start(&path, 300.0).unwrap_err();
-    assert_eq!(e.name, "command.distance");
+    assert_eq!(e.name, "distance");
     let e = Placement::StartArcLength(272.0)
         .start(&path, 3.0)
         .unwrap_err();
-    assert_eq!(e.name, "command.start_arc_length");
+    assert_eq!(e.name, "start_arc_length");
     let mut ride = table7_ride(Direction::Forward, Placement::MidSpan);
     ride.robot.m_act = -1.0;
     assert!(matches!(
         simulate_ride(&ride, &SimulationOptions::default()),
-        Err(RideError::Parameter(p)) if p.name == "m_act"
+        Err(Error::Parameter(p)) if p.name == "m_act"
     ));
 }
 
@@ -499,4 +502,40 @@ fn shaped_transition_leaves_far_less_rocking() {
     let shaped = residual(up.shaped(&zv));
     assert!(unshaped > 0.005 && unshaped < 0.01, "{unshaped}");
     assert!(shaped < 0.2 * unshaped, "{shaped} vs {unshaped}");
+}
+
+/// Regression (issue 12): `path::Reversed` flipped κ while [`TravelPath`] keeps it; the
+/// former is gone, and the travel frame's sign convention is pinned here. Reference: a level
+/// catenary y = a cosh(x/a) has curvature 1/a at its lowest point (closed form), its centre
+/// of curvature above the cable; so a robot passing mid-span at speed v in either direction
+/// feels the upward centripetal acceleration Ÿ = v²/a, and the slope it sees ahead is
+/// mirrored (uphill ahead on the far half whichever way it travels).
+#[test]
+fn backward_travel_keeps_the_curvature_sign_of_a_sagging_cable() {
+    let cat = table7_cable();
+    let mid = 0.5 * cat.length();
+    let quarter = 0.25 * cat.length();
+    for direction in [Direction::Forward, Direction::Backward] {
+        let path = TravelPath::new(PathModel::Catenary(cat), direction);
+        let (cos, sin, kappa) = path.slope_and_curvature(mid);
+        assert!(
+            (kappa - 1.0 / cat.a()).abs() < 1e-12 / cat.a(),
+            "{direction:?}: {kappa}"
+        );
+        assert!(sin.abs() < 1e-12 && (cos - 1.0).abs() < 1e-12);
+        let v = 0.3;
+        let (ax, ay) = path.pivot_acceleration(mid, v, 0.0);
+        assert!(
+            ax.abs() < 1e-15 && (ay - v * v / cat.a()).abs() < 1e-15,
+            "{ax} {ay}"
+        );
+        // A quarter of the way along the direction of travel the cable descends ahead,
+        // three quarters along it climbs, in both directions.
+        assert!(path.slope_and_curvature(quarter).1 < 0.0, "{direction:?}");
+        assert!(
+            path.slope_and_curvature(3.0 * quarter).1 > 0.0,
+            "{direction:?}"
+        );
+        assert!(path.slope_and_curvature(quarter).2 > 0.0, "{direction:?}");
+    }
 }

@@ -1,0 +1,553 @@
+//! Rocking-ride scenarios: TOML files resolved into validated types, and the pure
+//! [`simulate`] function.
+//!
+//! A [`Scenario`] is the raw, serde-able form with six sections, every key optional (defaults:
+//! the thesis's Table 7 ride, 3 m at 0.3 m/s and 1 m/s² ending at the far support's clamp,
+//! unshaped and ZV-shaped). Unknown keys are errors. [`Scenario::set`] changes any key by its
+//! dotted path (`command.max_velocity`, `shaper.kind`), the mechanism behind the CLI's
+//! `--set key=value` and the sweeps. [`Scenario::resolve`] checks everything and returns a
+//! [`ResolvedScenario`]; every error names its key path, e.g.
+//! `command.max_velocity = -0.3 m/s is outside (0, ∞)`: the library's own parameter names
+//! (`max_velocity`, `m_t`) get their key paths here, at the scenario edge.
+//!
+//! | module | contents |
+//! |---|---|
+//! | this one | the raw sections ([`Scenario`], [`CableSection`], …) and the resolved, simulated forms |
+//! | [`keys`] | TOML text in and out, [`Scenario::set`] by dotted key |
+//! | [`resolve`] | one resolve per section ([`Scenario::resolve`]) |
+//! | [`sweep_file`] | a scenario plus a `[sweep]` table of axes ([`SweepFile`]) |
+//!
+//! ```toml
+//! [cable]          # kind = "catenary" (default) or "straight"
+//! length = 274.0   # give two of span / length / sag (missing ones from Table 7:
+//! sag = 9.7        #   length 274 m, sag 9.7 m); height_difference for inclined spans
+//! [robot]          # m_t, m_act, l_up, l_low, l_act, pulley_inertia, damping_ratio, gravity
+//! [command]        # distance, max_velocity, max_acceleration, placement, start_arc_length,
+//!                  # direction, start_time
+//! [counterweight]  # transition, initial_l_act, transition_start_time, max_velocity,
+//!                  # max_acceleration, lowering, lowering_delay, final_l_act, shaped
+//! [shaper]         # kind ("none" or a shaper), frequency_hz, damping, v_tol, compare_unshaped
+//! [solver]         # method, relative_tolerance, absolute_tolerance, fixed_step, max_steps,
+//!                  # residual_window_periods, sample_interval
+//! ```
+
+pub mod keys;
+pub mod resolve;
+pub mod sweep_file;
+
+pub use resolve::design_shaper;
+pub use sweep_file::{AxisSpec, AxisSpecValue, SweepFile};
+
+use crate::error::Error;
+use crate::ode::Statistics;
+use crate::robot::{
+    Direction, Ride, RobotParameters, RunMetrics, SimulationOptions, TimeSeries, TravelPath,
+    linear_residual, simulate_ride,
+};
+use cableride_shaping::{Command, Mode, Shaper, ShaperKind};
+use serde::{Deserialize, Serialize};
+
+/// Thesis Table 7 cable: arc length, m.
+pub const TABLE7_CABLE_LENGTH: f64 = 274.0;
+/// Thesis Table 7 cable: mid-span sag, m.
+pub const TABLE7_CABLE_SAG: f64 = 9.7;
+
+/// The path's shape.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum CableKind {
+    /// Inextensible catenary from two of span / length / sag.
+    #[default]
+    Catenary,
+    /// Straight line of `length` (default 274 m) at `slope_deg`.
+    Straight,
+}
+
+/// `[cable]`: the path. Give two of `span`, `length`, `sag` (m); missing ones are taken from
+/// Table 7 (length 274 m, sag 9.7 m), sag first.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields, default)]
+pub struct CableSection {
+    /// `catenary` or `straight`.
+    pub kind: CableKind,
+    /// Horizontal span, m.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub span: Option<f64>,
+    /// Arc length, m.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub length: Option<f64>,
+    /// Sag, m (mid-span for a level span; largest chord-to-cable distance if inclined).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sag: Option<f64>,
+    /// Height of the right support above the left one, m (catenary only).
+    pub height_difference: f64,
+    /// Slope of a straight path, degrees (positive uphill toward increasing arc length).
+    pub slope_deg: f64,
+}
+
+/// Where the ride happens on the cable (see [`Placement`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum PlacementKind {
+    /// End at the support travelled toward (default; the thesis's acrobatic case).
+    #[default]
+    EndAtFarSupport,
+    /// Start at `command.start_arc_length` from the left support.
+    StartArcLength,
+    /// Centred on mid-span.
+    MidSpan,
+}
+
+/// `[command]`: the riding-phase bang-coast-bang move.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct CommandSection {
+    /// Move distance along the cable, m.
+    pub distance: f64,
+    /// m/s.
+    pub max_velocity: f64,
+    /// m/s².
+    pub max_acceleration: f64,
+    /// `end_at_far_support`, `start_arc_length` or `mid_span`.
+    pub placement: PlacementKind,
+    /// Start arc length from the left support, m (for `placement = "start_arc_length"`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub start_arc_length: Option<f64>,
+    /// `forward` (toward the right support) or `backward`.
+    pub direction: Direction,
+    /// Time the ride starts, s (5 s in the thesis's Table 8 transition study).
+    pub start_time: f64,
+}
+
+impl Default for CommandSection {
+    fn default() -> Self {
+        Self {
+            distance: 3.0,
+            max_velocity: 0.3,
+            max_acceleration: 1.0,
+            placement: PlacementKind::EndAtFarSupport,
+            start_arc_length: None,
+            direction: Direction::Forward,
+            start_time: 0.0,
+        }
+    }
+}
+
+/// `[counterweight]`: the transition (counterweight moves rearward from `initial_l_act` to
+/// `robot.l_act`) and lowering (from `robot.l_act` to `final_l_act`, `lowering_delay` after
+/// the ride command ends) phases, each a bang-coast-bang move (thesis Table 8).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct CounterweightSection {
+    /// Simulate the transition phase.
+    pub transition: bool,
+    /// Offset before the transition, m.
+    pub initial_l_act: f64,
+    /// Start of the transition, s.
+    pub transition_start_time: f64,
+    /// Actuator speed limit, m/s.
+    pub max_velocity: f64,
+    /// Actuator acceleration limit, m/s².
+    pub max_acceleration: f64,
+    /// Simulate the lowering phase.
+    pub lowering: bool,
+    /// Pause between the end of the ride command and the lowering, s.
+    pub lowering_delay: f64,
+    /// Offset after the lowering, m.
+    pub final_l_act: f64,
+    /// In the shaped run, shape the counterweight moves too: each with a `shaper.kind` shaper
+    /// designed at the linearised frequency of the configuration it ends in (transition:
+    /// `robot.l_act`; lowering: `final_l_act`).
+    pub shaped: bool,
+}
+
+impl Default for CounterweightSection {
+    fn default() -> Self {
+        Self {
+            transition: false,
+            initial_l_act: 0.0,
+            transition_start_time: 0.0,
+            max_velocity: 0.35,
+            max_acceleration: 1.0,
+            lowering: false,
+            lowering_delay: 1.0,
+            final_l_act: 0.0,
+            shaped: false,
+        }
+    }
+}
+
+/// `[shaper]`: the input shaper applied to the ride command.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ShaperSection {
+    /// `none` or a shaper name (see [`shaper_kind_names`]: zv, zvd, zvdd, zvddd, mzv, ei, ei2,
+    /// ei3, umzv).
+    pub kind: String,
+    /// Design frequency, Hz (default: the robot's linearised frequency at `robot.l_act`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub frequency_hz: Option<f64>,
+    /// Design damping ratio (default: `robot.damping_ratio`), [0, 1).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub damping: Option<f64>,
+    /// Vibration tolerance of EI-type shapers, (0, 1).
+    pub v_tol: f64,
+    /// Also run the unshaped command for comparison.
+    pub compare_unshaped: bool,
+}
+
+impl Default for ShaperSection {
+    fn default() -> Self {
+        Self {
+            kind: "zv".into(),
+            frequency_hz: None,
+            damping: None,
+            v_tol: 0.05,
+            compare_unshaped: true,
+        }
+    }
+}
+
+/// Integration method of a scenario.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum SolverMethod {
+    /// Adaptive Dormand–Prince 5(4).
+    Dp54,
+    /// Dormand–Prince 5 on a fixed step.
+    Dp54Fixed,
+    /// Classical RK4 on a fixed step.
+    Rk4,
+    /// Adaptive Dormand–Prince 8(5,3) (DOP853), the default.
+    #[default]
+    Dop853,
+    /// The linearised closed form (no integration; [`linear_residual`]).
+    Linear,
+}
+
+/// `[solver]`: integration settings and outputs.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SolverSection {
+    /// `dp54`, `dop853`, `dp54_fixed`, `rk4` or `linear`.
+    pub method: SolverMethod,
+    /// Relative tolerance (dp54), (0, 1).
+    pub relative_tolerance: f64,
+    /// Absolute tolerance (dp54), rad and rad/s.
+    pub absolute_tolerance: f64,
+    /// Step of the fixed-step methods, s.
+    pub fixed_step: f64,
+    /// Step budget.
+    pub max_steps: u64,
+    /// Residual window after the quiet time, in linearised periods (0: no window cross-check).
+    pub residual_window_periods: f64,
+    /// Sampling interval of the recorded time series, s (0 records nothing).
+    pub sample_interval: f64,
+}
+
+impl Default for SolverSection {
+    fn default() -> Self {
+        Self {
+            // DOP853 at 1e-9 keeps the Table 7 residual within ~2e-8° of a 1e-14 reference
+            // with ~1100 evaluations (DP5 needs ~2800 for 2e-7°): docs/performance.md.
+            method: SolverMethod::Dop853,
+            relative_tolerance: 1e-9,
+            absolute_tolerance: 1e-9,
+            fixed_step: 0.005,
+            max_steps: 1_000_000,
+            residual_window_periods: 1.5,
+            sample_interval: 0.0,
+        }
+    }
+}
+
+/// A raw scenario (module docs). `Default` is the thesis's Table 7 ride.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields, default)]
+pub struct Scenario {
+    /// `[cable]`.
+    pub cable: CableSection,
+    /// `[robot]`: the [`RobotParameters`] themselves (SI units; defaults Table 7).
+    pub robot: RobotParameters,
+    /// `[command]`.
+    pub command: CommandSection,
+    /// `[counterweight]`.
+    pub counterweight: CounterweightSection,
+    /// `[shaper]`.
+    pub shaper: ShaperSection,
+    /// `[solver]`.
+    pub solver: SolverSection,
+}
+
+/// Shaper names accepted by `shaper.kind` besides `none` (those of [`ShaperKind`]).
+pub fn shaper_kind_names() -> String {
+    ShaperKind::ALL.map(|k| k.name()).join(", ")
+}
+
+/// `shaper.kind` parsed: no shaper, or one of the shaping crate's kinds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ShaperChoice {
+    /// `none`: the unshaped command only.
+    None,
+    /// A shaper of this kind.
+    Shaper(ShaperKind),
+}
+
+impl ShaperSection {
+    /// `kind` parsed (ASCII case and surrounding blanks ignored; `um-zv` is `umzv`).
+    ///
+    /// # Errors
+    /// [`Error::UnknownShaper`] naming the value and the accepted names.
+    pub fn kind(&self) -> Result<ShaperChoice, Error> {
+        let lower = self.kind.trim().to_ascii_lowercase();
+        if lower == "none" {
+            return Ok(ShaperChoice::None);
+        }
+        lower
+            .parse::<ShaperKind>()
+            .map(ShaperChoice::Shaper)
+            .map_err(|_| Error::UnknownShaper {
+                kind: lower,
+                allowed: shaper_kind_names(),
+            })
+    }
+}
+
+impl Scenario {
+    /// Checks every key and builds the validated scenario.
+    ///
+    /// # Errors
+    /// The first key found outside its domain, named by its key path.
+    pub fn resolve(&self) -> Result<ResolvedScenario, Error> {
+        resolve::resolve(self)
+    }
+}
+
+/// A validated scenario, ready to simulate.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ResolvedScenario {
+    /// The raw scenario with every default filled in (cable keys actually used, shaper
+    /// frequency and damping): loading it back resolves to the same scenario.
+    pub filled: Scenario,
+    /// The robot.
+    pub robot: RobotParameters,
+    /// The path and direction.
+    pub path: TravelPath,
+    /// Start of the ride, travel coordinates, m.
+    pub start: f64,
+    /// The unshaped ride command (absolute time).
+    pub command: Command,
+    /// The shaper and its kind, if `shaper.kind` is not `none`.
+    pub shaper: Option<(ShaperKind, Shaper)>,
+    /// Design mode of the shaper (frequency Hz, damping).
+    pub shaper_mode: Mode,
+    /// Run the unshaped command as well.
+    pub compare_unshaped: bool,
+    /// Counterweight offset at t = 0, m.
+    pub initial_l_act: f64,
+    /// Transition-phase counterweight command (absolute time).
+    pub transition: Command,
+    /// Lowering: (delay after the ride command, move from robot.l_act to final), if enabled.
+    pub lowering: Option<(f64, Command)>,
+    /// With `counterweight.shaped`: the shaped transition and lowering moves used by the
+    /// shaped run.
+    pub shaped_counterweight: Option<(Command, Option<(f64, Command)>)>,
+    /// Integration method.
+    pub method: SolverMethod,
+    /// Simulation options.
+    pub options: SimulationOptions,
+}
+
+/// One simulated command of a scenario.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Run {
+    /// The shaper of this run's command (`None` for the unshaped command).
+    pub shaper: Option<ShaperKind>,
+    /// The metrics (rad, s). For `solver.method = "linear"` they come from the closed form
+    /// and the window cross-checks are NaN.
+    pub metrics: RunMetrics,
+    /// Command duration minus the unshaped command's, s (the shaper's time penalty).
+    pub time_penalty: f64,
+    /// Linearised closed-form transient peak, rad (cross-check).
+    pub linear_transient_peak: f64,
+    /// Linearised closed-form residual semi-amplitude, rad (cross-check).
+    pub linear_residual_amplitude: f64,
+    /// Integrator statistics (zero for the closed form).
+    pub statistics: Statistics,
+    /// Sampled time series, if `solver.sample_interval` > 0 and an integrator ran.
+    pub series: Option<TimeSeries>,
+}
+
+impl Run {
+    /// The shaper's name as `shaper.kind` spells it, `none` for the unshaped command.
+    pub fn shaper_name(&self) -> &'static str {
+        self.shaper.map_or("none", ShaperKind::name)
+    }
+}
+
+/// Result of simulating a scenario.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RideResult {
+    /// Linearised natural frequency at the riding l_act, Hz.
+    pub natural_frequency_hz: f64,
+    /// Equilibrium angle at the riding l_act, rad.
+    pub equilibrium_angle: f64,
+    /// Design mode of the shaper (frequency Hz, damping).
+    pub shaper_mode: Mode,
+    /// Ride start, arc length from the left support, m.
+    pub start_arc_length: f64,
+    /// The runs: unshaped first (if compared), then shaped.
+    pub runs: Vec<Run>,
+}
+
+/// Library parameter names of [`simulate_ride`]'s errors and the scenario keys they come from.
+const RIDE_KEYS: &[(&str, &str)] = &[
+    ("initial_l_act", "counterweight.initial_l_act"),
+    ("final_l_act", "counterweight.final_l_act"),
+    ("residual_window_periods", "solver.residual_window_periods"),
+    ("sample_interval", "solver.sample_interval"),
+];
+
+/// A [`simulate_ride`] error with the library's parameter names replaced by key paths
+/// (`sample_interval` → `solver.sample_interval`, `ode.fixed_step` → `solver.fixed_step`,
+/// `m_t` → `robot.m_t`).
+fn ride_error_at_keys(e: Error) -> Error {
+    let Error::Parameter(mut p) = e else {
+        return e;
+    };
+    p.name = if let Some((_, key)) = RIDE_KEYS.iter().find(|(name, _)| *name == p.name) {
+        (*key).to_string()
+    } else if let Some(field) = p.name.strip_prefix("ode.") {
+        format!("solver.{field}")
+    } else {
+        format!("robot.{}", p.name)
+    };
+    Error::Parameter(p)
+}
+
+impl ResolvedScenario {
+    /// The ride for `command` (absolute time, shaped or not), with the (unshaped) counterweight
+    /// phases.
+    ///
+    /// # Errors
+    /// [`Error::Parameter`] naming `counterweight.lowering_delay` if the lowering cannot be
+    /// placed after `command`.
+    pub fn ride(&self, command: Command) -> Result<Ride, Error> {
+        self.ride_with(command, &self.transition, &self.lowering)
+    }
+
+    /// The ride of the shaped run: `command` with the shaped counterweight moves if
+    /// `counterweight.shaped`, otherwise the same as [`ResolvedScenario::ride`].
+    ///
+    /// # Errors
+    /// As [`ResolvedScenario::ride`].
+    pub fn shaped_ride(&self, command: Command) -> Result<Ride, Error> {
+        match &self.shaped_counterweight {
+            Some((transition, lowering)) => self.ride_with(command, transition, lowering),
+            None => self.ride(command),
+        }
+    }
+
+    fn ride_with(
+        &self,
+        command: Command,
+        transition: &Command,
+        lowering: &Option<(f64, Command)>,
+    ) -> Result<Ride, Error> {
+        let mut counterweight = transition.clone();
+        if let Some((delay, lowering)) = lowering {
+            let lowering = lowering
+                .delayed(command.end_time() + delay)
+                .map_err(|e| resolve::shaping_error(e, "counterweight.lowering_"))?;
+            let mut steps = counterweight.steps().to_vec();
+            steps.extend_from_slice(lowering.steps());
+            counterweight = Command::from_steps(steps)
+                .map_err(|e| resolve::shaping_error(e, "counterweight."))?;
+        }
+        Ok(Ride {
+            robot: self.robot,
+            path: self.path,
+            start: self.start,
+            command,
+            initial_l_act: self.initial_l_act,
+            counterweight,
+            initial_offset: [0.0, 0.0],
+        })
+    }
+
+    fn run(&self, shaper: Option<ShaperKind>, ride: &Ride) -> Result<Run, Error> {
+        let (lin_peak, lin_res) = linear_residual(ride);
+        let time_penalty = ride.command_duration() - self.command.end_time()
+            + self.command.steps().first().map_or(0.0, |s| s.time_s);
+        let (metrics, statistics, series) = if self.method == SolverMethod::Linear {
+            (
+                RunMetrics {
+                    command_duration: ride.command_duration(),
+                    transient_peak: lin_peak,
+                    residual_amplitude: lin_res,
+                    residual_peak_to_peak: 2.0 * lin_res,
+                    residual_window_max: f64::NAN,
+                    residual_window_peak_to_peak: f64::NAN,
+                    rotates: false,
+                    quiet_time: ride.quiet_time(),
+                },
+                Statistics::default(),
+                None,
+            )
+        } else {
+            let out = simulate_ride(ride, &self.options).map_err(ride_error_at_keys)?;
+            (out.metrics, out.statistics, out.series)
+        };
+        Ok(Run {
+            shaper,
+            metrics,
+            time_penalty,
+            linear_transient_peak: lin_peak,
+            linear_residual_amplitude: lin_res,
+            statistics,
+            series,
+        })
+    }
+
+    /// Simulates every run (unshaped if compared or unshaped only, then shaped).
+    ///
+    /// # Errors
+    /// A ride's parameter errors named by key path, or [`Error::Integration`].
+    pub fn simulate(&self) -> Result<RideResult, Error> {
+        let mut runs = Vec::with_capacity(2);
+        if self.shaper.is_none() || self.compare_unshaped {
+            runs.push(self.run(None, &self.ride(self.command.clone())?)?);
+        }
+        if let Some((kind, shaper)) = &self.shaper {
+            let ride = self.shaped_ride(self.command.shaped(shaper))?;
+            runs.push(self.run(Some(*kind), &ride)?);
+        }
+        Ok(RideResult {
+            natural_frequency_hz: self.robot.natural_frequency_hz(self.robot.l_act),
+            equilibrium_angle: self.robot.equilibrium_angle(self.robot.l_act),
+            shaper_mode: self.shaper_mode,
+            start_arc_length: self.path.cable_arc_length(self.start),
+            runs,
+        })
+    }
+}
+
+/// Resolves and simulates `scenario`: the pure core used by the CLI and by sweeps (no I/O).
+///
+/// ```
+/// use cableride::scenario::{Scenario, simulate};
+/// let mut s = Scenario::default(); // thesis Table 7: 3 m, 0.3 m/s, 1 m/s², ZV vs unshaped
+/// s.set("solver.method", "linear").unwrap();
+/// let r = simulate(&s).unwrap();
+/// assert!((r.natural_frequency_hz - 0.4747).abs() < 1e-4);
+/// assert!(r.runs[1].metrics.residual_amplitude < 1e-3 * r.runs[0].metrics.residual_amplitude);
+/// ```
+///
+/// # Errors
+/// As [`Scenario::resolve`] and [`ResolvedScenario::simulate`].
+pub fn simulate(scenario: &Scenario) -> Result<RideResult, Error> {
+    scenario.resolve()?.simulate()
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,403 @@
+//! [`Scenario::resolve`]: each raw section checked and turned into validated library types by
+//! its own function, in the order the sections depend on each other (robot → cable → command
+//! → counterweight → shaper → solver). Errors name key paths: the library's parameter names
+//! are prefixed here, at the scenario edge, and nowhere else.
+
+use super::{
+    CableKind, CableSection, CommandSection, CounterweightSection, PlacementKind, ResolvedScenario,
+    Scenario, ShaperChoice, ShaperSection, SolverMethod, SolverSection, TABLE7_CABLE_LENGTH,
+    TABLE7_CABLE_SAG,
+};
+use crate::cable::{Catenary, CatenaryError};
+use crate::error::{Error, ParameterError, require_finite, require_non_negative, require_positive};
+use crate::ode;
+use crate::robot::{
+    PathModel, Placement, RobotParameters, SimulationOptions, StraightPath, TravelPath,
+};
+use cableride_shaping::{AccelerationStep, Command, Mode, Shaper, ShaperKind, ShapingError};
+
+/// A shaping error at the scenario edge: a parameter out of range gets the key prefix (e.g.
+/// `shaper.`), a failed design stays the typed shaping error.
+pub(crate) fn shaping_error(e: ShapingError, prefix: &str) -> Error {
+    match e {
+        ShapingError::OutOfRange {
+            name,
+            value,
+            unit,
+            allowed,
+        } => ParameterError::new(format!("{prefix}{name}"), value, unit, allowed).into(),
+        other => Error::ShaperDesign(other),
+    }
+}
+
+/// A catenary error at the scenario edge: parameters get the `cable.` prefix; a catenary that
+/// cannot be solved is a cable error (it was once reported as a shaper error).
+pub(super) fn cable_error(e: CatenaryError) -> Error {
+    match e {
+        CatenaryError::Parameter(p) => p.prefixed("cable.").into(),
+        other => Error::Cable(other),
+    }
+}
+
+/// A bang-coast-bang move of signed `displacement` (m) starting at `start` (s); empty if zero.
+fn signed_move(
+    displacement: f64,
+    max_velocity: f64,
+    max_acceleration: f64,
+    start: f64,
+    prefix: &str,
+) -> Result<Command, Error> {
+    if displacement == 0.0 {
+        return Ok(Command::default());
+    }
+    let forward = Command::bang_coast_bang(displacement.abs(), max_velocity, max_acceleration)
+        .and_then(|c| c.delayed(start))
+        .map_err(|e| shaping_error(e, prefix))?;
+    if displacement > 0.0 {
+        return Ok(forward);
+    }
+    let steps: Vec<AccelerationStep> = forward
+        .steps()
+        .iter()
+        .map(|s| AccelerationStep {
+            delta_acceleration: -s.delta_acceleration,
+            ..*s
+        })
+        .collect();
+    Command::from_steps(steps).map_err(|e| shaping_error(e, prefix))
+}
+
+/// The shaper of kind `kind` designed for `mode`, with vibration tolerance `v_tol` for the EI
+/// family. Errors name `shaper.v_tol` (or are the typed design failure).
+pub fn design_shaper(kind: ShaperKind, mode: Mode, v_tol: f64) -> Result<Shaper, Error> {
+    Shaper::design(kind, mode, v_tol).map_err(|e| shaping_error(e, "shaper."))
+}
+
+/// `[robot]`: the parameters as given, validated (names prefixed `robot.`).
+fn resolve_robot(robot: &RobotParameters) -> Result<RobotParameters, Error> {
+    robot.validate().map_err(|e| e.prefixed("robot."))?;
+    Ok(*robot)
+}
+
+/// `[cable]`: the path's shape. Fills the keys actually used into `filled`.
+fn resolve_cable(c: &CableSection, filled: &mut CableSection) -> Result<PathModel, Error> {
+    match c.kind {
+        CableKind::Catenary => {
+            let given = [c.span, c.length, c.sag]
+                .iter()
+                .filter(|v| v.is_some())
+                .count();
+            if given == 3 {
+                return Err(Error::OverdeterminedCable);
+            }
+            let h = require_finite("cable.height_difference", c.height_difference, "m")?;
+            let mut sag = c.sag;
+            let mut length = c.length;
+            if given < 2 && sag.is_none() {
+                sag = Some(TABLE7_CABLE_SAG);
+            }
+            if given < 2 && c.span.is_none() && length.is_none() {
+                length = Some(TABLE7_CABLE_LENGTH);
+            }
+            filled.sag = sag;
+            filled.length = length;
+            let cat = match (c.span, length, sag) {
+                (Some(span), None, Some(sag)) => Catenary::inclined_from_span_sag(span, h, sag),
+                (Some(span), Some(length), None) => {
+                    Catenary::inclined_from_span_length(span, h, length)
+                }
+                (None, Some(length), Some(sag)) => {
+                    if h != 0.0 {
+                        return Err(ParameterError::new(
+                            "cable.height_difference",
+                            h,
+                            "m",
+                            "0 when the cable is given by length and sag (give span too)",
+                        )
+                        .into());
+                    }
+                    Catenary::from_length_sag(length, sag)
+                }
+                _ => unreachable!("exactly two of span, length, sag are set here"),
+            }
+            .map_err(cable_error)?;
+            Ok(PathModel::Catenary(cat))
+        }
+        CableKind::Straight => {
+            let length = c.length.or(c.span).unwrap_or(TABLE7_CABLE_LENGTH);
+            require_positive("cable.length", length, "m")?;
+            let slope = require_finite("cable.slope_deg", c.slope_deg, "deg")?;
+            if slope.abs() >= 90.0 {
+                return Err(
+                    ParameterError::new("cable.slope_deg", slope, "deg", "(−90, 90)").into(),
+                );
+            }
+            filled.length = Some(length);
+            filled.span = None;
+            filled.sag = None;
+            Ok(PathModel::Straight(StraightPath {
+                x0: 0.0,
+                y0: 0.0,
+                slope: slope.to_radians(),
+                length,
+            }))
+        }
+    }
+}
+
+/// `[command]`: the ride's start on `path` (travel coordinates, m) and its unshaped command.
+fn resolve_command(cmd: &CommandSection, path: &TravelPath) -> Result<(f64, Command), Error> {
+    require_positive("command.distance", cmd.distance, "m")?;
+    require_positive("command.max_velocity", cmd.max_velocity, "m/s")?;
+    require_positive("command.max_acceleration", cmd.max_acceleration, "m/s²")?;
+    require_non_negative("command.start_time", cmd.start_time, "s")?;
+    let placement = match cmd.placement {
+        PlacementKind::EndAtFarSupport => Placement::EndAtFarSupport,
+        PlacementKind::MidSpan => Placement::MidSpan,
+        PlacementKind::StartArcLength => match cmd.start_arc_length {
+            Some(s) => Placement::StartArcLength(s),
+            None => {
+                return Err(Error::MissingKey {
+                    key: "command.start_arc_length".into(),
+                    reason: "command.placement = \"start_arc_length\" needs the start, m from the left support",
+                });
+            }
+        },
+    };
+    let start = placement
+        .start(path, cmd.distance)
+        .map_err(|e| e.prefixed("command."))?;
+    let command = signed_move(
+        cmd.distance,
+        cmd.max_velocity,
+        cmd.max_acceleration,
+        cmd.start_time,
+        "command.",
+    )?;
+    Ok((start, command))
+}
+
+/// The counterweight phases of a scenario (unshaped).
+pub(crate) struct CounterweightPlan {
+    /// Offset at t = 0, m.
+    pub initial_l_act: f64,
+    /// Transition move (absolute time).
+    pub transition: Command,
+    /// Lowering: (delay after the ride command, s; move from `robot.l_act` to the final).
+    pub lowering: Option<(f64, Command)>,
+}
+
+/// The error of an offset `l_act` (named `key`) without a restoring moment.
+fn check_restoring(robot: &RobotParameters, key: &str, l_act: f64) -> Result<(), Error> {
+    let check = RobotParameters { l_act, ..*robot };
+    check.validate().map_err(|_| {
+        ParameterError::new(
+            key,
+            l_act,
+            "m",
+            "values with a restoring moment (m_act l_low ≠ m_t l_up or l_act > 0)",
+        )
+    })?;
+    Ok(())
+}
+
+/// `[counterweight]`: the transition and lowering moves.
+fn resolve_counterweight(
+    cw: &CounterweightSection,
+    robot: &RobotParameters,
+) -> Result<CounterweightPlan, Error> {
+    let mut initial_l_act = robot.l_act;
+    let mut transition = Command::default();
+    if cw.transition || cw.lowering {
+        require_positive("counterweight.max_velocity", cw.max_velocity, "m/s")?;
+        require_positive(
+            "counterweight.max_acceleration",
+            cw.max_acceleration,
+            "m/s²",
+        )?;
+    }
+    if cw.transition {
+        initial_l_act = require_non_negative("counterweight.initial_l_act", cw.initial_l_act, "m")?;
+        let t0 = require_non_negative(
+            "counterweight.transition_start_time",
+            cw.transition_start_time,
+            "s",
+        )?;
+        transition = signed_move(
+            robot.l_act - initial_l_act,
+            cw.max_velocity,
+            cw.max_acceleration,
+            t0,
+            "counterweight.",
+        )?;
+    }
+    let lowering = if cw.lowering {
+        let delay = require_non_negative("counterweight.lowering_delay", cw.lowering_delay, "s")?;
+        let fin = require_non_negative("counterweight.final_l_act", cw.final_l_act, "m")?;
+        check_restoring(robot, "counterweight.final_l_act", fin)?;
+        Some((
+            delay,
+            signed_move(
+                fin - robot.l_act,
+                cw.max_velocity,
+                cw.max_acceleration,
+                0.0,
+                "counterweight.",
+            )?,
+        ))
+    } else {
+        None
+    };
+    if cw.transition {
+        check_restoring(robot, "counterweight.initial_l_act", initial_l_act)?;
+    }
+    Ok(CounterweightPlan {
+        initial_l_act,
+        transition,
+        lowering,
+    })
+}
+
+/// The shaper of a scenario.
+pub(crate) struct ShaperPlan {
+    /// Design mode (frequency Hz, damping).
+    pub mode: Mode,
+    /// The kind and the designed shaper, unless `shaper.kind = "none"`.
+    pub shaper: Option<(ShaperKind, Shaper)>,
+}
+
+/// `[shaper]`: the design mode (defaults from the robot) and the shaper. Fills the frequency
+/// and damping used into `filled`.
+fn resolve_shaper(
+    sh: &ShaperSection,
+    robot: &RobotParameters,
+    filled: &mut ShaperSection,
+) -> Result<ShaperPlan, Error> {
+    let frequency_hz = sh
+        .frequency_hz
+        .unwrap_or_else(|| robot.natural_frequency_hz(robot.l_act));
+    let damping = sh.damping.unwrap_or(robot.damping_ratio);
+    let mode = Mode::new(frequency_hz, damping).map_err(|e| shaping_error(e, "shaper."))?;
+    if !(sh.v_tol.is_finite() && sh.v_tol > 0.0 && sh.v_tol < 1.0) {
+        return Err(ParameterError::new("shaper.v_tol", sh.v_tol, "", "(0, 1)").into());
+    }
+    filled.frequency_hz = Some(frequency_hz);
+    filled.damping = Some(damping);
+    let shaper = match sh.kind()? {
+        ShaperChoice::None => None,
+        ShaperChoice::Shaper(kind) => Some((kind, design_shaper(kind, mode, sh.v_tol)?)),
+    };
+    Ok(ShaperPlan { mode, shaper })
+}
+
+/// With `counterweight.shaped`: the transition and lowering moves shaped, each with a shaper
+/// of the scenario's kind designed at the frequency of the configuration it ends in.
+#[allow(clippy::type_complexity)]
+fn shaped_counterweight(
+    cw: &CounterweightSection,
+    plan: &CounterweightPlan,
+    shaper: &ShaperPlan,
+    robot: &RobotParameters,
+    v_tol: f64,
+) -> Result<Option<(Command, Option<(f64, Command)>)>, Error> {
+    if !cw.shaped {
+        return Ok(None);
+    }
+    let Some((kind, _)) = &shaper.shaper else {
+        return Err(Error::InvalidValue {
+            key: "counterweight.shaped".into(),
+            value: "true".into(),
+            reason: "needs a shaper: set shaper.kind to a shaper, not none".into(),
+        });
+    };
+    let damping = shaper.mode.damping();
+    let design = |l_act: f64| {
+        let mode = Mode::new(robot.natural_frequency_hz(l_act), damping)
+            .map_err(|e| shaping_error(e, "shaper."))?;
+        design_shaper(*kind, mode, v_tol)
+    };
+    let t = if cw.transition {
+        plan.transition.shaped(&design(robot.l_act)?)
+    } else {
+        plan.transition.clone()
+    };
+    let l = match &plan.lowering {
+        Some((delay, c)) => Some((*delay, c.shaped(&design(cw.final_l_act)?))),
+        None => None,
+    };
+    Ok(Some((t, l)))
+}
+
+/// `[solver]`: the integration method and the simulation options.
+fn resolve_solver(
+    s: &SolverSection,
+    cw: &CounterweightSection,
+) -> Result<SimulationOptions, Error> {
+    let ode_method = match s.method {
+        SolverMethod::Dp54 | SolverMethod::Linear => ode::Method::DormandPrince54,
+        SolverMethod::Dp54Fixed => ode::Method::DormandPrince54Fixed,
+        SolverMethod::Rk4 => ode::Method::Rk4,
+        SolverMethod::Dop853 => ode::Method::Dop853,
+    };
+    let ode_settings = ode::Settings {
+        method: ode_method,
+        relative_tolerance: s.relative_tolerance,
+        absolute_tolerance: s.absolute_tolerance,
+        fixed_step: s.fixed_step,
+        max_step: f64::INFINITY,
+        max_steps: s.max_steps,
+    };
+    ode_settings.validate().map_err(|e| e.prefixed("solver."))?;
+    let w = s.residual_window_periods;
+    if !(w.is_finite() && w >= 0.0) {
+        return Err(ParameterError::new("solver.residual_window_periods", w, "", "[0, ∞)").into());
+    }
+    require_non_negative("solver.sample_interval", s.sample_interval, "s")?;
+    if s.method == SolverMethod::Linear && (cw.transition || cw.lowering) {
+        return Err(Error::InvalidValue {
+            key: "solver.method".into(),
+            value: "linear".into(),
+            reason: "the closed form needs a constant l_act: disable counterweight.transition and counterweight.lowering".into(),
+        });
+    }
+    Ok(SimulationOptions {
+        ode: ode_settings,
+        residual_window_periods: w,
+        sample_interval: (s.sample_interval > 0.0).then_some(s.sample_interval),
+    })
+}
+
+/// Checks every section and builds the validated scenario (see [`Scenario::resolve`]).
+pub(super) fn resolve(raw: &Scenario) -> Result<ResolvedScenario, Error> {
+    let mut filled = raw.clone();
+    let robot = resolve_robot(&raw.robot)?;
+    let model = resolve_cable(&raw.cable, &mut filled.cable)?;
+    let path = TravelPath::new(model, raw.command.direction);
+    let (start, command) = resolve_command(&raw.command, &path)?;
+    let counterweight = resolve_counterweight(&raw.counterweight, &robot)?;
+    let shaper = resolve_shaper(&raw.shaper, &robot, &mut filled.shaper)?;
+    let shaped_counterweight = shaped_counterweight(
+        &raw.counterweight,
+        &counterweight,
+        &shaper,
+        &robot,
+        raw.shaper.v_tol,
+    )?;
+    let options = resolve_solver(&raw.solver, &raw.counterweight)?;
+    Ok(ResolvedScenario {
+        filled,
+        robot,
+        path,
+        start,
+        command,
+        shaper: shaper.shaper,
+        shaper_mode: shaper.mode,
+        compare_unshaped: raw.shaper.compare_unshaped,
+        initial_l_act: counterweight.initial_l_act,
+        transition: counterweight.transition,
+        lowering: counterweight.lowering,
+        shaped_counterweight,
+        method: raw.solver.method,
+        options,
+    })
+}
