@@ -3,8 +3,9 @@
 //!
 //! The pivot P moves along a [`TravelPath`] by arc length s(t) (travel coordinates: s grows in
 //! the direction of travel), driven by a piecewise-constant path-acceleration
-//! [`Command`](cableride_shaping::Command) (shaped or not). With slope φ and signed curvature κ of the path in the robot's
-//! frame (x forward, y up), the pivot's absolute acceleration is (physics.md §8)
+//! [`Command`](cableride_shaping::Command) (shaped or not). With slope φ and signed curvature
+//! κ of the path in the robot's frame (x forward, y up), the pivot's absolute acceleration is
+//! (physics.md §8)
 //!
 //! Ẍ = a cos φ − v² κ sin φ,  Ÿ = a sin φ + v² κ cos φ,
 //!

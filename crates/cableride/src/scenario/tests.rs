@@ -1,7 +1,7 @@
 //! Scenario parsing, overrides, resolution errors and the thesis's qualitative findings.
 
 use super::*;
-use crate::robot::PathModel;
+use crate::robot::{Direction, PathModel};
 
 fn linear() -> Scenario {
     let mut s = Scenario::default();
