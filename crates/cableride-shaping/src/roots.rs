@@ -26,6 +26,7 @@ pub struct Bracket {
 impl Bracket {
     /// The bracket's midpoint.
     #[must_use]
+    #[inline]
     pub fn midpoint(&self) -> f64 {
         0.5 * (self.good + self.bad)
     }
@@ -56,6 +57,7 @@ pub struct Illinois {
 impl Illinois {
     /// A bracket with `g(good.0) = good.1 ≤ 0 < g(bad.0) = bad.1` (ends in either order).
     #[must_use]
+    #[inline]
     pub fn new(good: (f64, f64), bad: (f64, f64)) -> Self {
         Self {
             good: good.0,
@@ -68,6 +70,7 @@ impl Illinois {
 
     /// The secant (regula falsi) point through the two ends with their current values.
     #[must_use]
+    #[inline]
     pub fn secant(&self) -> f64 {
         (self.good * self.g_bad - self.bad * self.g_good) / (self.g_bad - self.g_good)
     }
@@ -75,6 +78,7 @@ impl Illinois {
     /// Replaces the end on `gx`'s side by `(x, gx)` (`gx ≤ 0`: the good end). When the same
     /// end is replaced twice in a row, the value kept at the other end is halved (the
     /// Illinois modification). Returns the end replaced.
+    #[inline]
     pub fn update(&mut self, x: f64, gx: f64) -> End {
         let end = if gx <= 0.0 { End::Good } else { End::Bad };
         let again = self.last == Some(end);
@@ -100,12 +104,14 @@ impl Illinois {
 
     /// |bad − good|, in the argument's unit.
     #[must_use]
+    #[inline]
     pub fn width(&self) -> f64 {
         math::abs(self.bad - self.good)
     }
 
     /// The current ends.
     #[must_use]
+    #[inline]
     pub fn bracket(&self) -> Bracket {
         Bracket {
             good: self.good,

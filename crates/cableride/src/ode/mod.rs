@@ -295,303 +295,206 @@ pub fn integrate<const N: usize, S: System<N>>(
     if t_end.is_nan() || t_end <= t0 {
         return Ok(y0);
     }
-    let f0 = system.derivative(t0, &y0);
+    let settings = run.settings;
+    let mut t = t0;
+    let mut y = y0;
+    let mut f = system.derivative(t, &y);
     run.statistics.rhs_evaluations += 1;
-    match run.settings.method {
+    let budget_used = |s: &Statistics| s.accepted_steps + s.rejected_steps >= settings.max_steps;
+    match settings.method {
         Method::Rk4 | Method::DormandPrince54Fixed => {
-            integrate_fixed(system, (t0, y0, f0), t_end, run, &mut observer)
+            let n = ((t_end - t0) / settings.fixed_step).ceil().max(1.0);
+            let h = (t_end - t0) / n;
+            let n = n as u64;
+            for i in 0..n {
+                if budget_used(&run.statistics) {
+                    return Err(Error::Integration(IntegrationFailure::TooManySteps {
+                        max_steps: settings.max_steps,
+                        time: t,
+                    }));
+                }
+                let t_next = if i + 1 == n {
+                    t_end
+                } else {
+                    t0 + (i + 1) as f64 * h
+                };
+                let hh = t_next - t;
+                let (y_new, f_new, stages) = if settings.method == Method::Rk4 {
+                    let k2 = system.derivative(t + 0.5 * hh, &axpy(&y, hh, &[(0.5, &f)]));
+                    let k3 = system.derivative(t + 0.5 * hh, &axpy(&y, hh, &[(0.5, &k2)]));
+                    let k4 = system.derivative(t + hh, &axpy(&y, hh, &[(1.0, &k3)]));
+                    let y_new = axpy(
+                        &y,
+                        hh,
+                        &[
+                            (1.0 / 6.0, &f),
+                            (1.0 / 3.0, &k2),
+                            (1.0 / 3.0, &k3),
+                            (1.0 / 6.0, &k4),
+                        ],
+                    );
+                    let f_new = system.derivative(t_next, &y_new);
+                    run.statistics.rhs_evaluations += 4;
+                    (y_new, f_new, None)
+                } else {
+                    let (y_new, f_new, _, k) = dopri5::step(system, t, &y, &f, hh);
+                    run.statistics.rhs_evaluations += 6;
+                    (y_new, f_new, Some(k))
+                };
+                if !all_finite(&y_new) {
+                    return Err(Error::Integration(IntegrationFailure::NonFinite {
+                        time: t_next,
+                    }));
+                }
+                run.statistics.accepted_steps += 1;
+                let make = || match &stages {
+                    Some(k) => dopri5::dense(&y, &y_new, k, hh),
+                    None => hermite_rows(&y, &y_new, &f, &f_new, hh),
+                };
+                observer(&DenseStep {
+                    t0: t,
+                    t1: t_next,
+                    y0: y,
+                    y1: y_new,
+                    coefficients: OnceCell::new(),
+                    make: &make,
+                });
+                t = t_next;
+                y = y_new;
+                f = f_new;
+            }
+            Ok(y)
         }
         Method::DormandPrince54 | Method::Dop853 => {
-            integrate_adaptive(system, (t0, y0, f0), t_end, run, &mut observer)
-        }
-    }
-}
-
-/// Whether the step budget of `settings` is used up.
-fn budget_used(settings: &Settings, s: &Statistics) -> bool {
-    s.accepted_steps + s.rejected_steps >= settings.max_steps
-}
-
-/// [`integrate`] for the fixed-step methods: `(t0, y0, f0)` the start with f0 = f(t0, y0).
-fn integrate_fixed<const N: usize, S: System<N>>(
-    system: &S,
-    (t0, y0, f0): (f64, [f64; N], [f64; N]),
-    t_end: f64,
-    run: &mut Integration,
-    observer: &mut impl FnMut(&DenseStep<'_, N>),
-) -> Result<[f64; N], Error> {
-    let settings = run.settings;
-    let (mut t, mut y, mut f) = (t0, y0, f0);
-    let n = ((t_end - t0) / settings.fixed_step).ceil().max(1.0);
-    let h = (t_end - t0) / n;
-    let n = n as u64;
-    for i in 0..n {
-        if budget_used(&settings, &run.statistics) {
-            return Err(Error::Integration(IntegrationFailure::TooManySteps {
-                max_steps: settings.max_steps,
-                time: t,
-            }));
-        }
-        let t_next = if i + 1 == n {
-            t_end
-        } else {
-            t0 + (i + 1) as f64 * h
-        };
-        let hh = t_next - t;
-        let (y_new, f_new, stages) = if settings.method == Method::Rk4 {
-            let k2 = system.derivative(t + 0.5 * hh, &axpy(&y, hh, &[(0.5, &f)]));
-            let k3 = system.derivative(t + 0.5 * hh, &axpy(&y, hh, &[(0.5, &k2)]));
-            let k4 = system.derivative(t + hh, &axpy(&y, hh, &[(1.0, &k3)]));
-            let y_new = axpy(
-                &y,
-                hh,
-                &[
-                    (1.0 / 6.0, &f),
-                    (1.0 / 3.0, &k2),
-                    (1.0 / 3.0, &k3),
-                    (1.0 / 6.0, &k4),
-                ],
-            );
-            let f_new = system.derivative(t_next, &y_new);
-            run.statistics.rhs_evaluations += 4;
-            (y_new, f_new, None)
-        } else {
-            let (y_new, f_new, _, k) = dopri5::step(system, t, &y, &f, hh);
-            run.statistics.rhs_evaluations += 6;
-            (y_new, f_new, Some(k))
-        };
-        if !all_finite(&y_new) {
-            return Err(Error::Integration(IntegrationFailure::NonFinite {
-                time: t_next,
-            }));
-        }
-        run.statistics.accepted_steps += 1;
-        let make = || match &stages {
-            Some(k) => dopri5::dense(&y, &y_new, k, hh),
-            None => hermite_rows(&y, &y_new, &f, &f_new, hh),
-        };
-        observer(&DenseStep {
-            t0: t,
-            t1: t_next,
-            y0: y,
-            y1: y_new,
-            coefficients: OnceCell::new(),
-            make: &make,
-        });
-        t = t_next;
-        y = y_new;
-        f = f_new;
-    }
-    Ok(y)
-}
-
-/// ln 1e-4: the floor of the previous error norm in the PI controller (Hairer's facold floor).
-const LN_MIN_ERROR: f64 = -9.210340371976182;
-
-/// The step-size controller of the adaptive methods: PI control (Gustafsson 1991; Hairer &
-/// Wanner, DOPRI5's beta), factor = 0.9 err^(exponent + 0.75 β) err_prev^β, limited.
-/// β = 0.04 damps the accept/reject oscillation of the plain controller on oscillatory
-/// solutions.
-struct StepController {
-    /// Step-size exponent −1/(q+1) with q the order of the error estimate (Hairer).
-    exponent: f64,
-    min_factor: f64,
-    max_factor: f64,
-    /// ln of the previous accepted error norm, floored at [`LN_MIN_ERROR`].
-    ln_previous_error: f64,
-    last_rejected: bool,
-}
-
-impl StepController {
-    const BETA: f64 = 0.04;
-
-    fn new(high_order: bool) -> Self {
-        let exponent = if high_order { -1.0 / 8.0 } else { -1.0 / 5.0 };
-        let (min_factor, max_factor) = if high_order {
-            (0.333, 6.0)
-        } else {
-            (0.2, 10.0)
-        };
-        Self {
-            exponent,
-            min_factor,
-            max_factor,
-            ln_previous_error: LN_MIN_ERROR,
-            last_rejected: false,
-        }
-    }
-
-    /// The step-size factor for a trial step with `error_norm` and its ln `ln_error`.
-    #[inline]
-    fn factor(&self, error_norm: f64, ln_error: f64) -> f64 {
-        // As one exp of a sum of logs: two `powf` cost twice as much.
-        if error_norm == 0.0 {
-            self.max_factor
-        } else {
-            (0.9 * ((self.exponent + 0.75 * Self::BETA) * ln_error
-                + Self::BETA * self.ln_previous_error)
-                .exp())
-            .clamp(self.min_factor, self.max_factor)
-        }
-    }
-}
-
-/// One trial step of an adaptive method: (y_new, f(t + h, y_new), error norm, stages).
-#[inline(always)]
-fn adaptive_trial<const N: usize, S: System<N>>(
-    system: &S,
-    high_order: bool,
-    (t, y, f): (f64, &[f64; N], &[f64; N]),
-    hh: f64,
-    settings: &Settings,
-    statistics: &mut Statistics,
-) -> ([f64; N], [f64; N], f64, Stages<N>) {
-    let rtol = settings.relative_tolerance;
-    let atol = settings.absolute_tolerance;
-    if high_order {
-        let (y_new, k, err5, err3) = dop853::step(system, t, y, f, hh);
-        statistics.rhs_evaluations += 12;
-        // Hairer's DOP853 combined estimate: ‖e5‖² / √(‖e5‖² + 0.01 ‖e3‖²).
-        let e5 = weighted_rms(&err5, y, &y_new, rtol, atol);
-        let e3 = weighted_rms(&err3, y, &y_new, rtol, atol);
-        let denom = e5 * e5 + 0.01 * e3 * e3;
-        let norm = if denom > 0.0 {
-            hh.abs() * e5 * e5 / denom.sqrt()
-        } else {
-            0.0
-        };
-        (y_new, k[12], norm, Stages::Dop853(k))
-    } else {
-        let (y_new, f_new, err, k) = dopri5::step(system, t, y, f, hh);
-        statistics.rhs_evaluations += 6;
-        (
-            y_new,
-            f_new,
-            weighted_rms(&err, y, &y_new, rtol, atol),
-            Stages::Dopri5(k),
-        )
-    }
-}
-
-/// The first step size of an adaptive integration: carried over from the previous interval,
-/// or Hairer's starting step.
-fn first_step<const N: usize, S: System<N>>(
-    system: &S,
-    (t, y, f): (f64, &[f64; N], &[f64; N]),
-    high_order: bool,
-    run: &mut Integration,
-) -> f64 {
-    let settings = run.settings;
-    match run.next_step {
-        Some(h) => h,
-        None => {
-            let order = if high_order { 8.0 } else { 5.0 };
-            let h = initial_step(
-                system,
-                t,
-                y,
-                f,
-                settings.relative_tolerance,
-                settings.absolute_tolerance,
-                order,
-            );
-            run.statistics.rhs_evaluations += 1;
-            h
-        }
-    }
-    .min(settings.max_step)
-}
-
-/// [`integrate`] for the adaptive methods: `(t0, y0, f0)` the start with f0 = f(t0, y0).
-fn integrate_adaptive<const N: usize, S: System<N>>(
-    system: &S,
-    (t0, y0, f0): (f64, [f64; N], [f64; N]),
-    t_end: f64,
-    run: &mut Integration,
-    observer: &mut impl FnMut(&DenseStep<'_, N>),
-) -> Result<[f64; N], Error> {
-    let settings = run.settings;
-    let high_order = settings.method == Method::Dop853;
-    let max_step = settings.max_step;
-    let (mut t, mut y, mut f) = (t0, y0, f0);
-    let mut h = first_step(system, (t, &y, &f), high_order, run);
-    let mut control = StepController::new(high_order);
-    loop {
-        if budget_used(&settings, &run.statistics) {
-            return Err(Error::Integration(IntegrationFailure::TooManySteps {
-                max_steps: settings.max_steps,
-                time: t,
-            }));
-        }
-        let remaining = t_end - t;
-        // Stretch a step by up to 1 % rather than leave a sliver at the end.
-        let last = h >= remaining * 0.99;
-        let hh = if last { remaining } else { h };
-        // A shrinking step below round-off means trouble; a short final step does not.
-        if !last && hh <= 4.0 * f64::EPSILON * t.abs().max(1.0) {
-            return Err(Error::Integration(IntegrationFailure::StepTooSmall {
-                step: hh,
-                time: t,
-            }));
-        }
-        let (y_new, f_new, error_norm, stages) = adaptive_trial(
-            system,
-            high_order,
-            (t, &y, &f),
-            hh,
-            &settings,
-            &mut run.statistics,
-        );
-        if !error_norm.is_finite() {
-            // Too large a step produced overflow: retry much smaller.
-            run.statistics.rejected_steps += 1;
-            h = hh * 0.1;
-            control.last_rejected = true;
-            continue;
-        }
-        let ln_error = error_norm.ln();
-        let factor = control.factor(error_norm, ln_error);
-        if error_norm > 1.0 {
-            run.statistics.rejected_steps += 1;
-            h = hh * factor.min(1.0);
-            control.last_rejected = true;
-            continue;
-        }
-        run.statistics.accepted_steps += 1;
-        control.ln_previous_error = ln_error.max(LN_MIN_ERROR);
-        let t_next = if last { t_end } else { t + hh };
-        let extra_evaluations = core::cell::Cell::new(0u64);
-        let make = || match &stages {
-            Stages::Dopri5(k) => dopri5::dense(&y, &y_new, k, hh),
-            Stages::Dop853(k) => {
-                extra_evaluations.set(3);
-                dop853::dense(system, t, &y, &y_new, k, hh)
+            let high_order = settings.method == Method::Dop853;
+            // Step-size exponent 1/(q+1) with q the order of the error estimate (Hairer).
+            let exponent = if high_order { -1.0 / 8.0 } else { -1.0 / 5.0 };
+            let (min_factor, max_factor) = if high_order {
+                (0.333, 6.0)
+            } else {
+                (0.2, 10.0)
+            };
+            let rtol = settings.relative_tolerance;
+            let atol = settings.absolute_tolerance;
+            let max_step = settings.max_step;
+            let mut h = match run.next_step {
+                Some(h) => h,
+                None => {
+                    let order = if high_order { 8.0 } else { 5.0 };
+                    let h = initial_step(system, t, &y, &f, rtol, atol, order);
+                    run.statistics.rhs_evaluations += 1;
+                    h
+                }
             }
-        };
-        observer(&DenseStep {
-            t0: t,
-            t1: t_next,
-            y0: y,
-            y1: y_new,
-            coefficients: OnceCell::new(),
-            make: &make,
-        });
-        run.statistics.rhs_evaluations += extra_evaluations.get();
-        t = t_next;
-        y = y_new;
-        f = f_new;
-        // After a rejection do not grow the step at once (Hairer et al. §II.4).
-        let grow = if control.last_rejected {
-            factor.min(1.0)
-        } else {
-            factor
-        };
-        h = (hh * grow).min(max_step);
-        control.last_rejected = false;
-        if last {
-            // Carry the proposal, not the shortened last step, to the next interval.
-            run.next_step = Some(h.max(hh).min(max_step));
-            return Ok(y);
+            .min(max_step);
+            let mut last_rejected = false;
+            // ln of the previous accepted error norm, for the PI step-size controller.
+            // (Floored at 1e-4, Hairer's facold floor.)
+            const LN_MIN_ERROR: f64 = -9.210340371976182; // ln 1e-4
+            let mut ln_previous_error = LN_MIN_ERROR;
+            loop {
+                if budget_used(&run.statistics) {
+                    return Err(Error::Integration(IntegrationFailure::TooManySteps {
+                        max_steps: settings.max_steps,
+                        time: t,
+                    }));
+                }
+                let remaining = t_end - t;
+                // Stretch a step by up to 1 % rather than leave a sliver at the end.
+                let last = h >= remaining * 0.99;
+                let hh = if last { remaining } else { h };
+                // A shrinking step below round-off means trouble; a short final step does not.
+                if !last && hh <= 4.0 * f64::EPSILON * t.abs().max(1.0) {
+                    return Err(Error::Integration(IntegrationFailure::StepTooSmall {
+                        step: hh,
+                        time: t,
+                    }));
+                }
+                let (y_new, f_new, error_norm, stages) = if high_order {
+                    let (y_new, k, err5, err3) = dop853::step(system, t, &y, &f, hh);
+                    run.statistics.rhs_evaluations += 12;
+                    // Hairer's DOP853 combined estimate: ‖e5‖² / √(‖e5‖² + 0.01 ‖e3‖²).
+                    let e5 = weighted_rms(&err5, &y, &y_new, rtol, atol);
+                    let e3 = weighted_rms(&err3, &y, &y_new, rtol, atol);
+                    let denom = e5 * e5 + 0.01 * e3 * e3;
+                    let norm = if denom > 0.0 {
+                        hh.abs() * e5 * e5 / denom.sqrt()
+                    } else {
+                        0.0
+                    };
+                    (y_new, k[12], norm, Stages::Dop853(k))
+                } else {
+                    let (y_new, f_new, err, k) = dopri5::step(system, t, &y, &f, hh);
+                    run.statistics.rhs_evaluations += 6;
+                    (
+                        y_new,
+                        f_new,
+                        weighted_rms(&err, &y, &y_new, rtol, atol),
+                        Stages::Dopri5(k),
+                    )
+                };
+                if !error_norm.is_finite() {
+                    // Too large a step produced overflow: retry much smaller.
+                    run.statistics.rejected_steps += 1;
+                    h = hh * 0.1;
+                    last_rejected = true;
+                    continue;
+                }
+                // PI step-size control (Gustafsson 1991; Hairer & Wanner, DOPRI5's beta):
+                // factor = 0.9 err^(exponent + 0.75 β) err_prev^β, limited. β = 0.04 damps the
+                // accept/reject oscillation of the plain controller on oscillatory solutions.
+                const BETA: f64 = 0.04;
+                // As one exp of a sum of logs: two `powf` cost twice as much.
+                let ln_error = error_norm.ln();
+                let factor = if error_norm == 0.0 {
+                    max_factor
+                } else {
+                    (0.9 * ((exponent + 0.75 * BETA) * ln_error + BETA * ln_previous_error).exp())
+                        .clamp(min_factor, max_factor)
+                };
+                if error_norm <= 1.0 {
+                    run.statistics.accepted_steps += 1;
+                    ln_previous_error = ln_error.max(LN_MIN_ERROR);
+                    let t_next = if last { t_end } else { t + hh };
+                    let extra_evaluations = core::cell::Cell::new(0u64);
+                    let make = || match &stages {
+                        Stages::Dopri5(k) => dopri5::dense(&y, &y_new, k, hh),
+                        Stages::Dop853(k) => {
+                            extra_evaluations.set(3);
+                            dop853::dense(system, t, &y, &y_new, k, hh)
+                        }
+                    };
+                    observer(&DenseStep {
+                        t0: t,
+                        t1: t_next,
+                        y0: y,
+                        y1: y_new,
+                        coefficients: OnceCell::new(),
+                        make: &make,
+                    });
+                    run.statistics.rhs_evaluations += extra_evaluations.get();
+                    t = t_next;
+                    y = y_new;
+                    f = f_new;
+                    // After a rejection do not grow the step at once (Hairer et al. §II.4).
+                    let grow = if last_rejected {
+                        factor.min(1.0)
+                    } else {
+                        factor
+                    };
+                    h = (hh * grow).min(max_step);
+                    last_rejected = false;
+                    if last {
+                        // Carry the proposal, not the shortened last step, to the next interval.
+                        run.next_step = Some(h.max(hh).min(max_step));
+                        return Ok(y);
+                    }
+                } else {
+                    run.statistics.rejected_steps += 1;
+                    h = hh * factor.min(1.0);
+                    last_rejected = true;
+                }
+            }
         }
     }
 }

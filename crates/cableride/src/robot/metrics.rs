@@ -76,6 +76,7 @@ pub(crate) struct Extrema {
 }
 
 impl Extrema {
+    #[inline]
     pub(crate) fn new(from: f64, to: f64) -> Self {
         Self {
             from,
@@ -85,11 +86,13 @@ impl Extrema {
         }
     }
 
+    #[inline]
     pub(crate) fn include(&mut self, d: f64) {
         self.min = self.min.min(d);
         self.max = self.max.max(d);
     }
 
+    #[inline]
     pub(crate) fn semi_amplitude(&self) -> f64 {
         if self.max >= self.min {
             self.max.abs().max(self.min.abs())
@@ -98,6 +101,7 @@ impl Extrema {
         }
     }
 
+    #[inline]
     pub(crate) fn peak_to_peak(&self) -> f64 {
         if self.max >= self.min {
             self.max - self.min

@@ -112,6 +112,7 @@ impl<'a> Piece<'a> {
     }
 
     /// θ_eq(l_act(t)) on this piece, rad.
+    #[inline]
     fn equilibrium_angle(&self, robot: &RobotParameters, t: f64) -> f64 {
         match self.resting {
             Some((_, _, eq)) => eq,
