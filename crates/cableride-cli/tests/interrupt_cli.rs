@@ -56,7 +56,10 @@ fn sigint_and_sigterm_leave_no_temporaries() {
         assert!(left.is_empty(), "SIG{signal} #{k} left {left:?}");
     }
     // Otherwise every run finished before its signal and nothing was tested.
-    assert!(interrupted >= 4, "only {interrupted} of 8 runs were interrupted");
+    assert!(
+        interrupted >= 4,
+        "only {interrupted} of 8 runs were interrupted"
+    );
 }
 
 #[test]

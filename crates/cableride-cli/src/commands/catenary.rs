@@ -5,7 +5,8 @@ use crate::output::plot::{Format, LinePlot, Series};
 use crate::output::table::Table;
 use crate::output::{emit, emit_json};
 use anyhow::bail;
-use cableride::cable::{Catenary, CatenaryError};
+use cableride::Error;
+use cableride::cable::Catenary;
 use cableride::error::require_positive;
 use cableride::reference;
 use serde_json::json;
@@ -103,7 +104,7 @@ fn solve(args: &Args) -> anyhow::Result<Catenary> {
         ),
     };
     result.map_err(|e| match e {
-        CatenaryError::Parameter(p) => flag_error(p),
+        Error::Parameter(p) => flag_error(p),
         other => other.into(),
     })
 }

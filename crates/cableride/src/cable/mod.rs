@@ -27,6 +27,6 @@ pub use moving_load::{
 };
 pub use statics::{catenary, elastic, irvine};
 
-pub use catenary::{Catenary, CatenaryError};
-pub use elastic::{CableProperties, ElasticCatenary, ElasticCatenaryError};
+pub use catenary::Catenary;
+pub use elastic::{CableProperties, ElasticCatenary};
 pub use response::ResponseModel;

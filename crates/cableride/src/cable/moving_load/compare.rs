@@ -74,10 +74,6 @@ impl LoadTrajectory {
     }
 }
 
-/// Errors of model comparisons: the crate's [`Error`] (kept under its former name so
-/// existing callers compile; prefer [`crate::Error`]).
-pub type CompareError = Error;
-
 /// RMSE between two deflection-under-the-load curves on a common grid of load positions.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Comparison {

@@ -26,10 +26,6 @@ use crate::error::Error;
 use crate::error::{ParameterError, require_positive};
 use std::f64::consts::PI;
 
-/// Errors of the taut string: the crate's [`Error`] (kept under its former name so
-/// existing callers compile; prefer [`crate::Error`]).
-pub type StringError = Error;
-
 /// The taut string reduced to its first N modes.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StringModel {

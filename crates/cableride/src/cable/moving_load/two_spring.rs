@@ -108,10 +108,6 @@ impl Default for SteppingOptions {
     }
 }
 
-/// Errors of the two spring-mass model: the crate's [`Error`] (kept under its former name so
-/// existing callers compile; prefer [`crate::Error`]).
-pub type TwoSpringError = Error;
-
 /// Stiffness and frequency of the load at one position (thesis Figs. 22–23).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FrequencyPoint {

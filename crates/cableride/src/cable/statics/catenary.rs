@@ -33,10 +33,6 @@ use crate::error::{ParameterError, require_finite, require_positive};
 use crate::numerics::brent;
 use crate::path::PathPoint;
 
-/// Errors of the catenary: the crate's [`Error`] (kept under its former name so
-/// existing callers compile; prefer [`crate::Error`]).
-pub type CatenaryError = Error;
-
 /// A solved inextensible catenary: an immutable shape (see the module docs for the
 /// equations and the sag convention).
 #[derive(Debug, Clone, Copy, PartialEq)]

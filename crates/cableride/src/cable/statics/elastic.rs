@@ -66,10 +66,6 @@ impl CableProperties {
     }
 }
 
-/// Errors of the elastic catenary: the crate's [`Error`] (kept under its former name so
-/// existing callers compile; prefer [`crate::Error`]).
-pub type ElasticCatenaryError = Error;
-
 /// A point load on the cable.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct PointLoad {

@@ -133,10 +133,6 @@ impl LumpedCableParams {
     }
 }
 
-/// Errors of the lumped-mass cable: the crate's [`Error`] (kept under its former name so
-/// existing callers compile; prefer [`crate::Error`]).
-pub type LumpedCableError = Error;
-
 /// Positions and velocities of all N + 1 nodes (supports included), m and m/s, (x, y) with y up.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CableState {
