@@ -117,7 +117,7 @@ fn out_writes_series_and_plots() {
     assert!(csv.lines().count() > 1400);
     let leftovers: Vec<_> = std::fs::read_dir(&out)
         .unwrap()
-        .filter_map(|e| e.ok())
+        .filter_map(std::result::Result::ok)
         .filter(|e| e.file_name().to_string_lossy().contains("tmp"))
         .collect();
     assert!(leftovers.is_empty());

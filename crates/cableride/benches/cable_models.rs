@@ -40,7 +40,7 @@ fn two_spring(c: &mut Criterion) {
                     model
                         .response_stepped(black_box(&load), SteppingOptions::default())
                         .unwrap()
-                })
+                });
             },
         );
     }
@@ -55,12 +55,12 @@ fn modal(c: &mut Criterion) {
         ..ModalOptions::default()
     };
     c.bench_function("beam/Table 4, 0.3 m/s, 50 modes x 10 000 points", |b| {
-        b.iter(|| beam.response(black_box(&p.load), options).unwrap())
+        b.iter(|| beam.response(black_box(&p.load), options).unwrap());
     });
     let string = StringModel::new(&preset("table1").unwrap().conductor, 9.81, 50).unwrap();
     let load = preset("table1").unwrap().load;
     c.bench_function("string/Table 1, 0.3 m/s, 50 modes x 10 000 points", |b| {
-        b.iter(|| string.response(black_box(&load), options).unwrap())
+        b.iter(|| string.response(black_box(&load), options).unwrap());
     });
 }
 

@@ -11,7 +11,7 @@ fn catenary(c: &mut Criterion) {
         |b| {
             b.iter(|| {
                 Catenary::from_span_sag(black_box(TABLE2_SET1_SPAN), black_box(TABLE1_SAG)).unwrap()
-            })
+            });
         },
     );
     c.bench_function(
@@ -20,12 +20,12 @@ fn catenary(c: &mut Criterion) {
             b.iter(|| {
                 Catenary::inclined_from_span_sag(black_box(300.0), black_box(20.0), black_box(6.0))
                     .unwrap()
-            })
+            });
         },
     );
     let cat = Catenary::from_length_sag(274.0, 9.7).unwrap();
     c.bench_function("catenary/point_at_arc_length (Table 7 cable)", |b| {
-        b.iter(|| cat.point_at_arc_length(black_box(270.0)))
+        b.iter(|| cat.point_at_arc_length(black_box(270.0)));
     });
 }
 

@@ -39,7 +39,7 @@ fn crossing(c: &mut Criterion, name: &str, props: CableProperties) {
                 cable
                     .simulate_moving_mass(black_box(90.0), &motion, &settings)
                     .unwrap()
-            })
+            });
         },
     );
     group.finish();
@@ -51,11 +51,11 @@ fn lumped(c: &mut Criterion) {
     let elastic = ElasticCatenary::from_span_sag(&thesis_rod(), 137.0, 2.5).unwrap();
     let cable = LumpedCable::from_elastic(&elastic, 200, 0.0, 0.0).unwrap();
     c.bench_function("lumped/static_state 200 segments (thesis rod)", |b| {
-        b.iter(|| cable.static_state(None).unwrap())
+        b.iter(|| cable.static_state(None).unwrap());
     });
     let state = cable.static_state(None).unwrap();
     c.bench_function("lumped/natural_modes 3+3, 200 segments (thesis rod)", |b| {
-        b.iter(|| cable.natural_modes(&state, None, 3).unwrap())
+        b.iter(|| cable.natural_modes(&state, None, 3).unwrap());
     });
     c.bench_function(
         "elastic/from_span_sag + point load at x/L = 0.3 (thesis rod)",
@@ -64,7 +64,7 @@ fn lumped(c: &mut Criterion) {
                 let e = ElasticCatenary::from_span_sag(&thesis_rod(), 137.0, 2.5).unwrap();
                 e.point_load_deflection(black_box(0.3 * 137.0), 90.0 * 9.81)
                     .unwrap()
-            })
+            });
         },
     );
 }

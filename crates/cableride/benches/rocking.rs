@@ -24,10 +24,10 @@ fn rocking(c: &mut Criterion) {
     // reference (docs/performance.md).
     let options = resolved.options;
     c.bench_function("rocking/default ride unshaped, dop853 tol 1e-9", |b| {
-        b.iter(|| simulate_ride(black_box(&unshaped), &options).unwrap())
+        b.iter(|| simulate_ride(black_box(&unshaped), &options).unwrap());
     });
     c.bench_function("rocking/default ride ZV-shaped, dop853 tol 1e-9", |b| {
-        b.iter(|| simulate_ride(black_box(&shaped), &options).unwrap())
+        b.iter(|| simulate_ride(black_box(&shaped), &options).unwrap());
     });
     // Sweep settings: DOP853 at 1e-8 and no window cross-check (residual from energy only):
     // residual within 1.8e-7°, the cheapest setting that keeps the 1e-6° target with margin.
@@ -43,18 +43,18 @@ fn rocking(c: &mut Criterion) {
     let mut dp54 = options;
     dp54.ode.method = cableride::ode::Method::DormandPrince54;
     c.bench_function("rocking/default ride unshaped, dp54 tol 1e-9", |b| {
-        b.iter(|| simulate_ride(black_box(&unshaped), &dp54).unwrap())
+        b.iter(|| simulate_ride(black_box(&unshaped), &dp54).unwrap());
     });
     let mut rk4 = SimulationOptions { ..options };
     // RK4 at 5 ms: residual within 4e-8°.
     rk4.ode.method = cableride::ode::Method::Rk4;
     rk4.ode.fixed_step = 0.005;
     c.bench_function("rocking/default ride unshaped, rk4 h 5 ms", |b| {
-        b.iter(|| simulate_ride(black_box(&unshaped), &rk4).unwrap())
+        b.iter(|| simulate_ride(black_box(&unshaped), &rk4).unwrap());
     });
     let scenario = Scenario::default();
     c.bench_function("rocking/simulate(Scenario::default()) unshaped + ZV", |b| {
-        b.iter(|| simulate(black_box(&scenario)).unwrap())
+        b.iter(|| simulate(black_box(&scenario)).unwrap());
     });
     let omega = resolved.robot.natural_angular_frequency(0.75);
     let steps: Vec<AccelerationStep> = resolved.command.steps().to_vec();
@@ -63,11 +63,11 @@ fn rocking(c: &mut Criterion) {
         |b| b.iter(|| linear_residual_amplitude(black_box(omega), 0.0, 9.81, black_box(&steps))),
     );
     c.bench_function("rocking/linear_residual(ride) peak + residual", |b| {
-        b.iter(|| linear_residual(black_box(&unshaped)))
+        b.iter(|| linear_residual(black_box(&unshaped)));
     });
     c.bench_function("rocking/Scenario::set command.distance", |b| {
         let mut s = Scenario::default();
-        b.iter(|| s.set("command.distance", black_box("2.5")).unwrap())
+        b.iter(|| s.set("command.distance", black_box("2.5")).unwrap());
     });
 }
 

@@ -20,7 +20,7 @@ fn fig65(c: &mut Criterion) {
             .build()
             .unwrap();
         group.bench_function(format!("fig65 9362 rides, {threads} thread(s)"), |b| {
-            b.iter(|| pool.install(|| sweep.run(&RideSweep, 0..sweep.len(), |_| false, |_| {})))
+            b.iter(|| pool.install(|| sweep.run(&RideSweep, 0..sweep.len(), |_| false, |_| {})));
         });
     }
     group.finish();

@@ -138,8 +138,8 @@ fn ride(reps: usize, tolerances: &[f64]) {
                  default={} time_s={:e} cpu_s={:e} reps={reps} residual_rad={:.17e} \
                  rhs_evaluations={} accepted_steps={} intervals={}",
                 rtol == default_tolerance,
-                best / batch as f64,
-                cpu / batch as f64,
+                best / f64::from(batch),
+                cpu / f64::from(batch),
                 out.metrics.residual_amplitude,
                 out.statistics.rhs_evaluations,
                 out.statistics.accepted_steps,
@@ -234,8 +234,8 @@ fn stepping(reps: usize) {
          start_x_m={:?} speed_m_per_s={STEPPING_SPEED}",
         n - 1,
         options.step,
-        best / batch as f64,
-        cpu / batch as f64,
+        best / f64::from(batch),
+        cpu / f64::from(batch),
         out.trajectory.deflection_down[n - 1],
         out.velocity_down[n - 1],
         out.residual_amplitude,
@@ -248,7 +248,7 @@ fn main() {
     match args.get(1).map(String::as_str) {
         Some("ride") => {
             let extra: Vec<f64> = args.iter().skip(3).filter_map(|a| a.parse().ok()).collect();
-            ride(arg(&args, 2, 5), &extra)
+            ride(arg(&args, 2, 5), &extra);
         }
         Some("sweep") => sweep(
             arg(&args, 2, 1),

@@ -444,9 +444,14 @@ impl<S: Clone + Send + Sync> Sweep<S> {
         let results = std::sync::Mutex::new(Vec::new());
         self.run_each(model, points, skip, |r| {
             on_done(&r);
-            results.lock().unwrap_or_else(|e| e.into_inner()).push(r);
+            results
+                .lock()
+                .unwrap_or_else(std::sync::PoisonError::into_inner)
+                .push(r);
         });
-        let mut results = results.into_inner().unwrap_or_else(|e| e.into_inner());
+        let mut results = results
+            .into_inner()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
         results.sort_by_key(|r| r.point);
         results
     }

@@ -53,7 +53,7 @@ fn inverse_arc_length_round_trips() {
     for r in RATIOS {
         let c = Catenary::from_span_sag(TABLE2_SET1_SPAN, TABLE2_SET1_SPAN * r).unwrap();
         for i in 0..=100 {
-            let x = TABLE2_SET1_SPAN * i as f64 / 100.0;
+            let x = TABLE2_SET1_SPAN * f64::from(i) / 100.0;
             let back = c.x_at_arc_length(c.arc_length_to(x));
             assert!(
                 (back - x).abs() < 1e-9 * TABLE2_SET1_SPAN,
@@ -76,7 +76,7 @@ fn slope_and_curvature_match_finite_differences() {
         let c = Catenary::from_span_sag(span, span * r).unwrap();
         let h = 1e-4 * span;
         for i in 1..20 {
-            let x = span * i as f64 / 20.0;
+            let x = span * f64::from(i) / 20.0;
             let (ym, y0, yp) = (c.height(x - h), c.height(x), c.height(x + h));
             let d1 = (yp - ym) / (2.0 * h);
             let d2 = (yp - 2.0 * y0 + ym) / (h * h);
@@ -120,7 +120,7 @@ fn level_span_is_symmetric() {
         let span = 250.0;
         let c = Catenary::from_span_sag(span, span * r).unwrap();
         for i in 0..=50 {
-            let x = span * i as f64 / 100.0;
+            let x = span * f64::from(i) / 100.0;
             assert!((c.height(x) - c.height(span - x)).abs() < 1e-12 * span);
             assert!((c.slope_angle(x) + c.slope_angle(span - x)).abs() < 1e-12);
         }
@@ -175,7 +175,7 @@ fn inclined_span_meets_supports_and_sag_definition() {
         // (spacing 3 cm; the distance is flat at its maximum, so the scan is within ~1e-9).
         let scan = (0..=10_000)
             .map(|i| {
-                let x = span * i as f64 / 10_000.0;
+                let x = span * f64::from(i) / 10_000.0;
                 h * x / span - c.height(x)
             })
             .fold(f64::NEG_INFINITY, f64::max);

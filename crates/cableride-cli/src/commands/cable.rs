@@ -168,7 +168,9 @@ fn frequency(args: FrequencyArgs) -> anyhow::Result<()> {
             .write_csv(path)?;
     }
     if let Some(path) = &args.plot {
-        let xs: Vec<f64> = (0..=120).map(|i| 0.2 + 0.6 * i as f64 / 120.0).collect();
+        let xs: Vec<f64> = (0..=120)
+            .map(|i| 0.2 + 0.6 * f64::from(i) / 120.0)
+            .collect();
         let mut series = Vec::new();
         let title = if args.table2_sets {
             for i in 1..=7 {

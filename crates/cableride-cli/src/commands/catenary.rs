@@ -147,15 +147,15 @@ fn summary_text(c: &Catenary, mass: f64, w: f64) -> String {
         "Catenary ({kind} span), y(x) = a cosh(x/a − b) + c, y up, x from the left support\n"
     );
     s += &format!("  span L                  {:>14.4} m\n", c.span());
-    if c.height_difference() != 0.0 {
+    if c.height_difference() == 0.0 {
+        s += &format!("  sag s                   {:>14.6} m\n", c.sag());
+    } else {
         s += &format!(
             "  height difference h     {:>14.4} m\n",
             c.height_difference()
         );
         s += &format!("  sag (max chord-cable)   {:>14.6} m\n", c.sag());
         s += &format!("  mid-span sag            {:>14.6} m\n", c.midspan_sag());
-    } else {
-        s += &format!("  sag s                   {:>14.6} m\n", c.sag());
     }
     s += &format!("  arc length S            {:>14.6} m\n", c.length());
     s += &format!(
@@ -180,10 +180,7 @@ fn summary_text(c: &Catenary, mass: f64, w: f64) -> String {
         "  horizontal H            {:>14.1} N\n",
         c.horizontal_tension(w)
     );
-    s += &format!(
-        "  at supports             {:>14.1} N left, {:.1} N right\n",
-        t_left, t_right
-    );
+    s += &format!("  at supports             {t_left:>14.1} N left, {t_right:.1} N right\n");
     s
 }
 

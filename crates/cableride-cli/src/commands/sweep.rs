@@ -164,7 +164,11 @@ fn fingerprint(scenario: &Scenario, sweep: &Sweep<Scenario>) -> anyhow::Result<S
         .axes()
         .iter()
         .map(|a| {
-            let values: Vec<String> = a.values.iter().map(|v| v.to_string()).collect();
+            let values: Vec<String> = a
+                .values
+                .iter()
+                .map(std::string::ToString::to_string)
+                .collect();
             format!("{}=[{}]", a.key, values.join(","))
         })
         .collect();

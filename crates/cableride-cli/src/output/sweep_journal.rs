@@ -213,16 +213,18 @@ pub fn run_to_disk<M: SweepModel>(
                 // One write of one whole line per point: a kill can only tear the last line.
                 let mut line = serde_json::to_string(&entry).unwrap_or_default();
                 line.push('\n');
-                let mut file = journal.lock().unwrap_or_else(|e| e.into_inner());
+                let mut file = journal
+                    .lock()
+                    .unwrap_or_else(std::sync::PoisonError::into_inner);
                 if let Err(e) = file.write_all(line.as_bytes()).and_then(|()| file.flush()) {
                     write_error
                         .lock()
-                        .unwrap_or_else(|e| e.into_inner())
+                        .unwrap_or_else(std::sync::PoisonError::into_inner)
                         .get_or_insert(anyhow::Error::new(e).context("writing the sweep journal"));
                 }
                 bar.inc(1);
             },
-        )
+        );
     };
     match options.threads {
         Some(t) => rayon::ThreadPoolBuilder::new()
@@ -233,7 +235,10 @@ pub fn run_to_disk<M: SweepModel>(
         None => run(),
     }
     bar.finish_and_clear();
-    if let Some(e) = write_error.into_inner().unwrap_or_else(|e| e.into_inner()) {
+    if let Some(e) = write_error
+        .into_inner()
+        .unwrap_or_else(std::sync::PoisonError::into_inner)
+    {
         return Err(e);
     }
     drop(journal);

@@ -81,7 +81,7 @@ fn run_model(
 }
 
 fn x_grid() -> Vec<f64> {
-    (0..=60).map(|i| 0.2 + 0.01 * i as f64).collect()
+    (0..=60).map(|i| 0.2 + 0.01 * f64::from(i)).collect()
 }
 
 fn frequency_series(preset: &str, model: StiffnessModel) -> anyhow::Result<(Vec<f64>, Vec<f64>)> {
@@ -242,10 +242,11 @@ fn fig25() -> anyhow::Result<Figure> {
 fn thin(x: &[f64], y: &[f64], max_points: usize) -> (Vec<f64>, Vec<f64>) {
     let step = x.len().div_ceil(max_points.max(1)).max(1);
     let mut idx: Vec<usize> = (0..x.len()).step_by(step).collect();
-    if let Some(&last) = idx.last() {
-        if last + 1 != x.len() && !x.is_empty() {
-            idx.push(x.len() - 1);
-        }
+    if let Some(&last) = idx.last()
+        && last + 1 != x.len()
+        && !x.is_empty()
+    {
+        idx.push(x.len() - 1);
     }
     (
         idx.iter().map(|&i| x[i]).collect(),

@@ -102,7 +102,7 @@ fn frequency_error() -> anyhow::Result<Figure> {
     let (f0, shapers) = shapers()?;
     let (s, _) = scenario(TABLE7_RIDE, &[("solver.sample_interval", "0")])?;
     let resolved = s.resolve()?;
-    let errors: Vec<f64> = (0..=40).map(|i| -0.2 + 0.01 * i as f64).collect();
+    let errors: Vec<f64> = (0..=40).map(|i| -0.2 + 0.01 * f64::from(i)).collect();
     let unshaped = simulate_ride(&resolved.ride(resolved.command.clone())?, &resolved.options)?
         .metrics
         .residual_amplitude
@@ -124,8 +124,7 @@ fn frequency_error() -> anyhow::Result<Figure> {
                 resolved
                     .ride(resolved.command.shaped(&scaled))
                     .and_then(|ride| simulate_ride(&ride, &resolved.options))
-                    .map(|o| o.metrics.residual_amplitude.to_degrees())
-                    .unwrap_or(f64::NAN)
+                    .map_or(f64::NAN, |o| o.metrics.residual_amplitude.to_degrees())
             })
             .collect();
         let worst = |lim: f64| {

@@ -366,14 +366,13 @@ pub fn integrate<const N: usize, S: System<N>>(
             let rtol = settings.relative_tolerance;
             let atol = settings.absolute_tolerance;
             let max_step = settings.max_step;
-            let mut h = match run.next_step {
-                Some(h) => h,
-                None => {
-                    let order = if high_order { 8.0 } else { 5.0 };
-                    let h = initial_step(system, t, &y, &f, rtol, atol, order);
-                    run.statistics.rhs_evaluations += 1;
-                    h
-                }
+            let mut h = if let Some(h) = run.next_step {
+                h
+            } else {
+                let order = if high_order { 8.0 } else { 5.0 };
+                let h = initial_step(system, t, &y, &f, rtol, atol, order);
+                run.statistics.rhs_evaluations += 1;
+                h
             }
             .min(max_step);
             let mut last_rejected = false;
@@ -711,7 +710,7 @@ mod tests {
         let mut run = Integration::new(Settings::default());
         let mut y = [1.0, 0.0];
         for k in 0..4 {
-            y = integrate(&osc, k as f64, y, k as f64 + 1.0, &mut run, |_| {}).unwrap();
+            y = integrate(&osc, f64::from(k), y, f64::from(k) + 1.0, &mut run, |_| {}).unwrap();
         }
         assert_eq!(run.statistics.intervals, 4);
         assert!((y[0] - 4f64.cos()).abs() < 1e-8);

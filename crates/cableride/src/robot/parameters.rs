@@ -279,7 +279,7 @@ mod tests {
             let n = 200_000;
             let (mut best, mut best_v) = (0.0, f64::INFINITY);
             for k in 0..n {
-                let th = -PI + 2.0 * PI * k as f64 / n as f64;
+                let th = -PI + 2.0 * PI * f64::from(k) / f64::from(n);
                 let v = potential(th);
                 if v < best_v {
                     best_v = v;
@@ -289,7 +289,7 @@ mod tests {
             let eq = r.equilibrium_angle(r.l_act);
             let diff = (eq - best + PI).rem_euclid(2.0 * PI) - PI;
             assert!(
-                diff.abs() < 2.0 * PI / n as f64,
+                diff.abs() < 2.0 * PI / f64::from(n),
                 "{r:?}: {eq} vs scan {best}"
             );
             let acc = r.angular_acceleration(eq, 0.0, 0.0, 0.0, r.l_act, 0.0, 0.0, 0.0);

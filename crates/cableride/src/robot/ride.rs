@@ -74,9 +74,9 @@ impl TravelPath {
             (PathModel::Straight(_), _) => (f64::NAN, f64::NAN, f64::NAN),
         };
         Self {
-            length,
             model,
             direction,
+            length,
             sinh_offset,
             sinh_rate,
             inv_a,

@@ -139,17 +139,16 @@ impl System<2> for Piece<'_> {
         let (ax, ay) = self.path.pivot_acceleration(s, v, self.a);
         // One shared argument reduction (libm sincos) instead of std's two calls.
         let (sn, cs) = cableride_shaping::math::sin_cos(y[0]);
-        let (mc, inv_inertia, coriolis) = match self.resting {
-            Some((mc, inv_i, _)) => (mc, inv_i, 0.0),
-            None => {
-                let (l, l_dot) = self.l_act(t);
-                let mc = self.m_act * l;
-                (
-                    mc,
-                    1.0 / (self.base_inertia + mc * l),
-                    -2.0 * mc * l_dot * y[1] + self.m_act_l_low * self.l_ddot,
-                )
-            }
+        let (mc, inv_inertia, coriolis) = if let Some((mc, inv_i, _)) = self.resting {
+            (mc, inv_i, 0.0)
+        } else {
+            let (l, l_dot) = self.l_act(t);
+            let mc = self.m_act * l;
+            (
+                mc,
+                1.0 / (self.base_inertia + mc * l),
+                -2.0 * mc * l_dot * y[1] + self.m_act_l_low * self.l_ddot,
+            )
         };
         let torque = (self.gravity + ay) * (self.upper * sn + mc * cs)
             + ax * (self.upper * cs - mc * sn)

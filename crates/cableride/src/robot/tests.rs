@@ -241,7 +241,7 @@ fn linear_transient_peak_matches_dense_sampling() {
     let mut sampled: f64 = 0.0;
     let n = 200_000;
     for j in 0..=n {
-        let t = command.end_time() * j as f64 / n as f64;
+        let t = command.end_time() * f64::from(j) / f64::from(n);
         sampled = sampled.max(linear_response(omega, 0.0, 9.81, steps, t).0.abs());
     }
     // Sampling at 5e-5 s under-estimates a maximum by at most ~ (ω dt)²/2 relative.

@@ -86,11 +86,11 @@ impl Scenario {
     pub fn set(&mut self, key: &str, value: &str) -> Result<(), Error> {
         // Fast path for sweeps: plain numbers into f64 keys skip the TOML round trip
         // (~20 µs → ~50 ns); `set_via_toml` is the reference the tests compare it with.
-        if let Ok(number) = value.trim().parse::<f64>() {
-            if let Some(slot) = self.number_slot(key) {
-                slot.set(number);
-                return Ok(());
-            }
+        if let Ok(number) = value.trim().parse::<f64>()
+            && let Some(slot) = self.number_slot(key)
+        {
+            slot.set(number);
+            return Ok(());
         }
         self.set_via_toml(key, value)
     }

@@ -240,7 +240,9 @@ pub struct Scenario {
 
 /// Shaper names accepted by `shaper.kind` besides `none` (those of [`ShaperKind`]).
 pub fn shaper_kind_names() -> String {
-    ShaperKind::ALL.map(|k| k.name()).join(", ")
+    ShaperKind::ALL
+        .map(cableride_shaping::ShaperKind::name)
+        .join(", ")
 }
 
 /// `shaper.kind` parsed: no shaper, or one of the shaping crate's kinds.

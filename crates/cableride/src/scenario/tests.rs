@@ -264,7 +264,7 @@ fn speed_and_distance_study_matches_linear_interference_theory() {
         };
         let (mut zeros, mut peaks) = (0, 0);
         for half in 0..20 {
-            let d = 0.5 * half as f64 * v * period;
+            let d = 0.5 * f64::from(half) * v * period;
             if !(2.0..=3.5).contains(&d) {
                 continue;
             }

@@ -146,7 +146,7 @@ impl Complex {
             let mut sum = Self::new(1.0, 0.0);
             let mut term = Self::new(1.0, 0.0);
             for n in 2..=17 {
-                term = term.mul(self).scale(1.0 / n as f64);
+                term = term.mul(self).scale(1.0 / f64::from(n));
                 sum = sum.add(term);
             }
             sum

@@ -323,7 +323,7 @@ pub fn reference_study_case(
     let published = TwoSpringModel::new(&case.conductor, &load, StiffnessModel::AsPublished)?;
     let corrected = TwoSpringModel::new(&case.conductor, &load, StiffnessModel::Corrected)?;
     #[allow(clippy::cast_precision_loss)]
-    let xs: Vec<f64> = (1..=19).map(|i| span * i as f64 / 20.0).collect();
+    let xs: Vec<f64> = (1..=19).map(|i| span * f64::from(i) / 20.0).collect();
     let exact = elastic.point_load_deflection_profile(&xs, load.weight())?;
     let pub_static: Vec<f64> = xs.iter().map(|&x| published.static_deflection(x)).collect();
     let cor_static: Vec<f64> = xs.iter().map(|&x| corrected.static_deflection(x)).collect();

@@ -516,8 +516,8 @@ impl TwoSpringModel {
         let pieces = 1000;
         let phase: f64 = (0..pieces)
             .map(|i| {
-                let x = load.start_x + load.distance * (i as f64 + 0.5) / pieces as f64;
-                self.omega(x) * load.distance / pieces as f64 / load.speed
+                let x = load.start_x + load.distance * (f64::from(i) + 0.5) / f64::from(pieces);
+                self.omega(x) * load.distance / f64::from(pieces) / load.speed
             })
             .sum();
         let work = steps_per_radian * phase + outputs;
@@ -644,7 +644,7 @@ mod tests {
     #[test]
     fn small_angle_sin_cos_matches_the_library() {
         for i in -1000..=1000 {
-            let theta = 0.3 * i as f64 / 1000.0;
+            let theta = 0.3 * f64::from(i) / 1000.0;
             let (s, c) = small_sin_cos(theta);
             assert!(
                 (s - theta.sin()).abs() < 2e-16 && (c - theta.cos()).abs() < 2e-16,

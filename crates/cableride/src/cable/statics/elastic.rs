@@ -197,18 +197,16 @@ impl ElasticCatenary {
         let w = self.properties.weight_per_length();
         let total = w * self.unstretched_length + self.load.map_or(0.0, |p| p.force);
         // Inextensible catenary of the same length when it exists, else a taut guess.
-        let h = match Catenary::inclined_from_span_length(
+        let h = if let Ok(c) = Catenary::inclined_from_span_length(
             self.span,
             self.height_difference,
             self.unstretched_length,
         ) {
-            Ok(c) => c.horizontal_tension(w),
-            Err(_) => {
-                let chord = self.span.hypot(self.height_difference);
-                let stretch =
-                    self.properties.axial_stiffness * (chord / self.unstretched_length - 1.0);
-                stretch.max(total)
-            }
+            c.horizontal_tension(w)
+        } else {
+            let chord = self.span.hypot(self.height_difference);
+            let stretch = self.properties.axial_stiffness * (chord / self.unstretched_length - 1.0);
+            stretch.max(total)
         };
         (h, 0.5 * total - h * self.height_difference / self.span)
     }
@@ -587,7 +585,7 @@ mod tests {
             }
             previous = gap;
             for k in 1..10 {
-                let x = 137.0 * k as f64 / 10.0;
+                let x = 137.0 * f64::from(k) / 10.0;
                 let dy = (c.height_at_x(x) - cat.height(x)).abs();
                 assert!(dy < 1.1 * predicted * 2.5 + 1e-10, "EA {ea} x {x}: {dy}");
             }
@@ -609,7 +607,7 @@ mod tests {
         let (x_end, y_end) = c.position(320.0);
         assert!((x_end - 300.0).abs() < 1e-9 && (y_end - 40.0).abs() < 1e-9);
         for k in 1..10 {
-            let x = 30.0 * k as f64;
+            let x = 30.0 * f64::from(k);
             assert!((c.height_at_x(x) - cat.height(x)).abs() < 1e-6);
         }
     }

@@ -1,7 +1,11 @@
 //! Time integration of the lumped-mass cable: free vibration and the moving-mass run, one
 //! implicit step at a time (Newton on the end velocities), with the step breakpoints.
 
-use super::*;
+use super::{
+    CableState, Error, FreeResponse, LoadMotion, LumpedCable, MovingMassResponse, REFRESH_RATIO,
+    ROUNDOFF_TOLERANCE, STEP_TOLERANCE, SegmentLoad, ShapeSnapshot, SimulationSettings,
+    StationaryMass, StepWork, brent, mid, require_non_negative, require_positive,
+};
 
 impl LumpedCable {
     /// Free vibration from `initial` over `duration` (s) with steps of at most `max_step` (s),

@@ -1,7 +1,7 @@
 //! The moving or stationary point mass on the lumped-mass cable: where it sits (cell and
 //! node weights), the kink it makes, its velocity, forces and Jacobian in the time step.
 
-use super::*;
+use super::{BandedMatrix, CableState, LoadWeights, LumpedCable, SegmentLoad, mid};
 
 impl LumpedCable {
     /// The cell of material coordinate `s`: the node nearest to it.

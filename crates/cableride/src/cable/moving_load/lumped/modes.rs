@@ -1,7 +1,10 @@
 //! Small-oscillation modes of a static state: K φ = ω² M φ by Sturm-count bisection and
 //! inverse iteration on the banded matrices ([`crate::numerics::banded`]).
 
-use super::*;
+use super::{
+    BandedMatrix, CableState, Error, LOAD_BANDWIDTH, LoadWeights, LumpedCable, LumpedMode,
+    ModeSymmetry, StationaryMass, eigen_error, inverse_iteration, lowest_eigenvalues,
+};
 
 impl LumpedCable {
     /// Small-oscillation natural frequencies about a static `state` (with the stationary mass

@@ -1,7 +1,10 @@
 //! The static state of the lumped-mass cable: initial shape, Newton solve for equilibrium
 //! (with or without a stationary mass), spring forces and the tangent stiffness, energy.
 
-use super::*;
+use super::{
+    BandedMatrix, CableProperties, CableState, ElasticCatenary, Error, LumpedCable, ParameterError,
+    StationaryMass, add_pair_block, mid, require_non_negative,
+};
 
 impl LumpedCable {
     /// A starting shape: the continuous elastic catenary when it exists, else the chord.
@@ -25,15 +28,12 @@ impl LumpedCable {
             .flatten();
         for i in 1..p.segments {
             let s = i as f64 * self.rest;
-            match &elastic {
-                Some(c) => {
-                    let (x, y) = c.position(s);
-                    q.extend_from_slice(&[x, y]);
-                }
-                None => {
-                    let f = i as f64 / p.segments as f64;
-                    q.extend_from_slice(&[f * p.span, f * p.height_difference]);
-                }
+            if let Some(c) = &elastic {
+                let (x, y) = c.position(s);
+                q.extend_from_slice(&[x, y]);
+            } else {
+                let f = i as f64 / p.segments as f64;
+                q.extend_from_slice(&[f * p.span, f * p.height_difference]);
             }
         }
         q
