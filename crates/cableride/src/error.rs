@@ -273,6 +273,8 @@ pub struct ParameterError {
     pub allowed: String,
 }
 
+// thiserror hands the fields to the formatter by reference.
+#[allow(clippy::ref_option)]
 fn toml_message(key: &Option<String>, line: &Option<usize>, message: &str) -> String {
     match (key, line) {
         (Some(key), Some(line)) => format!("{key} (line {line}): {message}"),
@@ -281,6 +283,7 @@ fn toml_message(key: &Option<String>, line: &Option<usize>, message: &str) -> St
     }
 }
 
+#[allow(clippy::ref_option)]
 fn sweep_file_message(at: &str, line: &Option<usize>, reason: &str) -> String {
     match line {
         Some(line) => format!("{at} (line {line}): {reason}"),

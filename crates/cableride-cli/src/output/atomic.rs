@@ -243,11 +243,9 @@ pub fn finish_atomic(
     // A device's temporary goes to the system's temporary directory: /dev is not writable.
     let tmp_path = match &target {
         Target::Replace(p) => temporary_path(p),
-        Target::WriteThrough(p) => std::env::temp_dir().join(
-            temporary_path(p)
-                .file_name()
-                .expect("temporary_path always has a file name"),
-        ),
+        Target::WriteThrough(p) => {
+            std::env::temp_dir().join(temporary_path(p).file_name().unwrap_or_default())
+        }
     };
     let tmp = Temporary::register(tmp_path);
     produce(&tmp.path)?;

@@ -173,7 +173,7 @@ impl ResolvedScenario {
     /// [`Error::Parameter`] naming `counterweight.lowering_delay` if the lowering cannot be
     /// placed after `command`.
     pub fn ride(&self, command: Command) -> Result<Ride, Error> {
-        self.ride_with(command, &self.transition, &self.lowering)
+        self.ride_with(command, &self.transition, self.lowering.as_ref())
     }
 
     /// The ride of the shaped run: `command` with the shaped counterweight moves if
@@ -183,7 +183,7 @@ impl ResolvedScenario {
     /// As [`ResolvedScenario::ride`].
     pub fn shaped_ride(&self, command: Command) -> Result<Ride, Error> {
         match &self.shaped_counterweight {
-            Some((transition, lowering)) => self.ride_with(command, transition, lowering),
+            Some((transition, lowering)) => self.ride_with(command, transition, lowering.as_ref()),
             None => self.ride(command),
         }
     }
@@ -192,7 +192,7 @@ impl ResolvedScenario {
         &self,
         command: Command,
         transition: &Command,
-        lowering: &Option<(f64, Command)>,
+        lowering: Option<&(f64, Command)>,
     ) -> Result<Ride, Error> {
         let mut counterweight = transition.clone();
         if let Some((delay, lowering)) = lowering {

@@ -23,7 +23,7 @@ fn default_is_table7() {
             assert!((slope - (span / (2.0 * a)).sinh().atan().to_degrees()).abs() < 1e-9);
             assert!((slope - 8.1).abs() < 0.05);
         }
-        other => panic!("{other:?}"),
+        other @ PathModel::Straight(_) => panic!("{other:?}"),
     }
     assert!((r.start - (274.0 - 3.0)).abs() < 1e-9);
     assert!((r.shaper_mode.frequency_hz() - 0.4747).abs() < 1e-4);

@@ -117,6 +117,7 @@ impl Conductor {
     }
 
     /// Same conductor with damping ratio `damping_ratio` (validated by [`Conductor::validate`]).
+    #[must_use]
     pub fn with_damping_ratio(mut self, damping_ratio: f64) -> Self {
         self.damping_ratio = damping_ratio;
         self
@@ -192,6 +193,7 @@ impl MovingLoad {
 
     /// Same load riding the last `distance` metres before the right support (the thesis's
     /// acrobatic mode, §2.4: 2–3.5 m before the suspension clamp).
+    #[must_use]
     pub fn approaching_right_support(mut self, span: f64, distance: f64) -> Self {
         self.start_x = span - distance;
         self.distance = distance;

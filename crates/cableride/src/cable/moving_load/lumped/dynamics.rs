@@ -107,7 +107,7 @@ impl LumpedCable {
             for i in 0..n {
                 r[i] = p1[i] - p0[i];
             }
-            f.iter_mut().for_each(|x| *x = 0.0);
+            f.fill(0.0);
             self.add_spring_forces_from(seg0, q1, f);
             for i in 1..self.params.segments {
                 f[2 * (i - 1) + 1] -= self.node_mass * g;

@@ -146,7 +146,7 @@ impl LumpedCable {
     /// Out-of-balance nodal forces (internal + gravity + stationary load), N.
     #[inline]
     pub(super) fn static_residual(&self, q: &[f64], load: Option<StationaryMass>, r: &mut [f64]) {
-        r.iter_mut().for_each(|x| *x = 0.0);
+        r.fill(0.0);
         self.add_spring_forces(q, q, 1.0, r);
         let g = self.params.gravity;
         for i in 1..self.params.segments {
