@@ -1,13 +1,31 @@
-//! cableride: models of cable-riding robots.
+//! cableride: models of cable-riding robots — catenary and cable models under a moving load,
+//! the rocking Expliner robot on its pulley, scenarios and sweeps. Input shaping lives in the
+//! `cableride-shaping` crate (no_std capable), which this crate builds on.
 //!
-//! - [`cable`]: catenary statics and cable models.
-//! - [`robot`]: the rocking robot (parameters, path, ride, simulation, linear closed forms,
-//!   metrics).
-//! - [`numerics`]: small, tested numerical building blocks (root finding, quadrature).
+//! | need | API |
+//! |---|---|
+//! | catenary statics of a level or inclined span | [`cable::Catenary`] (`from_span_sag`, `from_span_length`, `from_length_sag`, inclined forms) |
+//! | an elastic catenary, exact static deflection under a point load | [`cable::ElasticCatenary`], [`cable::CableProperties`] |
+//! | Irvine's λ² and natural frequencies | [`cable::irvine::IrvineCable`] |
+//! | the reference cases (thesis rod, Tables 1/2/4/9, ASTER570, Drake) | [`reference`](mod@reference), presets in [`cable::conductor::preset`] |
+//! | a validated conductor-and-load case, from a preset or parameters | [`cable::case::Case`], [`cable::case::CaseOverrides`] |
+//! | the moving-load response of any cable model | [`cable::response::respond`] with a [`cable::ResponseModel`] (two spring-mass published/corrected, beam, taut string, lumped mass) |
+//! | a nonlinear lumped-mass crossing with modal damping | [`cable::lumped::crossing::simulate_crossing`] |
+//! | RMSE between two models' trajectories | [`cable::compare::compare`] |
+//! | the `cable compare` / `cable study` comparisons | [`cable::study::compare_models`], [`cable::study::compare_sweep`], [`cable::study::reference_study`] |
+//! | the robot's parameters, rocking frequency, equilibrium | [`robot::RobotParameters`] (`table7()`) |
+//! | one ride of the robot on a path, integrated | [`robot::Ride`], [`robot::simulate_ride`] with [`robot::SimulationOptions`] |
+//! | the linear closed form of a ride's residual | [`robot::linear`] |
+//! | a whole scenario (TOML or defaults + dotted keys), unshaped vs shaped | [`scenario::Scenario`], [`scenario::simulate`] |
+//! | a grid of scenario keys, in parallel, typed records | [`sweep::Sweep`], [`sweep::RideSweep`], [`scenario::SweepFile`] |
+//! | integrators (DOP853, DP5(4), RK4; fixed- and slice-sized states) | [`ode::integrate`], [`ode::rk4`] |
+//! | root finding, quadrature, damped single-degree closed forms | [`numerics`] |
+//! | what went wrong | [`Error`](enum@Error): one enum, variants carry names, values and ranges |
 //!
 //! Conventions (see `docs/conventions.md`): SI units inside (m, s, kg, N, rad); world frame x
 //! horizontal along the span from the left support, y up, gravity (0, −g); cable deflections
 //! reported positive downward; `omega` in rad/s and `frequency_hz` in Hz kept apart by name.
+//! The equations and the departures from the thesis are in `docs/physics.md`.
 //! This crate never prints.
 #![deny(clippy::print_stdout, clippy::print_stderr)]
 

@@ -1,4 +1,8 @@
-//! Bracketing root finders.
+//! Bracketing root finders: Brent's method here, and the Illinois variant of regula falsi
+//! (re-exported from `cableride-shaping`, which uses it for shaper band edges and where the
+//! robot's turning-point search also finds it: one implementation for the workspace).
+
+pub use cableride_shaping::roots::{Bracket, End, Illinois, illinois};
 
 /// Brent's method (Brent 1973, *Algorithms for Minimization without Derivatives*, ch. 4):
 /// a root of `f` in `[lo, hi]`, which must bracket a sign change. Converges to `x_tol`

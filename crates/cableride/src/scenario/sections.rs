@@ -180,7 +180,7 @@ pub enum SolverMethod {
     /// Adaptive Dormand–Prince 8(5,3) (DOP853), the default.
     #[default]
     Dop853,
-    /// The linearised closed form (no integration; [`linear_residual`]).
+    /// The linearised closed form (no integration; [`linear_residual`](crate::robot::linear::linear_residual)).
     Linear,
 }
 
