@@ -143,7 +143,19 @@ fn compare_reports_both_rmse_measures_and_sweeps() {
 
 #[test]
 fn bad_input_exits_2_with_a_clear_message() {
-    let cases: [(&[&str], &str); 10] = [
+    let cases: [(&[&str], &str); 11] = [
+        // Regression (issue 12): a sweep's shapes were silently the last point's.
+        (
+            &[
+                "cable",
+                "compare",
+                "--speeds",
+                "0.3,0.4",
+                "--shapes-out",
+                "shapes.csv",
+            ],
+            "--shapes-out writes the shapes of a single comparison",
+        ),
         (&["cable", "response", "--span", "-1"], "--span = -1 m"),
         (&["cable", "response", "--speed", "0"], "--speed = 0 m/s"),
         (

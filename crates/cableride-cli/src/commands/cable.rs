@@ -403,6 +403,13 @@ fn compare_command(args: CompareArgs) -> anyhow::Result<()> {
             bail!("--plot draws a single comparison; drop --speeds/--spans/--distances-to-support");
         }
     }
+    if sweeping && args.numerics.shapes_out.is_some() {
+        // One shapes file cannot hold a sweep's many runs (it once got the last point's).
+        bail!(
+            "--shapes-out writes the shapes of a single comparison; drop \
+             --speeds/--spans/--distances-to-support"
+        );
+    }
     if !sweeping {
         let run = compare_models(
             &base,
