@@ -12,6 +12,7 @@
 //! slope's sign and keeping κ (the centre of curvature stays on the same side).
 
 use crate::cable::Catenary;
+use crate::cable::catenary::CatenaryPoint;
 
 /// Position, direction and curvature of a path at one arc length.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -26,6 +27,19 @@ pub struct PathPoint {
     pub sin_slope: f64,
     /// Signed curvature κ along the left normal, 1/m (positive on a sagging cable).
     pub curvature: f64,
+}
+
+impl From<CatenaryPoint> for PathPoint {
+    /// The same point, field by field (no arithmetic).
+    fn from(p: CatenaryPoint) -> Self {
+        Self {
+            x: p.x,
+            y: p.y,
+            cos_slope: p.cos_slope,
+            sin_slope: p.sin_slope,
+            curvature: p.curvature,
+        }
+    }
 }
 
 impl PathPoint {
@@ -50,7 +64,7 @@ impl Path for Catenary {
     }
 
     fn point_at(&self, sigma: f64) -> PathPoint {
-        self.point_at_arc_length(sigma)
+        self.point_at_arc_length(sigma).into()
     }
 }
 

@@ -31,7 +31,25 @@
 use crate::error::Error;
 use crate::error::{ParameterError, require_finite, require_positive};
 use crate::numerics::brent;
-use crate::path::PathPoint;
+
+/// Position, direction and curvature of the cable at one arc length, in cable coordinates
+/// (x horizontal from the left support, y up), travelling toward the right support: the
+/// tangent is (cos φ, sin φ) and the signed curvature κ is taken along the left normal
+/// (−sin φ, cos φ), so κ > 0 on a sagging cable. A plain geometric value: the robot side
+/// (`robot::path`) converts it into its own path point.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CatenaryPoint {
+    /// Horizontal position, m.
+    pub x: f64,
+    /// Height, m (y up).
+    pub y: f64,
+    /// cos φ of the slope angle φ (dimensionless).
+    pub cos_slope: f64,
+    /// sin φ of the slope angle φ (dimensionless).
+    pub sin_slope: f64,
+    /// Signed curvature κ along the left normal, 1/m (positive on a sagging cable).
+    pub curvature: f64,
+}
 
 /// A solved inextensible catenary: an immutable shape (see the module docs for the
 /// equations and the sag convention).
@@ -237,12 +255,12 @@ impl Catenary {
     }
 
     /// Position, direction and curvature at arc length `sigma` (m) from the left support,
-    /// travelling toward the right support (see [`crate::path`]).
-    pub fn point_at_arc_length(&self, sigma: f64) -> PathPoint {
+    /// travelling toward the right support (see [`CatenaryPoint`] for the sign conventions).
+    pub fn point_at_arc_length(&self, sigma: f64) -> CatenaryPoint {
         let sinh_m = sigma / self.a - self.sinh_b;
         let cosh_m = (1.0 + sinh_m * sinh_m).sqrt();
         let x = self.a * (self.b + sinh_m.asinh());
-        PathPoint {
+        CatenaryPoint {
             x,
             // a (cosh m − cosh b) with sinh m + sinh b = σ/a, written without cancellation:
             // y = σ (sinh m − sinh b) / (cosh m + cosh b).
