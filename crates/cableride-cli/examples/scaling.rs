@@ -11,8 +11,8 @@
 
 use cableride::cable::lumped::{LoadMotion, LumpedCable, SimulationSettings};
 use cableride::cable::{CableProperties, ElasticCatenary};
-use cableride::scenario::Scenario;
-use cableride::sweep::{Axis, RideSweep, Sweep};
+use cableride::scenario::{RideSweep, Scenario};
+use cableride::sweep::{Axis, Sweep};
 use cableride_cli::output::plot::{LinePlot, Series};
 use cableride_cli::output::table::Table;
 use std::path::PathBuf;

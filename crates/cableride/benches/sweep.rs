@@ -1,8 +1,8 @@
 //! The Fig. 65 sweep (151 distances × 31 speeds, unshaped and ZV: 9 362 rides) through the
 //! library's sweep engine, on all cores and on one.
 
-use cableride::scenario::Scenario;
-use cableride::sweep::{Axis, RideSweep, Sweep};
+use cableride::scenario::{RideSweep, Scenario};
+use cableride::sweep::{Axis, Sweep};
 use criterion::{Criterion, criterion_group, criterion_main};
 
 fn fig65(c: &mut Criterion) {

@@ -142,9 +142,9 @@ pub enum Error {
         known: String,
     },
     // ---- integrators, robot, scenario, sweep -----------------------------------------------
-    /// The ODE integrator gave up (see [`crate::ode::IntegrationFailure`]).
+    /// The ODE integrator gave up (see [`IntegrationFailure`]).
     #[error("integration failed: {0}")]
-    Integration(crate::ode::IntegrationFailure),
+    Integration(IntegrationFailure),
     /// A scenario's TOML text is malformed, has an unknown key or a value of the wrong type.
     #[error("invalid scenario: {}", toml_message(.key, .line, .message))]
     Toml {
@@ -208,13 +208,13 @@ pub enum Error {
         /// What is expected.
         reason: &'static str,
     },
-    /// A sweep axis without values (see [`crate::sweep::EmptyAxis`]).
+    /// A sweep axis without values (see [`EmptyAxis`]).
     #[error("axis {key}: {reason}")]
     EmptyAxis {
         /// The key.
         key: String,
         /// Why the axis has no usable values.
-        reason: crate::sweep::EmptyAxis,
+        reason: EmptyAxis,
     },
     /// The cartesian product of the sweep axes has more points than a sweep may have.
     #[error("the axes {keys} give {points} points, more than the limit of {limit}")]
@@ -359,3 +359,85 @@ pub fn require_finite(name: &str, value: f64, unit: &'static str) -> Result<f64,
         Err(ParameterError::new(name, value, unit, "(−∞, ∞) (finite)"))
     }
 }
+
+/// Why an integration gave up (carried by [`Error::Integration`]; re-exported as
+/// `ode::IntegrationFailure`).
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum IntegrationFailure {
+    /// The step budget ran out.
+    #[error("step budget of {max_steps} steps exhausted at t = {time} s")]
+    TooManySteps {
+        /// The budget (`max_steps`).
+        max_steps: u64,
+        /// Time reached, s.
+        time: f64,
+    },
+    /// The adaptive step fell below the round-off limit of t.
+    #[error("step size {step} s at t = {time} s is below round-off (stiff or singular problem)")]
+    StepTooSmall {
+        /// The step, s.
+        step: f64,
+        /// Time reached, s.
+        time: f64,
+    },
+    /// The right-hand side produced a non-finite value.
+    #[error("the state became non-finite at t = {time} s")]
+    NonFinite {
+        /// Time reached, s.
+        time: f64,
+    },
+}
+
+/// Why an axis has no usable values (carried by [`Error::EmptyAxis`], which names the key;
+/// re-exported as `sweep::EmptyAxis`).
+#[derive(Debug, Clone, Copy, PartialEq, Error)]
+pub enum EmptyAxis {
+    /// An explicit list with no values.
+    #[error("no values given")]
+    NoValues,
+    /// An explicit value that is not finite.
+    #[error("value {value} is not finite")]
+    NotFinite {
+        /// The value.
+        value: f64,
+    },
+    /// A range step that is not finite and positive.
+    #[error("step = {step} is outside (0, ∞)")]
+    BadStep {
+        /// The step.
+        step: f64,
+    },
+    /// A range with more values than [`MAX_AXIS_VALUES`].
+    #[error("{count} values exceed the limit of {MAX_AXIS_VALUES}")]
+    TooManyValues {
+        /// The number of values the range would have.
+        count: f64,
+    },
+    /// A `points` count outside [2, [`MAX_AXIS_VALUES`]].
+    #[error("points = {points} is outside [2, {MAX_AXIS_VALUES}]")]
+    BadPoints {
+        /// The count.
+        points: usize,
+    },
+    /// A range end that is not finite.
+    #[error("from = {from}, to = {to} must be finite")]
+    EndsNotFinite {
+        /// First value.
+        from: f64,
+        /// Last value.
+        to: f64,
+    },
+    /// A range whose start is after its end.
+    #[error("from = {from} is greater than to = {to}: the range is empty")]
+    Reversed {
+        /// First value.
+        from: f64,
+        /// Last value.
+        to: f64,
+    },
+}
+
+/// Largest number of values one range axis may expand to (guards against typos such as a
+/// step of 1e-9 that would otherwise try to allocate billions of points). Defined here, next to
+/// [`EmptyAxis`] whose messages quote it; re-exported as `sweep::MAX_AXIS_VALUES`.
+pub const MAX_AXIS_VALUES: usize = 1_000_000;

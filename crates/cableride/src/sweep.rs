@@ -5,8 +5,8 @@
 //! order whatever the thread count, and any point can be replayed on its own from its index.
 //! Points are numbered row-major: the **last** axis varies fastest. A point whose model run
 //! fails becomes a [`PointResult`] carrying its error (a table row with `status = error` and
-//! the message), not an aborted sweep. Points return typed records ([`RideRecord`] for the
-//! ride); tables are made from them at the edge ([`SweepModel::cells`]).
+//! the message), not an aborted sweep. Points return typed records (`scenario::RideRecord` for
+//! the ride); tables are made from them at the edge ([`SweepModel::cells`]).
 //!
 //! The engine knows nothing about files: it hands each finished point to a callback (the CLI
 //! journals it to disk so an interrupted sweep keeps its finished points and can resume).
@@ -43,53 +43,7 @@ pub struct Axis {
     pub values: Vec<AxisValue>,
 }
 
-/// Why an axis has no usable values (carried by [`Error::EmptyAxis`], which names the key).
-#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
-pub enum EmptyAxis {
-    /// An explicit list with no values.
-    #[error("no values given")]
-    NoValues,
-    /// An explicit value that is not finite.
-    #[error("value {value} is not finite")]
-    NotFinite {
-        /// The value.
-        value: f64,
-    },
-    /// A range step that is not finite and positive.
-    #[error("step = {step} is outside (0, ∞)")]
-    BadStep {
-        /// The step.
-        step: f64,
-    },
-    /// A range with more values than [`MAX_AXIS_VALUES`].
-    #[error("{count} values exceed the limit of {MAX_AXIS_VALUES}")]
-    TooManyValues {
-        /// The number of values the range would have.
-        count: f64,
-    },
-    /// A `points` count outside [2, [`MAX_AXIS_VALUES`]].
-    #[error("points = {points} is outside [2, {MAX_AXIS_VALUES}]")]
-    BadPoints {
-        /// The count.
-        points: usize,
-    },
-    /// A range end that is not finite.
-    #[error("from = {from}, to = {to} must be finite")]
-    EndsNotFinite {
-        /// First value.
-        from: f64,
-        /// Last value.
-        to: f64,
-    },
-    /// A range whose start is after its end.
-    #[error("from = {from} is greater than to = {to}: the range is empty")]
-    Reversed {
-        /// First value.
-        from: f64,
-        /// Last value.
-        to: f64,
-    },
-}
+pub use crate::error::EmptyAxis;
 
 fn empty(key: &str, reason: EmptyAxis) -> Error {
     Error::EmptyAxis {
@@ -98,9 +52,7 @@ fn empty(key: &str, reason: EmptyAxis) -> Error {
     }
 }
 
-/// Largest number of values one range axis may expand to (guards against typos such as a
-/// step of 1e-9 that would otherwise try to allocate billions of points).
-pub const MAX_AXIS_VALUES: usize = 1_000_000;
+pub use crate::error::MAX_AXIS_VALUES;
 
 /// Largest number of points a whole sweep may have (several long axes multiply fast; this keeps
 /// the point count far from `usize` overflow and a sweep within what a journal can hold).
@@ -242,7 +194,7 @@ pub trait SweepModel: Sync {
     /// The scenario type (cheap to clone).
     type Scenario: Clone + Send + Sync;
 
-    /// One output row of a point, typed (e.g. [`RideRecord`]).
+    /// One output row of a point, typed (e.g. `scenario::RideRecord`).
     type Record: Clone + Send + core::fmt::Debug + PartialEq;
 
     /// Applies `key = value` (the text form a `--set` flag would take) to `scenario`; the
@@ -637,91 +589,5 @@ mod tests {
         assert_eq!(a.values.len(), 151);
         let p = Axis::range_points("d", 0.3, 0.6, 31).unwrap();
         assert_eq!(p.values.last(), Some(&AxisValue::Number(0.6)));
-    }
-}
-
-/// One row of a ride sweep: one run (unshaped or shaped) of a scenario, with the summary
-/// metrics of `cableride simulate --json`. Angles in rad (the table shows degrees).
-#[derive(Debug, Clone, PartialEq)]
-pub struct RideRecord {
-    /// The run's shaper (`None`: the unshaped command).
-    pub shaper: Option<cableride_shaping::ShaperKind>,
-    /// Linearised natural frequency at the riding l_act, Hz.
-    pub natural_frequency_hz: f64,
-    /// Duration of the ride command, s.
-    pub command_duration: f64,
-    /// The shaper's time penalty, s.
-    pub time_penalty: f64,
-    /// Largest |θ − θ_eq| while the command runs, rad.
-    pub transient_peak: f64,
-    /// Residual semi-amplitude, rad.
-    pub residual_amplitude: f64,
-    /// Residual peak-to-peak, rad.
-    pub residual_peak_to_peak: f64,
-    /// Linearised closed-form residual semi-amplitude, rad.
-    pub linear_residual_amplitude: f64,
-}
-
-/// The rocking-robot ride ([`crate::scenario`]) as a sweep model: one [`RideRecord`] per run
-/// (unshaped and/or shaped).
-#[derive(Debug, Clone, Copy, Default)]
-pub struct RideSweep;
-
-impl SweepModel for RideSweep {
-    type Scenario = crate::scenario::Scenario;
-    type Record = RideRecord;
-
-    fn set(&self, scenario: &mut Self::Scenario, key: &str, value: &str) -> Result<(), Error> {
-        scenario.set(key, value)
-    }
-
-    fn columns(&self) -> Vec<(String, String)> {
-        [
-            ("shaper", ""),
-            ("natural_frequency_hz", "Hz"),
-            ("command_duration_s", "s"),
-            ("time_penalty_s", "s"),
-            ("transient_peak_deg", "deg"),
-            ("residual_amplitude_deg", "deg"),
-            ("residual_peak_to_peak_deg", "deg"),
-            ("linear_residual_amplitude_deg", "deg"),
-        ]
-        .into_iter()
-        .map(|(n, u)| (n.to_owned(), u.to_owned()))
-        .collect()
-    }
-
-    fn run(&self, scenario: &Self::Scenario) -> Result<Vec<RideRecord>, Error> {
-        let result = crate::scenario::simulate(scenario)?;
-        Ok(result
-            .runs
-            .iter()
-            .map(|run| {
-                let m = &run.metrics;
-                RideRecord {
-                    shaper: run.shaper,
-                    natural_frequency_hz: result.natural_frequency_hz,
-                    command_duration: m.command_duration,
-                    time_penalty: run.time_penalty,
-                    transient_peak: m.transient_peak,
-                    residual_amplitude: m.residual_amplitude,
-                    residual_peak_to_peak: m.residual_peak_to_peak,
-                    linear_residual_amplitude: run.linear_residual_amplitude,
-                }
-            })
-            .collect())
-    }
-
-    fn cells(&self, r: &RideRecord) -> Vec<Cell> {
-        vec![
-            Cell::Text(r.shaper.map_or("none", |k| k.name()).to_owned()),
-            Cell::Number(r.natural_frequency_hz),
-            Cell::Number(r.command_duration),
-            Cell::Number(r.time_penalty),
-            Cell::Number(r.transient_peak.to_degrees()),
-            Cell::Number(r.residual_amplitude.to_degrees()),
-            Cell::Number(r.residual_peak_to_peak.to_degrees()),
-            Cell::Number(r.linear_residual_amplitude.to_degrees()),
-        ]
     }
 }

@@ -19,8 +19,8 @@ use crate::output::plot::{Format, Heatmap, LinePlot, Series};
 use crate::output::sweep_journal::{RunOptions, TableFormat, merge, run_to_disk};
 use crate::output::{emit, emit_json};
 use anyhow::{Context, bail};
-use cableride::scenario::{Scenario, SweepFile};
-use cableride::sweep::{Axis, RideSweep, Sweep};
+use cableride::scenario::{RideSweep, Scenario, SweepFile};
+use cableride::sweep::{Axis, Sweep};
 use serde_json::json;
 use std::path::{Path, PathBuf};
 

@@ -5,8 +5,8 @@ use super::{Assessment, Figure, Generator, Plot};
 use crate::output::plot::{Heatmap, LinePlot, Series};
 use crate::output::table::Table;
 use anyhow::Context;
-use cableride::scenario::{RideResult, Run, Scenario};
-use cableride::sweep::{Axis, RideRecord, RideSweep, Sweep};
+use cableride::scenario::{RideRecord, RideResult, RideSweep, Run, Scenario};
+use cableride::sweep::{Axis, Sweep};
 
 /// The scenario files (also run by the test suite), compiled in so the binary is
 /// self-contained.

@@ -25,7 +25,6 @@ pub mod rk4;
 use crate::error::{Error, ParameterError, require_positive};
 use core::cell::OnceCell;
 use serde::{Deserialize, Serialize};
-use thiserror::Error;
 
 /// An ODE y' = f(t, y) with an `N`-component state.
 pub trait System<const N: usize> {
@@ -127,32 +126,7 @@ pub struct Statistics {
     pub intervals: u64,
 }
 
-/// Why an integration gave up (carried by [`Error::Integration`]).
-#[derive(Debug, Clone, PartialEq, Error)]
-pub enum IntegrationFailure {
-    /// The step budget ran out.
-    #[error("step budget of {max_steps} steps exhausted at t = {time} s")]
-    TooManySteps {
-        /// The budget (`max_steps`).
-        max_steps: u64,
-        /// Time reached, s.
-        time: f64,
-    },
-    /// The adaptive step fell below the round-off limit of t.
-    #[error("step size {step} s at t = {time} s is below round-off (stiff or singular problem)")]
-    StepTooSmall {
-        /// The step, s.
-        step: f64,
-        /// Time reached, s.
-        time: f64,
-    },
-    /// The right-hand side produced a non-finite value.
-    #[error("the state became non-finite at t = {time} s")]
-    NonFinite {
-        /// Time reached, s.
-        time: f64,
-    },
-}
+pub use crate::error::IntegrationFailure;
 
 /// One accepted step with its continuous extension. For x = (t − t0)/h the interpolant is
 /// y0 + x (c0 + (1−x)(c1 + x (c2 + (1−x)(c3 + x (c4 + (1−x)(c5 + x c6)))))) (Hairer's

@@ -16,6 +16,7 @@
 //! | this one | the resolved and simulated forms ([`ResolvedScenario`], [`RideResult`]) |
 //! | [`keys`] | TOML text in and out, [`Scenario::set`] by dotted key |
 //! | [`resolve`] | one resolve per section ([`Scenario::resolve`]) |
+//! | [`ride_sweep`] | the ride as a [`crate::sweep`] model ([`RideSweep`], [`RideRecord`]) |
 //! | [`sweep_file`] | a scenario plus a `[sweep]` table of axes ([`SweepFile`]) |
 //!
 //! ```toml
@@ -34,10 +35,12 @@
 
 pub mod keys;
 pub mod resolve;
+pub mod ride_sweep;
 pub mod sections;
 pub mod sweep_file;
 
 pub use resolve::design_shaper;
+pub use ride_sweep::{RideRecord, RideSweep};
 pub use sections::{
     CableKind, CableSection, CommandSection, CounterweightSection, PlacementKind, Scenario,
     ShaperChoice, ShaperSection, SolverMethod, SolverSection, TABLE7_CABLE_LENGTH,

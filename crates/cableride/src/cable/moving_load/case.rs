@@ -15,7 +15,7 @@
 //! assert!(case.rides_to_support());
 //! ```
 
-use crate::cable::conductor::{Conductor, MovingLoad, preset};
+use crate::cable::conductor::{Conductor, MovingLoad, Preset, preset};
 use crate::cable::elastic::{CableProperties, ElasticCatenary};
 use crate::error::{Error, Result, require_positive};
 use std::f64::consts::PI;
@@ -238,6 +238,17 @@ impl Case {
         }
         case.load.validate(span)?;
         Ok(case)
+    }
+}
+
+impl Preset {
+    /// The preset as a validated [`Case`] whose load rides from its start to
+    /// the right support (the two spring-mass models stop one step short of it).
+    ///
+    /// # Errors
+    /// [`Error::Parameter`] if the preset's values are outside their domains (they are not).
+    pub fn case(&self) -> Result<Case, Error> {
+        Case::to_support(self.conductor, self.load)
     }
 }
 

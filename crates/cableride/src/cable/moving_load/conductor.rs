@@ -27,6 +27,7 @@
 
 use crate::STANDARD_GRAVITY;
 use crate::cable::catenary::Catenary;
+use crate::cable::elastic::CableProperties;
 use crate::error::Error;
 use crate::error::{ParameterError, require_non_negative, require_positive};
 use std::f64::consts::PI;
@@ -258,17 +259,6 @@ pub struct Preset {
     pub load: MovingLoad,
 }
 
-impl Preset {
-    /// The preset as a validated [`crate::cable::case::Case`] whose load rides from its start to
-    /// the right support (the two spring-mass models stop one step short of it).
-    ///
-    /// # Errors
-    /// [`Error::Parameter`] if the preset's values are outside their domains (they are not).
-    pub fn case(&self) -> Result<crate::cable::case::Case, Error> {
-        crate::cable::case::Case::to_support(self.conductor, self.load)
-    }
-}
-
 /// Table 2 (thesis §2.2), metres as printed: (span, sag) (defined in [`crate::reference`]).
 pub use crate::reference::TABLE2_SETS;
 use crate::reference::{
@@ -350,6 +340,17 @@ pub fn preset(name: &str) -> Result<Preset, Error> {
             name: name.to_string(),
             known: all.iter().map(|p| p.name).collect::<Vec<_>>().join(", "),
         })
+}
+
+impl CableProperties {
+    /// The properties of a [`Conductor`] (μ = ρA, EA) under gravity `gravity` (m/s²).
+    pub fn from_conductor(conductor: &Conductor, gravity: f64) -> Self {
+        Self {
+            mass_per_length: conductor.mass_per_length(),
+            axial_stiffness: conductor.axial_stiffness(),
+            gravity,
+        }
+    }
 }
 
 #[cfg(test)]

@@ -50,16 +50,6 @@ impl CableProperties {
         Ok(())
     }
 
-    /// The properties of a [`crate::cable::conductor::Conductor`] (μ = ρA, EA) under
-    /// gravity `gravity` (m/s²).
-    pub fn from_conductor(conductor: &crate::cable::conductor::Conductor, gravity: f64) -> Self {
-        Self {
-            mass_per_length: conductor.mass_per_length(),
-            axial_stiffness: conductor.axial_stiffness(),
-            gravity,
-        }
-    }
-
     /// Weight per unstretched length w₀ = μ g, N/m.
     pub fn weight_per_length(&self) -> f64 {
         self.mass_per_length * self.gravity

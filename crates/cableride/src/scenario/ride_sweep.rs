@@ -1,0 +1,93 @@
+//! The rocking-robot ride as a [`crate::sweep`] model: [`RideSweep`] sets scenario keys and
+//! runs [`super::simulate`], one [`RideRecord`] per run. It lives with the scenario (which it
+//! drives) so that the sweep engine stays generic and knows nothing about scenarios.
+
+use super::{Scenario, simulate};
+use crate::error::Error;
+use crate::sweep::{Cell, SweepModel};
+
+/// One row of a ride sweep: one run (unshaped or shaped) of a scenario, with the summary
+/// metrics of `cableride simulate --json`. Angles in rad (the table shows degrees).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RideRecord {
+    /// The run's shaper (`None`: the unshaped command).
+    pub shaper: Option<cableride_shaping::ShaperKind>,
+    /// Linearised natural frequency at the riding l_act, Hz.
+    pub natural_frequency_hz: f64,
+    /// Duration of the ride command, s.
+    pub command_duration: f64,
+    /// The shaper's time penalty, s.
+    pub time_penalty: f64,
+    /// Largest |θ − θ_eq| while the command runs, rad.
+    pub transient_peak: f64,
+    /// Residual semi-amplitude, rad.
+    pub residual_amplitude: f64,
+    /// Residual peak-to-peak, rad.
+    pub residual_peak_to_peak: f64,
+    /// Linearised closed-form residual semi-amplitude, rad.
+    pub linear_residual_amplitude: f64,
+}
+
+/// The rocking-robot ride ([`crate::scenario`], the module holding it) as a sweep model: one [`RideRecord`] per run
+/// (unshaped and/or shaped).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct RideSweep;
+
+impl SweepModel for RideSweep {
+    type Scenario = Scenario;
+    type Record = RideRecord;
+
+    fn set(&self, scenario: &mut Self::Scenario, key: &str, value: &str) -> Result<(), Error> {
+        scenario.set(key, value)
+    }
+
+    fn columns(&self) -> Vec<(String, String)> {
+        [
+            ("shaper", ""),
+            ("natural_frequency_hz", "Hz"),
+            ("command_duration_s", "s"),
+            ("time_penalty_s", "s"),
+            ("transient_peak_deg", "deg"),
+            ("residual_amplitude_deg", "deg"),
+            ("residual_peak_to_peak_deg", "deg"),
+            ("linear_residual_amplitude_deg", "deg"),
+        ]
+        .into_iter()
+        .map(|(n, u)| (n.to_owned(), u.to_owned()))
+        .collect()
+    }
+
+    fn run(&self, scenario: &Self::Scenario) -> Result<Vec<RideRecord>, Error> {
+        let result = simulate(scenario)?;
+        Ok(result
+            .runs
+            .iter()
+            .map(|run| {
+                let m = &run.metrics;
+                RideRecord {
+                    shaper: run.shaper,
+                    natural_frequency_hz: result.natural_frequency_hz,
+                    command_duration: m.command_duration,
+                    time_penalty: run.time_penalty,
+                    transient_peak: m.transient_peak,
+                    residual_amplitude: m.residual_amplitude,
+                    residual_peak_to_peak: m.residual_peak_to_peak,
+                    linear_residual_amplitude: run.linear_residual_amplitude,
+                }
+            })
+            .collect())
+    }
+
+    fn cells(&self, r: &RideRecord) -> Vec<Cell> {
+        vec![
+            Cell::Text(r.shaper.map_or("none", |k| k.name()).to_owned()),
+            Cell::Number(r.natural_frequency_hz),
+            Cell::Number(r.command_duration),
+            Cell::Number(r.time_penalty),
+            Cell::Number(r.transient_peak.to_degrees()),
+            Cell::Number(r.residual_amplitude.to_degrees()),
+            Cell::Number(r.residual_peak_to_peak.to_degrees()),
+            Cell::Number(r.linear_residual_amplitude.to_degrees()),
+        ]
+    }
+}
