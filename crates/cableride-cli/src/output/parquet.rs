@@ -85,9 +85,11 @@ impl ColumnTypes {
             DataType::UInt64 => Arc::new(UInt64Array::from_iter_values(
                 cells.map(|c| c.parse::<u64>().unwrap_or_default()),
             )),
-            DataType::Float64 => Arc::new(Float64Array::from_iter(
-                cells.map(|c| c.parse::<f64>().ok()),
-            )),
+            DataType::Float64 => Arc::new(
+                cells
+                    .map(|c| c.parse::<f64>().ok())
+                    .collect::<Float64Array>(),
+            ),
             _ => Arc::new(StringArray::from_iter_values(cells)),
         }
     }
@@ -246,7 +248,7 @@ mod tests {
         // (→ null), a text column and the point index.
         let header: Vec<String> = ["point", "x", "y", "status"]
             .iter()
-            .map(|s| s.to_string())
+            .map(std::string::ToString::to_string)
             .collect();
         let rows: Vec<Vec<String>> = (0..70_000u64)
             .map(|p| {

@@ -821,7 +821,7 @@ mod tests {
         let text = fs::read_to_string(&csv.table).unwrap();
         let mut reader = csv::Reader::from_reader(text.as_bytes());
         let records: Vec<csv::StringRecord> = reader.records().map(|r| r.unwrap()).collect();
-        let rows: usize = batches.iter().map(|b| b.num_rows()).sum();
+        let rows: usize = batches.iter().map(arrow_array::RecordBatch::num_rows).sum();
         assert_eq!(rows, records.len());
         let b = &batches[0];
         let point = b.column(0).as_any().downcast_ref::<UInt64Array>().unwrap();
