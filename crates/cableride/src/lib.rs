@@ -17,7 +17,7 @@
 //! | one ride of the robot on a path, integrated | [`robot::Ride`], [`robot::simulate_ride`] with [`robot::SimulationOptions`] |
 //! | the linear closed form of a ride's residual | [`robot::linear`] |
 //! | a whole scenario (TOML or defaults + dotted keys), unshaped vs shaped | [`scenario::Scenario`], [`scenario::simulate`] |
-//! | a grid of scenario keys, in parallel, typed records | [`sweep::Sweep`], [`sweep::RideSweep`], [`scenario::SweepFile`] |
+//! | a grid of scenario keys, in parallel, typed records | [`sweep::Sweep`], [`scenario::RideSweep`], [`scenario::SweepFile`] |
 //! | integrators (DOP853, DP5(4), RK4; fixed- and slice-sized states) | [`ode::integrate`], [`ode::rk4`] |
 //! | root finding, quadrature, damped single-degree closed forms | [`numerics`] |
 //! | what went wrong | [`Error`](enum@Error): one enum, variants carry names, values and ranges |
