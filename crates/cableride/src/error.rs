@@ -2,9 +2,9 @@
 //!
 //! Every fallible function of `cableride` returns [`Error`](enum@Error) (through [`Result`]). Variants carry
 //! the offending values, never a pre-formatted `String` catch-all. Parameter names are the
-//! library's own (`span`, `mass_per_length`, `max_velocity`); the scenario layer, and only it,
-//! rewrites them into key paths (`cable.span`, `command.max_velocity`) with
-//! [`Error::at_key_prefix`].
+//! library's own (`span`, `mass_per_length`, `max_velocity`, or a struct's field path such as
+//! `ode.rtol`); the scenario layer, and only it, rewrites them into key paths (`cable.span`,
+//! `command.max_velocity`), with [`ParameterError::prefixed`] and its table of ride keys.
 
 use cableride_shaping::ShapingError;
 use thiserror::Error;
@@ -244,18 +244,6 @@ pub enum Error {
         /// What is wrong.
         reason: &'static str,
     },
-}
-
-impl Error {
-    /// The same error with every parameter name it carries prefixed, e.g. `sag` → `cable.sag`.
-    /// Used at the scenario edge only, so a library caller sees the library's names.
-    #[must_use]
-    pub fn at_key_prefix(self, prefix: &str) -> Self {
-        match self {
-            Self::Parameter(p) => Self::Parameter(p.prefixed(prefix)),
-            other => other,
-        }
-    }
 }
 
 /// A named input outside its allowed domain. `name` is the parameter's name as the library

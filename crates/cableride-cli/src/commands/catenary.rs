@@ -12,10 +12,10 @@ use cableride::reference;
 use serde_json::json;
 use std::path::PathBuf;
 
-/// The 450 ft span as Table 2 set 1 prints it (137.1 m), 8.1 ft ≈ 2.5 m sag (reference.rs
-/// names the three printings of this span).
-const TABLE1_SPAN_M: f64 = reference::TABLE2_SET1_SPAN;
-const TABLE1_SAG_M: f64 = reference::TABLE1_SAG;
+/// The default span: the thesis's 450 ft span as Table 2 set 1 prints it (137.1 m), with the
+/// 8.1 ft ≈ 2.5 m sag of Table 1 (reference.rs names the three printings of this span).
+const DEFAULT_SPAN_M: f64 = reference::TABLE2_SET1_SPAN;
+const DEFAULT_SAG_M: f64 = reference::TABLE1_SAG;
 /// Thesis Table 1 conductor: solid steel rod, radius 0.025 m, mass density 7847 kg/m³
 /// (the 76 980 N/m³ weight density of Table 4 divided by 9.81 m/s², rounded): μ = π r² ρ.
 const TABLE1_MASS_PER_LENGTH: f64 = std::f64::consts::PI
@@ -92,7 +92,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
 fn solve(args: &Args) -> anyhow::Result<Catenary> {
     let h = args.height_difference;
     let result = match (args.span, args.sag, args.length) {
-        (None, None, None) if h == 0.0 => Catenary::from_span_sag(TABLE1_SPAN_M, TABLE1_SAG_M),
+        (None, None, None) if h == 0.0 => Catenary::from_span_sag(DEFAULT_SPAN_M, DEFAULT_SAG_M),
         (Some(span), Some(sag), None) => Catenary::inclined_from_span_sag(span, h, sag),
         (Some(span), None, Some(length)) => Catenary::inclined_from_span_length(span, h, length),
         (None, Some(sag), Some(length)) if h == 0.0 => Catenary::from_length_sag(length, sag),

@@ -13,7 +13,8 @@
 //! - a directory: refused.
 //!
 //! Every temporary file is registered while it exists, so an interrupt (SIGINT, SIGTERM,
-//! SIGHUP: see [`remove_temporaries_on_interrupt`]) removes it before the process exits, and
+//! SIGHUP: see [`remove_temporaries_on_interrupt`]) removes it before the process ends by that
+//! signal (exit status 128 + its number, as without the handler), and
 //! temporaries left by a process that was killed outright (SIGKILL) are removed by the next
 //! write to the same target.
 
@@ -26,21 +27,28 @@ use std::sync::Mutex;
 /// Temporary files that exist right now (created and not yet renamed or removed).
 static LIVE_TEMPORARIES: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
 
-/// Exit status after an interrupt: 128 + SIGINT, the shell's convention.
-const INTERRUPTED_EXIT_CODE: i32 = 130;
-
-/// Installs a handler for SIGINT, SIGTERM and SIGHUP that removes every live temporary file
-/// and exits with status 130. Finished output files are complete (they were renamed into
-/// place); a sweep's journal keeps its finished points for `--resume`.
+/// Installs a handler for SIGINT, SIGTERM and SIGHUP that removes every live temporary file,
+/// then ends the process by the same signal's default action (so a parent sees "killed by
+/// SIGTERM", status 143 in a shell, exactly as without the handler). Finished output files are
+/// complete (they were renamed into place); a sweep's journal keeps its finished points for
+/// `--resume`.
 ///
 /// # Errors
-/// When a handler is already installed or the signal cannot be hooked.
+/// When the signals cannot be hooked.
 pub fn remove_temporaries_on_interrupt() -> anyhow::Result<()> {
-    ctrlc::set_handler(|| {
-        remove_live_temporaries();
-        std::process::exit(INTERRUPTED_EXIT_CODE);
-    })
-    .context("cannot install the interrupt handler")
+    use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
+    let mut signals = signal_hook::iterator::Signals::new([SIGINT, SIGTERM, SIGHUP])
+        .context("cannot install the interrupt handler")?;
+    // The handler itself only records the signal; the cleanup runs on this ordinary thread.
+    std::thread::spawn(move || {
+        if let Some(signal) = signals.forever().next() {
+            remove_live_temporaries();
+            let _ = signal_hook::low_level::emulate_default_handler(signal);
+            // Only reached if the default action could not be emulated.
+            std::process::exit(128 + signal);
+        }
+    });
+    Ok(())
 }
 
 fn remove_live_temporaries() {
