@@ -466,6 +466,16 @@ fn an_unsolvable_cable_is_a_cable_error() {
     });
     assert!(matches!(e, Error::Cable(_)), "{e:?}");
     assert!(e.to_string().starts_with("cable: no catenary found"), "{e}");
+    // Through the whole resolve: a span of 1e300 m with a sag of 1e-300 m has no catenary in
+    // f64 (a = L²/8s overflows), and it must come back as the cable's error.
+    let mut s = Scenario::default();
+    s.set("cable.span", "1e300").unwrap();
+    s.set("cable.sag", "1e-300").unwrap();
+    let e = s.resolve().unwrap_err();
+    assert!(
+        matches!(&e, Error::Cable(inner) if matches!(**inner, Error::CatenaryNoSolution { .. })),
+        "{e:?}"
+    );
     // Parameter errors of the catenary get the key path.
     let mut s = Scenario::default();
     s.set("cable.sag", "-1").unwrap();
