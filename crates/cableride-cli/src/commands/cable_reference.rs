@@ -16,8 +16,7 @@ use cableride::cable::study::{ReferenceStudyRow, ReferenceStudySpec, reference_s
 use serde_json::{Map, Value, json};
 use std::path::PathBuf;
 
-/// Largest relative error of linear theory's point-load deflection accepted as "in range".
-const LINEAR_TOLERANCE: f64 = 0.1;
+use cableride::cable::irvine::LINEAR_THEORY_TOLERANCE as LINEAR_TOLERANCE;
 
 fn load_position(x_over_span: f64) -> anyhow::Result<f64> {
     if !(x_over_span.is_finite() && (0.0..=1.0).contains(&x_over_span)) {

@@ -61,6 +61,10 @@ pub struct LinearPointLoad {
     pub tension_increment: f64,
 }
 
+/// The largest relative error of linear theory's point-load deflection, against the exact
+/// elastic catenary, at which the CLI still calls linear theory "in range" (10 %).
+pub const LINEAR_THEORY_TOLERANCE: f64 = 0.1;
+
 /// Linear theory against the exact elastic catenary for one point load.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LinearTheoryCheck {
@@ -172,7 +176,7 @@ impl IrvineCable {
 
     /// Compare linear theory with the exact elastic catenary `exact` (level span) for a load
     /// `force` (N) at horizontal position `x` (m); `tolerance` is the largest acceptable
-    /// relative error (e.g. 0.1).
+    /// relative error (e.g. [`LINEAR_THEORY_TOLERANCE`]).
     pub fn check_point_load(
         &self,
         exact: &ElasticCatenary,
