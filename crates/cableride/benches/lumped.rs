@@ -9,7 +9,7 @@ use std::hint::black_box;
 
 /// Thesis Table 1 steel rod (r = 0.025 m, E = 180 GPa, 7847 kg/m³), the case of the tests.
 fn thesis_rod() -> CableProperties {
-    reference::thesis_rod_properties(reference::ROUNDED_STEEL_MASS_DENSITY)
+    cableride::cable::conductor::thesis_rod_properties(reference::ROUNDED_STEEL_MASS_DENSITY)
 }
 
 /// ASTER570 all-aluminium-alloy conductor (μ = 1.571 kg/m, EA = 3.65e7 N; physics.md §5).

@@ -7,7 +7,7 @@
 //! | catenary statics of a level or inclined span | [`cable::Catenary`] (`from_span_sag`, `from_span_length`, `from_length_sag`, inclined forms) |
 //! | an elastic catenary, exact static deflection under a point load | [`cable::ElasticCatenary`], [`cable::CableProperties`] |
 //! | Irvine's λ² and natural frequencies | [`cable::irvine::IrvineCable`] |
-//! | the reference cases (thesis rod, Tables 1/2/4/9, ASTER570, Drake) | [`reference`](mod@reference), presets in [`cable::conductor::preset`] |
+//! | the reference cases (thesis rod, Tables 1/2/4/9, ASTER570, Drake) | the numbers in [`reference`](mod@reference); conductors built from them in [`cable::conductor`] ([`cable::conductor::thesis_rod`], [`cable::conductor::aster570`], …); named presets [`cable::conductor::preset`] |
 //! | a validated conductor-and-load case, from a preset or parameters | [`cable::case::Case`], [`cable::case::CaseOverrides`] |
 //! | the moving-load response of any cable model | [`cable::response::respond`] with a [`cable::ResponseModel`] (two spring-mass published/corrected, beam, taut string, lumped mass) |
 //! | a nonlinear lumped-mass crossing with modal damping | [`cable::lumped::crossing::simulate_crossing`] |

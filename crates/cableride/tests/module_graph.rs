@@ -36,14 +36,9 @@ type Graph = BTreeMap<String, BTreeSet<String>>;
 
 /// Known cycles, each with the reason it is tolerated (sorted module names, exactly as
 /// reported). A listed cycle that no longer occurs fails the test, so the list cannot go stale.
-const ALLOWED_CYCLES: &[(&[&str], &str)] = &[(
-    &["cableride::cable", "cableride::reference"],
-    "reference builds the thesis's conductors and loads from cable types \
-     (cable::conductor::{Conductor, MovingLoad}, cable::elastic::CableProperties), while \
-     cable::conductor's named presets (presets(), real_conductor_presets()) and its re-exports \
-     TABLE2_SETS and THESIS_STEEL_MASS_DENSITY are built from reference data; untangling it \
-     means moving the preset table (public API used by the CLI) out of cable",
-)];
+// None today: the last one, cable <-> reference, went when the conductors built from the
+// reference numbers moved to cable::conductor (reference now holds plain numbers only).
+const ALLOWED_CYCLES: &[(&[&str], &str)] = &[];
 
 /// One parsed source file.
 struct Module {

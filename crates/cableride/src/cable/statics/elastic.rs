@@ -543,7 +543,7 @@ mod tests {
     fn thesis_rod() -> CableProperties {
         // Thesis Table 1 steel rod: r = 0.025 m, E = 180 GPa, mass density
         // 76980 N/m³ / 9.81 ≈ 7847 kg/m³ (physics.md §3; reference.rs).
-        crate::reference::thesis_rod_properties(crate::reference::ROUNDED_STEEL_MASS_DENSITY)
+        crate::cable::conductor::thesis_rod_properties(crate::reference::ROUNDED_STEEL_MASS_DENSITY)
     }
 
     #[test]

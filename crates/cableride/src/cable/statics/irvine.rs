@@ -295,8 +295,9 @@ mod tests {
     #[test]
     fn linear_point_load_matches_the_exact_elastic_catenary_for_small_loads() {
         // Thesis Table 1 rod; a load of 1 % of the cable weight at x/L = 0.3.
-        let props =
-            crate::reference::thesis_rod_properties(crate::reference::ROUNDED_STEEL_MASS_DENSITY);
+        let props = crate::cable::conductor::thesis_rod_properties(
+            crate::reference::ROUNDED_STEEL_MASS_DENSITY,
+        );
         let exact = ElasticCatenary::from_span_sag(&props, 137.0, 2.5).unwrap();
         let irvine = IrvineCable::from_elastic(&exact);
         let weight = props.weight_per_length() * 137.0;

@@ -7,7 +7,7 @@ use std::f64::consts::PI;
 
 /// Thesis Table 1 steel rod: r = 0.025 m, E = 180 GPa, ρ = 7847 kg/m³ (reference.rs).
 fn thesis_rod() -> CableProperties {
-    crate::reference::thesis_rod_properties(crate::reference::ROUNDED_STEEL_MASS_DENSITY)
+    crate::cable::conductor::thesis_rod_properties(crate::reference::ROUNDED_STEEL_MASS_DENSITY)
 }
 
 fn rod_cable(segments: usize) -> (ElasticCatenary, LumpedCable) {
