@@ -25,6 +25,10 @@
 
 use crate::STANDARD_GRAVITY;
 
+/// Table 7 (§3.3) cable of the rocking ride: arc length "274 m", m.
+pub const TABLE7_CABLE_LENGTH: f64 = 274.0;
+/// Table 7 cable: mid-span sag "9.7 m", m.
+pub const TABLE7_CABLE_SAG: f64 = 9.7;
 /// Table 1 span as printed, "450 ft ≈ 137 m", m.
 pub const TABLE1_SPAN: f64 = 137.0;
 /// Table 2 (= Table 9) set 1 span as printed, m (450 ft).

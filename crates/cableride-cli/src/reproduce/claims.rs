@@ -144,13 +144,23 @@ fn negligible_rmse(percent: f64) -> Finding {
 
 /// Figs. 27–29: RMSE two spring-mass vs the corrected beam (m) and as % of span.
 pub fn beam_rmse(speed: f64, rmse: f64, percent: f64) -> Assessment {
-    let (thesis, tolerance) = TABLE5
-        .iter()
-        .find(|(v, _, _)| *v == speed)
-        .map_or((f64::NAN, 0.0), |r| (r.1, r.2));
+    let quantity = format!("RMSE two spring-mass vs beam at {speed} m/s");
+    let Some(&(_, thesis, tolerance)) = TABLE5.iter().find(|(v, _, _)| (v - speed).abs() < 1e-12)
+    else {
+        // Table 5 has no number at this speed: nothing to agree with, and no finding may stand
+        // in for the missing claim (a NaN thesis value never agrees).
+        return Assessment::Checked(vec![Check::value(
+            quantity,
+            "Table 5 (no entry at this speed)",
+            "m",
+            f64::NAN,
+            Tolerance::Absolute(0.0),
+            rmse,
+        )]);
+    };
     Assessment::Checked(vec![
         Check::value(
-            format!("RMSE two spring-mass vs beam at {speed} m/s"),
+            quantity,
             "Table 5, §2.3.1",
             "m",
             thesis,
@@ -682,8 +692,11 @@ mod tests {
         assert_eq!(v(0.0056), Verdict::SameFinding);
         // Our corrected beam's order of size (physics: a 131 m rod sags metres).
         assert_eq!(v(30.5), Verdict::DoesNotReproduce);
-        // A speed the thesis gives no number for never agrees.
-        assert_ne!(beam_rmse(0.5, 0.005, 0.004).verdict(), Verdict::Agrees);
+        // A speed the thesis gives no number for does not reproduce, even with a small RMSE.
+        assert_eq!(
+            beam_rmse(0.5, 0.005, 0.004).verdict(),
+            Verdict::DoesNotReproduce
+        );
     }
 
     /// An unshaped residual curve |cos| with zeros at `zeros` (m) on the 2–3.5 m grid of

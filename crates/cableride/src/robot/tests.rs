@@ -9,7 +9,11 @@ use cableride_shaping::{AccelerationStep, Command, Mode, Shaper};
 
 fn table7_cable() -> Catenary {
     // Thesis Table 7: "cable length 274 m, sag 9.7 m" read as arc length and mid-span sag.
-    Catenary::from_length_sag(274.0, 9.7).unwrap()
+    Catenary::from_length_sag(
+        crate::reference::TABLE7_CABLE_LENGTH,
+        crate::reference::TABLE7_CABLE_SAG,
+    )
+    .unwrap()
 }
 
 fn flat(length: f64) -> TravelPath {

@@ -6,10 +6,10 @@ use crate::robot::{Direction, RobotParameters};
 use cableride_shaping::ShaperKind;
 use serde::{Deserialize, Serialize};
 
-/// Thesis Table 7 cable: arc length, m.
-pub const TABLE7_CABLE_LENGTH: f64 = 274.0;
-/// Thesis Table 7 cable: mid-span sag, m.
-pub const TABLE7_CABLE_SAG: f64 = 9.7;
+/// Thesis Table 7 cable: arc length, m (defined in [`crate::reference`]).
+pub use crate::reference::TABLE7_CABLE_LENGTH;
+/// Thesis Table 7 cable: mid-span sag, m (defined in [`crate::reference`]).
+pub use crate::reference::TABLE7_CABLE_SAG;
 
 /// The path's shape.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
