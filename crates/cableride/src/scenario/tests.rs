@@ -331,7 +331,7 @@ fn fast_number_path_equals_toml_round_trip() {
 #[test]
 fn counterweight_shaping_applies_to_the_shaped_run_only() {
     // The physics of a shaped counterweight move is checked in
-    // rocking::tests::shaped_transition_leaves_far_less_rocking; here: the option shapes the
+    // robot::tests::shaped_transition_leaves_far_less_rocking; here: the option shapes the
     // counterweight commands of the shaped run (each longer by the shaper's duration at the
     // frequency of the configuration it ends in) and leaves the unshaped run alone.
     let mut s = Scenario::default();

@@ -24,8 +24,9 @@
 use crate::cable::beam::{BeamModel, beam_as_published_eq17};
 use crate::cable::case::Case;
 use crate::cable::compare::LoadTrajectory;
+/// Numbers of a lumped-mass crossing (defined with the crossing).
+pub use crate::cable::lumped::crossing::LumpedDetails;
 use crate::cable::lumped::crossing::{CrossingSettings, simulate_crossing};
-use crate::cable::lumped::{Crossing, ShapeSnapshot};
 use crate::cable::modal::{ModalOptions, ModalResponse};
 use crate::cable::taut_string::StringModel;
 use crate::cable::two_spring::{SegmentRule, SteppingOptions, StiffnessModel, TwoSpringModel};
@@ -186,29 +187,6 @@ pub struct StringDetails {
     pub modal: ModalDetails,
 }
 
-/// Numbers of a lumped-mass crossing.
-#[derive(Debug, Clone, PartialEq)]
-pub struct LumpedDetails {
-    /// The settings the crossing ran with.
-    pub settings: CrossingSettings,
-    /// Time steps taken.
-    pub steps: usize,
-    /// Newton iterations.
-    pub newton_iterations: usize,
-    /// Static deflection at the end point, m.
-    pub final_static_deflection: f64,
-    /// Fundamental frequency of the unloaded lumped cable, Hz.
-    pub fundamental_frequency_hz: f64,
-    /// Irvine's λ².
-    pub irvine_lambda_squared: f64,
-    /// Segment rest length, m.
-    pub segment_rest_length: f64,
-    /// v / l_r, Hz.
-    pub node_passing_frequency_hz: f64,
-    /// Stored cable shapes.
-    pub snapshots: Vec<ShapeSnapshot>,
-}
-
 /// Each model's own numbers.
 #[derive(Debug, Clone, PartialEq)]
 pub enum ResponseDetails {
@@ -354,33 +332,11 @@ pub fn respond(
             )
         }
         ResponseModel::LumpedMass => {
-            let Crossing {
-                trajectory,
-                residual_amplitude,
-                steps,
-                newton_iterations,
-                final_static_deflection,
-                fundamental_frequency_hz,
-                irvine_lambda_squared,
-                segment_rest_length,
-                node_passing_frequency_hz,
-                snapshots,
-            } = simulate_crossing(case, &options.lumped)?;
-            let details = LumpedDetails {
-                settings: options.lumped,
-                steps,
-                newton_iterations,
-                final_static_deflection,
-                fundamental_frequency_hz,
-                irvine_lambda_squared,
-                segment_rest_length,
-                node_passing_frequency_hz,
-                snapshots,
-            };
+            let c = simulate_crossing(case, &options.lumped)?;
             (
-                trajectory,
-                residual_amplitude,
-                ResponseDetails::LumpedMass(details),
+                c.trajectory,
+                c.residual_amplitude,
+                ResponseDetails::LumpedMass(c.details),
             )
         }
     };
@@ -475,7 +431,12 @@ mod tests {
             (alpha - 2.0 * 0.02 * 2.0 * PI * f1).abs() < 1e-15,
             "{alpha} {f1}"
         );
-        // Table 1 cable: lowest frequency 0.35–0.77 Hz (physics.md §5).
-        assert!(f1 > 0.3 && f1 < 0.8, "{f1}");
+        // f₁ itself against an independent closed form: the lowest in-plane mode of this
+        // cable (λ² ≈ 53, above 4π²) is Irvine's first antisymmetric one, f = (1/2L)√(H/μ)
+        // (Irvine's linear theory, physics.md §5.2); 40 segments come within 1 % of it.
+        let irvine =
+            crate::cable::irvine::IrvineCable::from_elastic(&case.elastic_catenary().unwrap());
+        let f_irvine = irvine.in_plane_antisymmetric_hz(1)[0];
+        assert!((f1 / f_irvine - 1.0).abs() < 0.01, "{f1} vs {f_irvine}");
     }
 }

@@ -45,6 +45,15 @@ pub struct Crossing {
     pub trajectory: LoadTrajectory,
     /// Residual semi-amplitude after the ride over the settle time, m.
     pub residual_amplitude: f64,
+    /// The run's own numbers.
+    pub details: LumpedDetails,
+}
+
+/// Numbers of a lumped-mass crossing.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LumpedDetails {
+    /// The settings the crossing ran with.
+    pub settings: CrossingSettings,
     /// Time steps taken (ride and settling).
     pub steps: usize,
     /// Newton iterations over the run.
@@ -118,13 +127,16 @@ pub fn simulate_crossing(case: &Case, settings: &CrossingSettings) -> Result<Cro
     Ok(Crossing {
         trajectory,
         residual_amplitude: r.residual_semi_amplitude(),
-        steps: r.time.len() - 1,
-        newton_iterations: r.newton_iterations,
-        final_static_deflection: r.final_static_deflection,
-        fundamental_frequency_hz: f1,
-        irvine_lambda_squared: IrvineCable::from_elastic(&elastic).lambda_squared(),
-        segment_rest_length: cable.segment_rest_length(),
-        node_passing_frequency_hz: case.load.speed / cable.segment_rest_length(),
-        snapshots: r.snapshots,
+        details: LumpedDetails {
+            settings: *settings,
+            steps: r.time.len() - 1,
+            newton_iterations: r.newton_iterations,
+            final_static_deflection: r.final_static_deflection,
+            fundamental_frequency_hz: f1,
+            irvine_lambda_squared: IrvineCable::from_elastic(&elastic).lambda_squared(),
+            segment_rest_length: cable.segment_rest_length(),
+            node_passing_frequency_hz: case.load.speed / cable.segment_rest_length(),
+            snapshots: r.snapshots,
+        },
     })
 }

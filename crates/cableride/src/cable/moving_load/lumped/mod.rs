@@ -77,7 +77,7 @@ mod load;
 mod modes;
 mod statics;
 
-pub use crossing::{Crossing, CrossingSettings, simulate_crossing};
+pub use crossing::{Crossing, CrossingSettings, LumpedDetails, simulate_crossing};
 
 use crate::cable::ElasticCatenary;
 use crate::cable::elastic::CableProperties;
