@@ -216,6 +216,14 @@ pub trait SweepModel: Sync {
 
     /// The table cells of `record`, one per column of [`SweepModel::columns`].
     fn cells(&self, record: &Self::Record) -> Vec<Cell>;
+
+    /// How many records a successful run of `scenario` gives, if the model knows it without
+    /// running (None: any number ≥ 1). A resumed sweep checks stored points against it, so a
+    /// journal line that lost or gained a row is re-computed rather than trusted.
+    fn expected_records(&self, scenario: &Self::Scenario) -> Option<usize> {
+        let _ = scenario;
+        None
+    }
 }
 
 /// One output cell.
@@ -361,6 +369,31 @@ impl<S: Clone + Send + Sync> Sweep<S> {
         (total * (k - 1) / n)..(total * k / n)
     }
 
+    /// The scenario of point `index`: the base with each axis's value of that point set.
+    ///
+    /// # Errors
+    /// The model's error when a value cannot be set (the point's row then says so).
+    pub fn scenario_at<M: SweepModel<Scenario = S>>(
+        &self,
+        model: &M,
+        index: usize,
+    ) -> Result<S, Error> {
+        self.scenario_with(model, &self.axis_values(index))
+    }
+
+    fn scenario_with<M: SweepModel<Scenario = S>>(
+        &self,
+        model: &M,
+        axis_values: &[AxisValue],
+    ) -> Result<S, Error> {
+        let mut scenario = self.base.clone();
+        self.axes
+            .iter()
+            .zip(axis_values)
+            .try_for_each(|(axis, value)| model.set(&mut scenario, &axis.key, &value.to_string()))
+            .map(|()| scenario)
+    }
+
     /// Runs one point (pure: depends only on the base scenario, the axes and `index`).
     pub fn run_point<M: SweepModel<Scenario = S>>(
         &self,
@@ -368,13 +401,9 @@ impl<S: Clone + Send + Sync> Sweep<S> {
         index: usize,
     ) -> PointResult<M::Record> {
         let axis_values = self.axis_values(index);
-        let mut scenario = self.base.clone();
         let outcome = self
-            .axes
-            .iter()
-            .zip(&axis_values)
-            .try_for_each(|(axis, value)| model.set(&mut scenario, &axis.key, &value.to_string()))
-            .and_then(|()| model.run(&scenario));
+            .scenario_with(model, &axis_values)
+            .and_then(|scenario| model.run(&scenario));
         PointResult {
             point: index,
             axis_values,

@@ -20,7 +20,7 @@ use crate::output::sweep_journal::{RunOptions, TableFormat, merge, run_to_disk};
 use crate::output::{emit, emit_json};
 use anyhow::{Context, bail};
 use cableride::scenario::{RideSweep, Scenario, SweepFile};
-use cableride::sweep::{Axis, Sweep};
+use cableride::sweep::{Axis, Sweep, SweepModel};
 use serde_json::json;
 use std::path::{Path, PathBuf};
 
@@ -112,9 +112,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         );
     }
     // Fail on a bad base scenario before any point runs.
-    scenario.resolve().map_err(|e| anyhow::anyhow!("{e}"))?;
-    let sweep = Sweep::new(&RideSweep, scenario.clone(), axes)?;
-    let fingerprint = fingerprint(&scenario, &sweep)?;
+    let resolved = scenario.resolve().map_err(|e| anyhow::anyhow!("{e}"))?;
+    let sweep = Sweep::new(&RideSweep, scenario, axes)?;
+    let fingerprint = fingerprint(&resolved.filled, &sweep)?;
     let options = RunOptions {
         out_dir: args.out.clone(),
         threads: args.threads,
@@ -124,6 +124,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         format,
     };
     let summary = run_to_disk(&RideSweep, &sweep, &fingerprint, &options)?;
+    if !summary.journal.is_clean() {
+        let journal = options.out_dir.join(format!(
+            "{}.journal.jsonl",
+            crate::output::sweep_journal::table_name(shard)
+        ));
+        eprintln!("note: {}", summary.journal.describe(&journal));
+    }
     if let Some(plot) = &args.plot {
         plot_table(&summary.table, &sweep, &args.metric, plot)?;
     }
@@ -158,8 +165,11 @@ fn parse_shard(spec: &str) -> anyhow::Result<(usize, usize)> {
     }
 }
 
-/// Identifies a sweep definition for `--resume`: the resolved base scenario and the axes.
-fn fingerprint(scenario: &Scenario, sweep: &Sweep<Scenario>) -> anyhow::Result<String> {
+/// Identifies a sweep definition, for `--resume` (journal lines) and `sweep merge` (shard
+/// manifests): the resolved base scenario (every key, defaults filled in: the shaper too),
+/// the axes with their values, the table's columns and the program's version (whose models
+/// made the rows). Anything that changes the table changes it.
+fn fingerprint(resolved: &Scenario, sweep: &Sweep<Scenario>) -> anyhow::Result<String> {
     let axes: Vec<String> = sweep
         .axes()
         .iter()
@@ -172,8 +182,19 @@ fn fingerprint(scenario: &Scenario, sweep: &Sweep<Scenario>) -> anyhow::Result<S
             format!("{}=[{}]", a.key, values.join(","))
         })
         .collect();
+    let columns: Vec<String> = RideSweep
+        .columns()
+        .into_iter()
+        .map(|(name, unit)| format!("{name}[{unit}]"))
+        .collect();
     // FNV-1a over the text: short, stable across runs and platforms.
-    let text = format!("{}\n{}", scenario.to_toml_string()?, axes.join(";"));
+    let text = format!(
+        "cableride {}\n{}\n{}\n{}",
+        env!("CARGO_PKG_VERSION"),
+        resolved.to_toml_string()?,
+        axes.join(";"),
+        columns.join(",")
+    );
     let hash = text.bytes().fold(0xcbf2_9ce4_8422_2325_u64, |h, b| {
         (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
     });

@@ -89,6 +89,50 @@ impl Drop for Temporary {
     }
 }
 
+/// A file that must not outlive this process's use of it (a lock file): removed when the
+/// guard drops, and by the interrupt handler ([`remove_temporaries_on_interrupt`]) when the
+/// process is ended by SIGINT, SIGTERM or SIGHUP.
+pub struct RemovedOnExit {
+    registration: Temporary,
+}
+
+impl RemovedOnExit {
+    /// Registers `path` (which this process has just created) for removal.
+    pub fn register(path: PathBuf) -> Self {
+        Self {
+            registration: Temporary::register(path),
+        }
+    }
+
+    /// The registered path.
+    pub fn path(&self) -> &Path {
+        &self.registration.path
+    }
+}
+
+/// Wraps a writer so that its I/O errors name the file being written (a full disk then says
+/// which file it stopped: "cannot write out/sweep.csv: No space left on device").
+struct NamingWriter<W> {
+    inner: W,
+    shown: String,
+}
+
+impl<W: Write> NamingWriter<W> {
+    fn name(&self, e: std::io::Error) -> std::io::Error {
+        std::io::Error::new(e.kind(), format!("cannot write {}: {e}", self.shown))
+    }
+}
+
+impl<W: Write> Write for NamingWriter<W> {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        self.inner.write(buf).map_err(|e| self.name(e))
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        self.inner.flush().map_err(|e| self.name(e))
+    }
+}
+
 /// The temporary path used while writing `path`: a hidden sibling that keeps the extension
 /// (image encoders choose the format by it) and names this process.
 pub fn temporary_path(path: &Path) -> PathBuf {
@@ -147,7 +191,9 @@ fn stale_pid(path: &Path, candidate: &Path) -> Option<u32> {
     digits.parse().ok()
 }
 
-fn process_is_running(pid: u32) -> bool {
+/// Whether a process with this PID runs (on Linux, by `/proc`; where `/proc` is missing,
+/// every PID counts as running, so nothing of another process is ever removed).
+pub fn process_is_running(pid: u32) -> bool {
     // Where /proc is missing, assume the owner may still run: never delete another's file.
     !Path::new("/proc/self").exists() || Path::new(&format!("/proc/{pid}")).exists()
 }
@@ -209,11 +255,12 @@ pub fn write_atomic(
                 .write(true)
                 .open(&device)
                 .with_context(|| format!("cannot open {}", device.display()))?;
-            let mut writer = BufWriter::new(file);
+            let mut writer = NamingWriter {
+                inner: BufWriter::new(file),
+                shown: device.display().to_string(),
+            };
             write(&mut writer)?;
-            return writer
-                .flush()
-                .with_context(|| format!("cannot write {}", device.display()));
+            return Ok(writer.flush()?);
         }
         Target::Replace(path) => path,
     };
@@ -222,14 +269,20 @@ pub fn write_atomic(
     let tmp = Temporary::register(temporary_path(&path));
     let file =
         File::create(&tmp.path).with_context(|| format!("cannot create {}", tmp.path.display()))?;
-    let mut writer = BufWriter::new(file);
+    let shown = format!("{} (through {})", path.display(), tmp.path.display());
+    let mut writer = NamingWriter {
+        inner: BufWriter::new(file),
+        shown: shown.clone(),
+    };
     write(&mut writer)?;
+    writer.flush()?;
     let file = writer
+        .inner
         .into_inner()
         .map_err(std::io::IntoInnerError::into_error)
-        .with_context(|| format!("cannot write {}", tmp.path.display()))?;
+        .with_context(|| format!("cannot write {shown}"))?;
     file.sync_all()
-        .with_context(|| format!("cannot sync {}", tmp.path.display()))?;
+        .with_context(|| format!("cannot sync {shown}"))?;
     fs::rename(&tmp.path, &path).with_context(|| format!("cannot write {}", path.display()))
 }
 
@@ -256,7 +309,15 @@ pub fn finish_atomic(
         }
     };
     let tmp = Temporary::register(tmp_path);
-    produce(&tmp.path)?;
+    // An encoder's error (a full disk, say) may not name the file: name it here.
+    produce(&tmp.path).map_err(|e| {
+        let text = format!("{e:#}");
+        if text.contains(&final_path.display().to_string()) {
+            e
+        } else {
+            anyhow::anyhow!("cannot write {}: {text}", final_path.display())
+        }
+    })?;
     match target {
         Target::Replace(p) => {
             fs::rename(&tmp.path, &p).with_context(|| format!("cannot write {}", p.display()))

@@ -1,6 +1,7 @@
 //! Output plumbing shared by every subcommand: atomic files, tables, plots, stdout.
 
 pub mod atomic;
+pub mod lock;
 #[cfg(feature = "parquet")]
 pub mod parquet;
 pub mod plot;

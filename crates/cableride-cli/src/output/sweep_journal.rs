@@ -4,17 +4,28 @@
 //!
 //! Files in the output directory, for a table named `NAME` (`sweep` or
 //! `sweep-shard-K-of-N`):
-//! - `NAME.journal.jsonl`: one JSON line per finished point, appended and flushed as points
-//!   finish. A line torn by a kill is ignored on resume (that point simply runs again).
+//! - `NAME.lock`: held while a run writes `NAME` (the holder's PID); a second run into the
+//!   same directory is refused, and the lock of a process that no longer runs is taken over.
+//! - `NAME.journal.jsonl`: one line per finished point, appended and flushed as points
+//!   finish. Each line is the CRC-32 of its JSON text (8 hex digits), a tab, and the JSON
+//!   (`{"sweep": fingerprint, "point": index, "rows": [[cell, …], …]}`). On resume every line
+//!   is checked (checksum, fingerprint, point in range, the point's index and axis cells, the
+//!   model's row count, the status and message, one version per point); a line that fails is
+//!   never trusted: its point runs again and the run reports how many did. Lines of the older
+//!   format without a checksum are treated the same way (re-computed, not trusted).
 //! - `NAME.csv` (or `.parquet`): the final table, written atomically from the journal in point
 //!   order when every point is done; the journal is then removed. Finished rows are not kept
-//!   in memory, so a sweep of millions of points needs only a small index (16 bytes per point).
+//!   in memory, so a sweep of millions of points needs only a small index (24 bytes per point).
+//! - `NAME.csv.manifest.json` (shards only): the sweep's fingerprint, the shard's K/N and
+//!   point range, and the table's size and CRC-32, so that `sweep merge` can refuse shards of
+//!   different sweeps, missing shards and shard tables changed since they were written.
 //!
 //! Table columns: `point` (index in the full sweep), one per axis (named by its key), the
 //! model's columns, `status` (`ok`/`error`) and `message`. Cells are stored in the journal as
 //! the exact CSV text, so a resumed sweep yields byte-identical output.
 
 use crate::output::atomic::write_atomic;
+use crate::output::lock::OutputLock;
 use crate::output::table::format_float;
 use anyhow::{Context, bail, ensure};
 use cableride::sweep::{AxisValue, Cell, PointResult, Sweep, SweepModel};
@@ -24,7 +35,7 @@ use std::io::{BufRead, Write};
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
-/// One journal line: a finished point's rows as CSV cell text.
+/// One journal line's JSON: a finished point's rows as CSV cell text.
 #[derive(Debug, Serialize, Deserialize)]
 struct JournalEntry {
     /// Fingerprint of the sweep definition, so a journal of another sweep is not resumed.
@@ -33,6 +44,92 @@ struct JournalEntry {
     rows: Vec<Vec<String>>,
 }
 
+/// The journal line (with its newline) that stores `rows` of `point`: the CRC-32 (IEEE) of
+/// the JSON text in 8 lower-case hex digits, a tab, the JSON. Public so that tests and fuzz
+/// targets can write journals as a run does.
+pub fn encode_journal_line(fingerprint: &str, point: usize, rows: &[Vec<String>]) -> String {
+    #[derive(Serialize)]
+    struct Borrowed<'a> {
+        sweep: &'a str,
+        point: usize,
+        rows: &'a [Vec<String>],
+    }
+    let json = serde_json::to_string(&Borrowed {
+        sweep: fingerprint,
+        point,
+        rows,
+    })
+    .unwrap_or_default();
+    format!("{:08x}\t{json}\n", crc32fast::hash(json.as_bytes()))
+}
+
+/// What checking a journal found: how many lines were trusted and why the others were not.
+/// Every line that is not trusted has its point re-computed.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct JournalCheck {
+    /// Points taken from the journal.
+    pub trusted: usize,
+    /// A last line cut short (no newline): a kill during its write.
+    pub torn: usize,
+    /// Lines of the older format, without a checksum.
+    pub unchecked: usize,
+    /// Lines that are not a checksum, a tab and JSON at all (garbage, a torn line followed
+    /// by more text).
+    pub unreadable: usize,
+    /// Lines whose checksum does not match their text (a flipped bit, a changed digit).
+    pub bad_checksum: usize,
+    /// Checksummed lines of another sweep definition (another fingerprint).
+    pub foreign: usize,
+    /// Checksummed lines of this sweep that contradict it: a point outside this run's range,
+    /// rows whose point, axis cells, width, status or count do not fit the point.
+    pub inconsistent: usize,
+    /// Repeats of a trusted line, byte for byte (harmless; dropped).
+    pub duplicates: usize,
+    /// Lines of points stored more than once with different rows: none of them is trusted.
+    pub conflicting: usize,
+}
+
+impl JournalCheck {
+    /// Lines not trusted (their points run again), duplicates not counted.
+    pub fn rejected(&self) -> usize {
+        self.torn
+            + self.unchecked
+            + self.unreadable
+            + self.bad_checksum
+            + self.foreign
+            + self.inconsistent
+            + self.conflicting
+    }
+
+    /// Whether the journal holds anything besides trusted lines, each point once.
+    pub fn is_clean(&self) -> bool {
+        self.rejected() == 0 && self.duplicates == 0
+    }
+
+    /// One line for the user: what was not trusted, and that those points are re-computed.
+    pub fn describe(&self, journal: &Path) -> String {
+        let parts: Vec<String> = [
+            (self.torn, "torn by an interrupt"),
+            (self.unchecked, "of the older format without a checksum"),
+            (self.unreadable, "unreadable"),
+            (self.bad_checksum, "with a wrong checksum"),
+            (self.foreign, "of another sweep"),
+            (self.inconsistent, "inconsistent with the sweep"),
+            (self.conflicting, "storing one point with different rows"),
+        ]
+        .iter()
+        .filter(|(n, _)| *n > 0)
+        .map(|(n, what)| format!("{n} {what}"))
+        .chain((self.duplicates > 0).then(|| format!("{} exact repeats dropped", self.duplicates)))
+        .collect();
+        format!(
+            "{}: {} journal lines not trusted ({}); their points are re-computed",
+            journal.display(),
+            self.rejected(),
+            parts.join(", ")
+        )
+    }
+}
 /// How to run a sweep to disk.
 #[derive(Debug, Clone)]
 pub struct RunOptions {
@@ -93,6 +190,8 @@ pub struct RunSummary {
     pub resumed: usize,
     /// Points whose status is `error`.
     pub failed: usize,
+    /// What checking the journal of the interrupted run found (all zero without `--resume`).
+    pub journal: JournalCheck,
 }
 
 /// The table's header: point, axis keys, model columns, status, message.
@@ -148,7 +247,7 @@ pub fn table_name(shard: Option<(usize, usize)>) -> String {
 /// `fingerprint` identifies the sweep definition (e.g. its resolved scenario and axes).
 ///
 /// Memory stays small in the number of points: finished rows live only in the journal (plus
-/// 16 bytes of index per point), and the table is written from it in point order (Parquet in
+/// 24 bytes of index per point), and the table is written from it in point order (Parquet in
 /// batches, after a first pass for the column types).
 pub fn run_to_disk<M: SweepModel>(
     model: &M,
@@ -164,13 +263,15 @@ pub fn run_to_disk<M: SweepModel>(
     fs::create_dir_all(&options.out_dir)
         .with_context(|| format!("cannot create {}", options.out_dir.display()))?;
     let name = table_name(options.shard);
+    let _lock = OutputLock::acquire(&options.out_dir.join(format!("{name}.lock")))?;
     let table = options
         .out_dir
         .join(format!("{name}.{}", options.format.extension()));
     let journal_path = options.out_dir.join(format!("{name}.journal.jsonl"));
     let points = sweep.shard_points(k, n);
+    let checker = LineChecker::new(model, sweep, fingerprint, points.clone());
 
-    let mut resumed = 0;
+    let mut journal_check = JournalCheck::default();
     let mut done = vec![false; points.len()];
     if journal_path.exists() {
         if !options.resume {
@@ -179,15 +280,32 @@ pub fn run_to_disk<M: SweepModel>(
                 journal_path.display()
             );
         }
-        for (d, line) in done
-            .iter_mut()
-            .zip(index_journal(&journal_path, fingerprint, &points)?)
-        {
-            *d = line.is_some();
-            resumed += usize::from(*d);
+        let (mut slots, check) = index_journal(&journal_path, &checker)?;
+        ensure!(
+            check.trusted > 0 || check.foreign == 0,
+            "{} belongs to a different sweep definition (another scenario, axes or version); \
+             remove it to start afresh",
+            journal_path.display()
+        );
+        journal_check = check;
+        if !check.is_clean() {
+            // Keep only the trusted lines, so that what this run appends is never mixed with
+            // lines that failed their checks (a conflicting point's new line would otherwise
+            // meet its old versions again).
+            compact_journal(&journal_path, &slots)?;
+            let (again, recheck) = index_journal(&journal_path, &checker)?;
+            ensure!(
+                recheck.is_clean() && recheck.trusted == check.trusted,
+                "{}: the journal changed while it was being compacted",
+                journal_path.display()
+            );
+            slots = again;
         }
-        terminate_torn_line(&journal_path)?;
+        for (d, slot) in done.iter_mut().zip(&slots) {
+            *d = matches!(slot, Slot::Line(_));
+        }
     }
+    let resumed = journal_check.trusted;
 
     let journal = Mutex::new(
         OpenOptions::new()
@@ -205,14 +323,8 @@ pub fn run_to_disk<M: SweepModel>(
             points.clone(),
             |p| done[p - points.start],
             |r| {
-                let entry = JournalEntry {
-                    sweep: fingerprint.to_owned(),
-                    point: r.point,
-                    rows: point_rows(model, &r),
-                };
                 // One write of one whole line per point: a kill can only tear the last line.
-                let mut line = serde_json::to_string(&entry).unwrap_or_default();
-                line.push('\n');
+                let line = encode_journal_line(fingerprint, r.point, &point_rows(model, &r));
                 let mut file = journal
                     .lock()
                     .unwrap_or_else(std::sync::PoisonError::into_inner);
@@ -220,7 +332,11 @@ pub fn run_to_disk<M: SweepModel>(
                     write_error
                         .lock()
                         .unwrap_or_else(std::sync::PoisonError::into_inner)
-                        .get_or_insert(anyhow::Error::new(e).context("writing the sweep journal"));
+                        .get_or_insert(anyhow::anyhow!(
+                            "cannot write {}: {e} (the points journalled so far are kept: \
+                             run again with --resume)",
+                            journal_path.display()
+                        ));
                 }
                 bar.inc(1);
             },
@@ -243,14 +359,23 @@ pub fn run_to_disk<M: SweepModel>(
     }
     drop(journal);
 
-    let index = index_journal(&journal_path, fingerprint, &points)?;
-    let missing = index.iter().filter(|l| l.is_none()).count();
+    let (slots, check) = index_journal(&journal_path, &checker)?;
+    let missing = slots.iter().filter(|s| !matches!(s, Slot::Line(_))).count();
     ensure!(
-        missing == 0,
-        "{}: {missing} of {} points are missing after the run",
+        missing == 0 && check.rejected() == 0,
+        "{}: {missing} of {} points are missing or failed their checks after the run \
+         ({} lines not trusted): run again with --resume",
         journal_path.display(),
-        points.len()
+        points.len(),
+        check.rejected()
     );
+    let spans: Vec<LineSpan> = slots
+        .iter()
+        .filter_map(|s| match s {
+            Slot::Line(span) => Some(*span),
+            _ => None,
+        })
+        .collect();
     let header = header(model, sweep);
     let mut failed = 0;
     // The status column is the second to last.
@@ -263,12 +388,18 @@ pub fn run_to_disk<M: SweepModel>(
         }
     };
     let mut reader = JournalReader::open(&journal_path)?;
+    let resume_hint = || {
+        format!(
+            "the finished points stay in {}: run again with --resume",
+            journal_path.display()
+        )
+    };
     match options.format {
         TableFormat::Csv => write_atomic(&table, |w| {
             let mut csv = csv::Writer::from_writer(w);
             csv.write_record(&header)?;
-            for &line in index.iter().flatten() {
-                let rows = reader.rows_at(line)?;
+            for &span in &spans {
+                let rows = reader.rows_at(span)?;
                 count_failed(&rows);
                 for row in &rows {
                     csv.write_record(row)?;
@@ -276,29 +407,39 @@ pub fn run_to_disk<M: SweepModel>(
             }
             csv.flush()?;
             Ok(())
-        })?,
+        })
+        .with_context(resume_hint)?,
         #[cfg(feature = "parquet")]
         TableFormat::Parquet => {
             // Two passes over the journal: the column types, then the rows in batches.
             let mut types = crate::output::parquet::ColumnTypes::new(&header);
-            for &line in index.iter().flatten() {
-                for row in reader.rows_at(line)? {
+            for &span in &spans {
+                for row in reader.rows_at(span)? {
                     types.observe(&row);
                 }
             }
             crate::output::parquet::write_parquet_streaming(&table, &types, |sink| {
-                for &line in index.iter().flatten() {
-                    let rows = reader.rows_at(line)?;
+                for &span in &spans {
+                    let rows = reader.rows_at(span)?;
                     count_failed(&rows);
                     for row in rows {
                         sink.push(row)?;
                     }
                 }
                 Ok(())
-            })?;
+            })
+            .with_context(resume_hint)?;
         }
         #[cfg(not(feature = "parquet"))]
         TableFormat::Parquet => bail!("this build has no parquet support"),
+    }
+    if let Some((k, n)) = options.shard {
+        let rows = spans.iter().try_fold(0usize, |total, &span| {
+            Ok::<_, anyhow::Error>(total + reader.rows_at(span)?.len())
+        })?;
+        ShardManifest::describe(&table, fingerprint, (k, n), &points, sweep.len(), rows)?
+            .write(&table)
+            .with_context(resume_hint)?;
     }
     fs::remove_file(&journal_path)
         .with_context(|| format!("cannot remove {}", journal_path.display()))?;
@@ -307,6 +448,7 @@ pub fn run_to_disk<M: SweepModel>(
         points: points.len(),
         resumed,
         failed,
+        journal: journal_check,
     })
 }
 
@@ -323,20 +465,165 @@ fn progress_bar(len: u64, show: bool) -> indicatif::ProgressBar {
     bar
 }
 
-/// Where one journal line is: byte offset and length (without its newline).
-type LineSpan = (u64, u32);
+/// Where one journal line is: byte offset, length of its text (without the newline), and the
+/// CRC-32 of its JSON (which tells two versions of a point apart without reading them again).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct LineSpan {
+    offset: u64,
+    len: u32,
+    crc: u32,
+}
 
-/// For each point of `points`, the journal line that holds it (the last one, if several), or
-/// None. Only complete lines count: a line torn by a kill (no newline, or not valid JSON) is
-/// skipped and its point runs again. Errors if the journal belongs to another sweep.
-fn index_journal(
+/// What the journal holds for one point.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Slot {
+    /// No trusted line.
+    Empty,
+    /// One trusted line (and perhaps exact repeats of it).
+    Line(LineSpan),
+    /// Trusted-looking lines with different rows: none is trusted.
+    Conflict,
+}
+
+/// The verdict on one complete journal line.
+enum Verdict {
+    Trusted(usize, u32),
+    Unchecked,
+    Unreadable,
+    BadChecksum,
+    Foreign,
+    Inconsistent,
+}
+
+/// Checks journal lines against the sweep they claim to belong to.
+struct LineChecker<'a, M: SweepModel> {
+    model: &'a M,
+    sweep: &'a Sweep<M::Scenario>,
+    fingerprint: &'a str,
+    points: std::ops::Range<usize>,
+    /// Cells per row: point, axes, the model's columns, status, message.
+    width: usize,
+    /// The model's cells of a failed point's row (NaN, written as empty text).
+    failed_cells: Vec<String>,
+}
+
+impl<'a, M: SweepModel> LineChecker<'a, M> {
+    fn new(
+        model: &'a M,
+        sweep: &'a Sweep<M::Scenario>,
+        fingerprint: &'a str,
+        points: std::ops::Range<usize>,
+    ) -> Self {
+        let columns = model.columns().len();
+        Self {
+            model,
+            sweep,
+            fingerprint,
+            points,
+            width: 1 + sweep.axes().len() + columns + 2,
+            failed_cells: vec![format_float(f64::NAN); columns],
+        }
+    }
+
+    fn judge(&self, line: &[u8]) -> Verdict {
+        let Some((crc, json)) = split_checksum(line) else {
+            return if line.first() == Some(&b'{')
+                && serde_json::from_slice::<JournalEntry>(line).is_ok()
+            {
+                Verdict::Unchecked
+            } else {
+                Verdict::Unreadable
+            };
+        };
+        if crc32fast::hash(json) != crc {
+            return Verdict::BadChecksum;
+        }
+        let Ok(entry) = serde_json::from_slice::<JournalEntry>(json) else {
+            return Verdict::Unreadable;
+        };
+        if entry.sweep != self.fingerprint {
+            return Verdict::Foreign;
+        }
+        if self.consistent(&entry) {
+            Verdict::Trusted(entry.point, crc)
+        } else {
+            Verdict::Inconsistent
+        }
+    }
+
+    /// Whether `entry`'s rows are what this sweep's point can have produced: in this run's
+    /// range, each row as wide as the header and framed by the point's index and axis values,
+    /// one status and message for all rows; a failed point one row of NaN cells with a
+    /// message; a run point the model's number of rows and no message.
+    fn consistent(&self, entry: &JournalEntry) -> bool {
+        let point = entry.point;
+        if !self.points.contains(&point) || entry.rows.is_empty() {
+            return false;
+        }
+        let index = point.to_string();
+        let axes: Vec<String> = self
+            .sweep
+            .axis_values(point)
+            .iter()
+            .map(axis_text)
+            .collect();
+        let first = &entry.rows[0];
+        let framed = |row: &Vec<String>| {
+            row.len() == self.width
+                && row[0] == index
+                && row[1..=axes.len()] == axes[..]
+                && row[self.width - 2..] == first[self.width - 2..]
+        };
+        if !entry.rows.iter().all(framed) {
+            return false;
+        }
+        let (status, message) = (&first[self.width - 2], &first[self.width - 1]);
+        match status.as_str() {
+            "error" => {
+                entry.rows.len() == 1
+                    && !message.is_empty()
+                    && first[1 + axes.len()..self.width - 2] == self.failed_cells[..]
+            }
+            "ok" => {
+                let expected = match self.sweep.scenario_at(self.model, point) {
+                    Ok(scenario) => self.model.expected_records(&scenario),
+                    // A point whose axis values cannot be set is an error row.
+                    Err(_) => return false,
+                };
+                message.is_empty() && expected.is_none_or(|n| n == entry.rows.len())
+            }
+            _ => false,
+        }
+    }
+}
+
+/// The checksum and JSON text of a line `XXXXXXXX<TAB>JSON`, if it has that form.
+fn split_checksum(line: &[u8]) -> Option<(u32, &[u8])> {
+    let (digits, rest) = (line.get(..8)?, line.get(8..)?);
+    let json = rest.strip_prefix(b"\t")?;
+    if !digits
+        .iter()
+        .all(|b| b.is_ascii_digit() || (b'a'..=b'f').contains(b))
+    {
+        return None;
+    }
+    let crc = u32::from_str_radix(std::str::from_utf8(digits).ok()?, 16).ok()?;
+    Some((crc, json))
+}
+
+/// For each point of the checker's range, what the journal holds for it, and the tally of
+/// the lines. Only complete, checked lines count (see [`LineChecker::consistent`]); a point
+/// whose lines disagree is a [`Slot::Conflict`]. Lines are read one at a time (memory does not
+/// grow with the journal).
+fn index_journal<M: SweepModel>(
     path: &Path,
-    fingerprint: &str,
-    points: &std::ops::Range<usize>,
-) -> anyhow::Result<Vec<Option<LineSpan>>> {
+    checker: &LineChecker<'_, M>,
+) -> anyhow::Result<(Vec<Slot>, JournalCheck)> {
     let file = fs::File::open(path).with_context(|| format!("cannot read {}", path.display()))?;
     let mut reader = std::io::BufReader::new(file);
-    let mut index = vec![None; points.len()];
+    let points = &checker.points;
+    let mut slots = vec![Slot::Empty; points.len()];
+    let mut check = JournalCheck::default();
     let (mut offset, mut buf) = (0u64, Vec::new());
     loop {
         buf.clear();
@@ -349,45 +636,54 @@ fn index_journal(
         let start = offset;
         offset += n as u64;
         if buf.last() != Some(&b'\n') {
-            break; // a torn last line
+            check.torn += 1;
+            break;
         }
-        let Ok(entry) = serde_json::from_slice::<JournalEntry>(&buf[..n - 1]) else {
-            continue;
-        };
-        ensure!(
-            entry.sweep == fingerprint,
-            "{} belongs to a different sweep definition; remove it to start afresh",
-            path.display()
-        );
-        if points.contains(&entry.point) {
-            let len = u32::try_from(n - 1).context("journal line longer than 4 GB")?;
-            index[entry.point - points.start] = Some((start, len));
+        let line = &buf[..n - 1];
+        match checker.judge(line) {
+            Verdict::Trusted(point, crc) => {
+                let len = u32::try_from(line.len()).context("journal line longer than 4 GB")?;
+                let span = LineSpan {
+                    offset: start,
+                    len,
+                    crc,
+                };
+                let slot = &mut slots[point - points.start];
+                match *slot {
+                    Slot::Empty => *slot = Slot::Line(span),
+                    Slot::Line(seen) if (seen.len, seen.crc) == (len, crc) => {
+                        check.duplicates += 1;
+                    }
+                    Slot::Line(_) => {
+                        *slot = Slot::Conflict;
+                        check.conflicting += 2;
+                    }
+                    Slot::Conflict => check.conflicting += 1,
+                }
+            }
+            Verdict::Unchecked => check.unchecked += 1,
+            Verdict::Unreadable => check.unreadable += 1,
+            Verdict::BadChecksum => check.bad_checksum += 1,
+            Verdict::Foreign => check.foreign += 1,
+            Verdict::Inconsistent => check.inconsistent += 1,
         }
     }
-    Ok(index)
+    check.trusted = slots.iter().filter(|s| matches!(s, Slot::Line(_))).count();
+    Ok((slots, check))
 }
 
-/// Ends a journal whose last line was torn by a kill with a newline, so that lines appended
-/// on resume start on their own line (the torn text stays an unparsable line of its own).
-fn terminate_torn_line(path: &Path) -> anyhow::Result<()> {
-    use std::io::{Read, Seek, SeekFrom};
-    let mut file = OpenOptions::new()
-        .read(true)
-        .append(true)
-        .open(path)
-        .with_context(|| format!("cannot open {}", path.display()))?;
-    let len = file.metadata()?.len();
-    if len == 0 {
-        return Ok(());
-    }
-    let mut last = [0u8];
-    file.seek(SeekFrom::Start(len - 1))?;
-    file.read_exact(&mut last)?;
-    if last[0] != b'\n' {
-        file.write_all(b"\n")
-            .with_context(|| format!("cannot write {}", path.display()))?;
-    }
-    Ok(())
+/// Rewrites the journal atomically with only its trusted lines, in point order.
+fn compact_journal(path: &Path, slots: &[Slot]) -> anyhow::Result<()> {
+    let mut reader = JournalReader::open(path)?;
+    write_atomic(path, |w| {
+        for slot in slots {
+            if let Slot::Line(span) = slot {
+                w.write_all(reader.line_at(*span)?)?;
+                w.write_all(b"\n")?;
+            }
+        }
+        Ok(())
+    })
 }
 
 /// Reads journal lines back by their [`LineSpan`].
@@ -410,25 +706,41 @@ impl JournalReader {
         })
     }
 
-    /// The rows of the journal line at `span`.
-    fn rows_at(&mut self, (offset, len): LineSpan) -> anyhow::Result<Vec<Vec<String>>> {
+    /// The text of the journal line at `span`, checked against its checksum again (the file
+    /// may have changed since it was indexed).
+    fn line_at(&mut self, span: LineSpan) -> anyhow::Result<&[u8]> {
         use std::io::{Read, Seek, SeekFrom};
         // Points mostly finish in order, so most lines follow the previous one: seek (which
         // empties the read buffer) only when they do not.
-        if offset != self.position {
-            self.reader.seek(SeekFrom::Start(offset))?;
+        if span.offset != self.position {
+            self.reader.seek(SeekFrom::Start(span.offset))?;
         }
-        self.buf.resize(len as usize + 1, 0);
+        self.buf.resize(span.len as usize + 1, 0);
         self.reader
             .read_exact(&mut self.buf)
             .with_context(|| format!("cannot read {}", self.path.display()))?;
-        self.position = offset + u64::from(len) + 1;
-        let entry: JournalEntry = serde_json::from_slice(&self.buf[..len as usize])
-            .with_context(|| format!("{}: a journal line changed", self.path.display()))?;
+        self.position = span.offset + u64::from(span.len) + 1;
+        let line = &self.buf[..span.len as usize];
+        let intact = split_checksum(line)
+            .is_some_and(|(crc, json)| crc == span.crc && crc32fast::hash(json) == crc);
+        ensure!(
+            intact,
+            "{}: a journal line changed while the sweep ran: run again with --resume",
+            self.path.display()
+        );
+        Ok(line)
+    }
+
+    /// The rows of the journal line at `span`.
+    fn rows_at(&mut self, span: LineSpan) -> anyhow::Result<Vec<Vec<String>>> {
+        let path = self.path.clone();
+        let line = self.line_at(span)?;
+        let json = &line[9..];
+        let entry: JournalEntry = serde_json::from_slice(json)
+            .with_context(|| format!("{}: a journal line changed", path.display()))?;
         Ok(entry.rows)
     }
 }
-
 /// Whether `path` names a Parquet table (by its extension; anything else is CSV).
 fn is_parquet(path: &Path) -> bool {
     path.extension()
@@ -510,12 +822,229 @@ fn stream_shards(
     Ok(next)
 }
 
+/// What a shard run records beside its table (`NAME.csv.manifest.json`), so that `sweep
+/// merge` can tell which sweep and which part a table is, and whether it changed since.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ShardManifest {
+    /// Always [`ShardManifest::FORMAT`].
+    format: String,
+    /// The sweep definition's fingerprint (as in the journal).
+    fingerprint: String,
+    /// K of K/N (1-based).
+    shard: usize,
+    /// N of K/N.
+    shards: usize,
+    /// The shard's points, `first_point..end_point` of `0..total_points`.
+    first_point: usize,
+    /// One past the shard's last point.
+    end_point: usize,
+    /// Points of the whole sweep.
+    total_points: usize,
+    /// Data rows of the table.
+    rows: usize,
+    /// Size of the table file, bytes.
+    table_bytes: u64,
+    /// CRC-32 (IEEE) of the table file, 8 hex digits.
+    table_crc32: String,
+}
+
+impl ShardManifest {
+    const FORMAT: &'static str = "cableride sweep shard manifest 1";
+
+    /// The manifest of the shard table just written at `table`.
+    fn describe(
+        table: &Path,
+        fingerprint: &str,
+        (shard, shards): (usize, usize),
+        points: &std::ops::Range<usize>,
+        total_points: usize,
+        rows: usize,
+    ) -> anyhow::Result<Self> {
+        let (table_bytes, crc) = file_checksum(table)?;
+        Ok(Self {
+            format: Self::FORMAT.into(),
+            fingerprint: fingerprint.into(),
+            shard,
+            shards,
+            first_point: points.start,
+            end_point: points.end,
+            total_points,
+            rows,
+            table_bytes,
+            table_crc32: format!("{crc:08x}"),
+        })
+    }
+
+    fn path_for(table: &Path) -> PathBuf {
+        let name = table
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        table.with_file_name(format!("{name}.manifest.json"))
+    }
+
+    fn write(&self, table: &Path) -> anyhow::Result<()> {
+        let path = Self::path_for(table);
+        let text = serde_json::to_string_pretty(self)? + "\n";
+        write_atomic(&path, |w| Ok(w.write_all(text.as_bytes())?))
+    }
+
+    /// Reads the manifest beside `table` and checks that the table is the one it describes.
+    fn read_checked(table: &Path) -> anyhow::Result<Self> {
+        let path = Self::path_for(table);
+        let text = match fs::read_to_string(&path) {
+            Ok(text) => text,
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => bail!(
+                "{}: no shard manifest {} beside it (`sweep --shard K/N` writes one with each \
+                 shard table; a table without one cannot be checked: run that shard again)",
+                table.display(),
+                path.display()
+            ),
+            Err(e) => bail!("cannot read {}: {e}", path.display()),
+        };
+        let manifest: Self = serde_json::from_str(&text)
+            .map_err(|e| anyhow::anyhow!("{} is not a shard manifest: {e}", path.display()))?;
+        ensure!(
+            manifest.format == Self::FORMAT,
+            "{} is not a shard manifest (format {:?}, expected {:?})",
+            path.display(),
+            manifest.format,
+            Self::FORMAT
+        );
+        let total = manifest.total_points;
+        let (k, n) = (manifest.shard, manifest.shards);
+        let expected = (n >= 1 && (1..=n).contains(&k))
+            .then(|| Some((total.checked_mul(k - 1)? / n, total.checked_mul(k)? / n)))
+            .flatten();
+        ensure!(
+            total <= cableride::sweep::MAX_SWEEP_POINTS
+                && expected == Some((manifest.first_point, manifest.end_point)),
+            "{}: shard {k}/{n} of {total} points cannot hold points {}..{}",
+            path.display(),
+            manifest.first_point,
+            manifest.end_point
+        );
+        let (bytes, crc) = file_checksum(table)?;
+        let crc = format!("{crc:08x}");
+        ensure!(
+            bytes == manifest.table_bytes && crc == manifest.table_crc32,
+            "{} changed after its shard run wrote it: {bytes} bytes with CRC-32 {crc}, but its \
+             manifest {} says {} bytes with CRC-32 {}; run shard {k}/{n} again",
+            table.display(),
+            path.display(),
+            manifest.table_bytes,
+            manifest.table_crc32
+        );
+        Ok(manifest)
+    }
+}
+
+/// Size and CRC-32 of a file, read in blocks.
+fn file_checksum(path: &Path) -> anyhow::Result<(u64, u32)> {
+    use std::io::Read;
+    let mut file =
+        fs::File::open(path).with_context(|| format!("cannot read {}", path.display()))?;
+    let (mut hasher, mut bytes, mut block) = (crc32fast::Hasher::new(), 0u64, vec![0u8; 1 << 16]);
+    loop {
+        let n = file
+            .read(&mut block)
+            .with_context(|| format!("cannot read {}", path.display()))?;
+        if n == 0 {
+            return Ok((bytes, hasher.finalize()));
+        }
+        hasher.update(&block[..n]);
+        bytes += n as u64;
+    }
+}
+
+/// Checks that `shards` (table and manifest) are every part of one sweep's split, each once;
+/// returns the tables in point order.
+fn order_shards<'a>(shards: &[(&'a PathBuf, ShardManifest)]) -> anyhow::Result<Vec<&'a PathBuf>> {
+    let list = |tables: &[&PathBuf]| {
+        tables
+            .iter()
+            .map(|t| t.display().to_string())
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let mut sweeps: Vec<(&str, Vec<&PathBuf>)> = Vec::new();
+    for (table, m) in shards {
+        match sweeps.iter_mut().find(|(f, _)| *f == m.fingerprint) {
+            Some((_, tables)) => tables.push(table),
+            None => sweeps.push((&m.fingerprint, vec![table])),
+        }
+    }
+    if sweeps.len() > 1 {
+        let groups: Vec<String> = sweeps
+            .iter()
+            .map(|(f, tables)| format!("sweep {f}: {}", list(tables)))
+            .collect();
+        bail!(
+            "the shards belong to {} different sweeps (another scenario, axes, shaper or \
+             version): {}; merge the shards of one sweep only",
+            sweeps.len(),
+            groups.join("; ")
+        );
+    }
+    let (first, m0) = &shards[0];
+    for (table, m) in shards {
+        ensure!(
+            m.shards == m0.shards && m.total_points == m0.total_points,
+            "{} is shard {}/{} of {} points but {} is shard {}/{} of {}: shards of one split only",
+            table.display(),
+            m.shard,
+            m.shards,
+            m.total_points,
+            first.display(),
+            m0.shard,
+            m0.shards,
+            m0.total_points
+        );
+    }
+    let n = m0.shards;
+    // A map, not a vector of N: N comes from a file and may be absurd.
+    let mut by_k: std::collections::BTreeMap<usize, &PathBuf> = std::collections::BTreeMap::new();
+    for (table, m) in shards {
+        if let Some(earlier) = by_k.insert(m.shard, table) {
+            bail!(
+                "shard {}/{n} is given twice: {} and {}",
+                m.shard,
+                earlier.display(),
+                table.display()
+            );
+        }
+    }
+    let missing_count = n - by_k.len();
+    // Name the first few missing shards (all of them, usually).
+    let missing: Vec<String> = (1..=n)
+        .filter(|k| !by_k.contains_key(k))
+        .take(12)
+        .map(|k| format!("{k}/{n} ({})", table_name(Some((k, n)))))
+        .collect();
+    ensure!(
+        missing_count == 0,
+        "{missing_count} of the {n} shards of sweep {} {} missing: {}{}; give every shard 1..={n}",
+        m0.fingerprint,
+        if missing_count == 1 { "is" } else { "are" },
+        missing.join(", "),
+        if missing_count > missing.len() {
+            ", …"
+        } else {
+            ""
+        }
+    );
+    Ok(by_k.into_values().collect())
+}
+
 /// Joins shard tables (any order) into the table an unsharded run writes: same header, rows
-/// ordered by `point`, each point exactly once, no gaps. Inputs and output may each be CSV
-/// or Parquet (by extension; Parquet needs the `parquet` feature), so Parquet shards merge
-/// into the same file `--format parquet` writes unsharded. Each shard holds a contiguous run
-/// of points, so the shards are ordered by their first point and streamed one after the other:
-/// memory does not grow with the table.
+/// ordered by `point`, each point exactly once, no gaps. Every shard's manifest must be
+/// present and match its table, and the shards must be all N parts of one sweep (one
+/// fingerprint), each once; otherwise the merge is refused, naming the shards at fault.
+/// Inputs and output may each be CSV or Parquet (by extension; Parquet needs the `parquet`
+/// feature), so Parquet shards merge into the same file `--format parquet` writes unsharded.
+/// Each shard holds a contiguous run of points, so the shards are streamed one after the
+/// other: memory does not grow with the table.
 pub fn merge(inputs: &[PathBuf], out: &Path) -> anyhow::Result<usize> {
     ensure!(
         !inputs.is_empty(),
@@ -528,17 +1057,26 @@ pub fn merge(inputs: &[PathBuf], out: &Path) -> anyhow::Result<usize> {
          (cargo build --release --features parquet)",
         out.display()
     );
-    let mut header: Option<Vec<String>> = None;
-    let mut shards = Vec::with_capacity(inputs.len());
+    let mut manifests = Vec::with_capacity(inputs.len());
     for input in inputs {
-        let (h, mut rows) = open_table(input)?;
+        if is_parquet(input) && !cfg!(feature = "parquet") {
+            // Say what is missing before the manifest check would.
+            drop(open_table(input)?);
+        }
+        manifests.push((input, ShardManifest::read_checked(input)?));
+    }
+    let shards = order_shards(&manifests)?;
+    let total_points = manifests[0].1.total_points;
+    let mut header: Option<Vec<String>> = None;
+    for input in &shards {
+        let (h, _) = open_table(input)?;
         match &header {
             None => header = Some(h.clone()),
             Some(first) => ensure!(
                 *first == h,
                 "{} has different columns from {}",
                 input.display(),
-                inputs[0].display()
+                shards[0].display()
             ),
         }
         ensure!(
@@ -546,27 +1084,15 @@ pub fn merge(inputs: &[PathBuf], out: &Path) -> anyhow::Result<usize> {
             "{} is not a sweep table (no point column)",
             input.display()
         );
-        let first_point = match rows.next() {
-            Some(row) => Some(point_of(&row?, input)?),
-            None => None,
-        };
-        shards.push((first_point, input));
     }
-    shards.sort_by_key(|&(first, _)| first);
-    // The same shard given twice (or two shards starting alike): say so before any gap is
-    // reported. Other overlaps are caught while streaming.
-    for pair in shards.windows(2) {
-        if let ((Some(a), first), (Some(b), again)) = (pair[0], pair[1]) {
-            ensure!(
-                a != b,
-                "point {a} appears in more than one shard ({} and {})",
-                first.display(),
-                again.display()
-            );
-        }
-    }
-    let shards: Vec<&PathBuf> = shards.into_iter().map(|(_, p)| p).collect();
     let header = header.unwrap_or_default();
+    let complete = |total: usize| {
+        ensure!(
+            total == total_points,
+            "the shards hold points 0..{total} of the sweep's {total_points}"
+        );
+        Ok(total)
+    };
     if is_parquet(out) {
         #[cfg(feature = "parquet")]
         {
@@ -578,7 +1104,7 @@ pub fn merge(inputs: &[PathBuf], out: &Path) -> anyhow::Result<usize> {
             })?;
             let mut total = 0;
             crate::output::parquet::write_parquet_streaming(out, &types, |sink| {
-                total = stream_shards(&shards, |row| sink.push(row))?;
+                total = complete(stream_shards(&shards, |row| sink.push(row))?)?;
                 Ok(())
             })?;
             return Ok(total);
@@ -588,13 +1114,12 @@ pub fn merge(inputs: &[PathBuf], out: &Path) -> anyhow::Result<usize> {
     write_atomic(out, |w| {
         let mut csv = csv::Writer::from_writer(w);
         csv.write_record(&header)?;
-        total = stream_shards(&shards, |row| Ok(csv.write_record(&row)?))?;
+        total = complete(stream_shards(&shards, |row| Ok(csv.write_record(&row)?))?)?;
         csv.flush()?;
         Ok(())
     })?;
     Ok(total)
 }
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -658,6 +1183,9 @@ mod tests {
         fn cells(&self, record: &Vec<Cell>) -> Vec<Cell> {
             record.clone()
         }
+        fn expected_records(&self, _: &(f64, f64)) -> Option<usize> {
+            Some(2)
+        }
     }
 
     fn sweep() -> Sweep<(f64, f64)> {
@@ -666,6 +1194,11 @@ mod tests {
             Axis::parse("a=1,7").unwrap(),
         ];
         Sweep::new(&Toy, (0.0, 1.0), axes).unwrap()
+    }
+
+    /// The journal line a run writes for point `p` of `s`, with fingerprint `fp`.
+    fn line(s: &Sweep<(f64, f64)>, p: usize, fp: &str) -> String {
+        encode_journal_line(fp, p, &point_rows(&Toy, &s.run_point(&Toy, p)))
     }
 
     fn options(dir: &Path, threads: usize) -> RunOptions {
@@ -723,16 +1256,9 @@ mod tests {
         let journal = part.path().join("sweep.journal.jsonl");
         let mut text = String::new();
         for p in [3usize, 0, 17, 8] {
-            let r = s.run_point(&Toy, p);
-            let entry = JournalEntry {
-                sweep: "toy".into(),
-                point: p,
-                rows: point_rows(&Toy, &r),
-            };
-            text += &serde_json::to_string(&entry).unwrap();
-            text.push('\n');
+            text += &line(&s, p, "toy");
         }
-        text += "{\"sweep\":\"toy\",\"point\":5,\"ro";
+        text += &line(&s, 5, "toy")[..30];
         fs::write(&journal, text).unwrap();
 
         let fresh = run_to_disk(&Toy, &s, "toy", &options(part.path(), 2));
@@ -741,27 +1267,207 @@ mod tests {
         opts.resume = true;
         let resumed = run_to_disk(&Toy, &s, "toy", &opts).unwrap();
         assert_eq!(resumed.resumed, 4);
+        assert_eq!(resumed.journal.torn, 1);
         assert_eq!(
             fs::read(&resumed.table).unwrap(),
             fs::read(&reference.table).unwrap()
         );
     }
 
+    /// A resumed journal with every point done, corrupted by `corrupt`: the run must give
+    /// the reference table (recovering the damaged points by re-computing them), or refuse.
+    fn resume_corrupted(corrupt: impl Fn(String) -> String) -> anyhow::Result<RunSummary> {
+        let s = sweep();
+        let dir = tempfile::tempdir().unwrap();
+        let journal: String = (0..s.len()).map(|p| line(&s, p, "toy")).collect();
+        fs::write(dir.path().join("sweep.journal.jsonl"), corrupt(journal)).unwrap();
+        let mut opts = options(dir.path(), 2);
+        opts.resume = true;
+        let result = run_to_disk(&Toy, &s, "toy", &opts);
+        if let Ok(summary) = &result {
+            let reference = tempfile::tempdir().unwrap();
+            let expected = run_to_disk(&Toy, &s, "toy", &options(reference.path(), 1)).unwrap();
+            assert_eq!(
+                fs::read(&summary.table).unwrap(),
+                fs::read(&expected.table).unwrap(),
+                "a corrupted journal gave a wrong table"
+            );
+        }
+        result
+    }
+
+    /// Replaces the `n`-th line of a journal.
+    fn edit_line(journal: &str, n: usize, edit: impl Fn(&str) -> String) -> String {
+        journal
+            .lines()
+            .enumerate()
+            .map(|(i, l)| if i == n { edit(l) } else { l.to_owned() } + "\n")
+            .collect()
+    }
+
+    /// The same line with its checksum made valid again: what a bug in the writer (rather
+    /// than a damaged disk) could produce; the consistency checks must catch it.
+    fn rechecksum(l: &str) -> String {
+        let json = &l[9..];
+        format!("{:08x}\t{json}", crc32fast::hash(json.as_bytes()))
+    }
+
+    #[test]
+    fn every_corruption_class_is_recomputed_or_refused() {
+        let s = sweep();
+        // Line 7 holds point 7: x = 0.25, a = 7, rows y = 0.4375 and 0.4375 / 3. A flipped
+        // bit: '3' (0x33) ^ 0x04 = '7'.
+        let cases: Vec<(&str, Box<dyn Fn(String) -> String>, JournalCheck)> = vec![
+            (
+                "a flipped bit in a cell",
+                Box::new(|j| edit_line(&j, 7, |l| l.replacen("0.4375", "0.4775", 1))),
+                JournalCheck {
+                    bad_checksum: 1,
+                    ..JournalCheck::default()
+                },
+            ),
+            (
+                "a changed digit",
+                Box::new(|j| edit_line(&j, 7, |l| l.replacen("\"0.25\"", "\"0.35\"", 1))),
+                JournalCheck {
+                    bad_checksum: 1,
+                    ..JournalCheck::default()
+                },
+            ),
+            (
+                "an altered point field",
+                Box::new(|j| edit_line(&j, 7, |l| l.replacen("\"point\":7", "\"point\":8", 1))),
+                JournalCheck {
+                    bad_checksum: 1,
+                    ..JournalCheck::default()
+                },
+            ),
+            (
+                "an altered point field, checksum redone",
+                Box::new(|j| {
+                    edit_line(&j, 7, |l| {
+                        rechecksum(&l.replacen("\"point\":7", "\"point\":9", 1))
+                    })
+                }),
+                JournalCheck {
+                    inconsistent: 1,
+                    ..JournalCheck::default()
+                },
+            ),
+            (
+                "rows emptied",
+                Box::new(|j| {
+                    edit_line(&j, 7, |l| {
+                        let cut = l.find("\"rows\":").unwrap();
+                        l[..cut].to_owned() + "\"rows\":[]}"
+                    })
+                }),
+                JournalCheck {
+                    bad_checksum: 1,
+                    ..JournalCheck::default()
+                },
+            ),
+            (
+                "rows emptied, checksum redone",
+                Box::new(|j| {
+                    edit_line(&j, 7, |l| {
+                        let cut = l.find("\"rows\":").unwrap();
+                        rechecksum(&(l[..cut].to_owned() + "\"rows\":[]}"))
+                    })
+                }),
+                JournalCheck {
+                    inconsistent: 1,
+                    ..JournalCheck::default()
+                },
+            ),
+            (
+                "a row dropped, checksum redone",
+                Box::new(|j| {
+                    edit_line(&j, 7, |l| {
+                        let cut = l.find("],[").unwrap();
+                        rechecksum(&(l[..=cut].to_owned() + "]}"))
+                    })
+                }),
+                JournalCheck {
+                    inconsistent: 1,
+                    ..JournalCheck::default()
+                },
+            ),
+            (
+                "truncated mid-line",
+                Box::new(|j| j[..j.len() - 40].to_owned()),
+                JournalCheck {
+                    torn: 1,
+                    ..JournalCheck::default()
+                },
+            ),
+            (
+                "appended garbage",
+                Box::new(|j| j + "\u{0}\u{7f}garbage\n{\"sweep\":\n"),
+                JournalCheck {
+                    unreadable: 2,
+                    ..JournalCheck::default()
+                },
+            ),
+            (
+                "duplicated lines",
+                Box::new(|j| {
+                    let lines: Vec<&str> = j.lines().collect();
+                    j.clone() + lines[3] + "\n" + lines[12] + "\n"
+                }),
+                JournalCheck {
+                    duplicates: 2,
+                    ..JournalCheck::default()
+                },
+            ),
+            (
+                "a point stored twice with different rows",
+                Box::new(|j| {
+                    let l = j.lines().nth(7).unwrap();
+                    j.clone() + &rechecksum(&l.replacen("0.4375", "0.4775", 1)) + "\n"
+                }),
+                JournalCheck {
+                    conflicting: 2,
+                    ..JournalCheck::default()
+                },
+            ),
+            (
+                "lines from another sweep",
+                Box::new(move |j| j + &line(&sweep(), 4, "other") + &line(&sweep(), 5, "other")),
+                JournalCheck {
+                    foreign: 2,
+                    ..JournalCheck::default()
+                },
+            ),
+            (
+                "lines of the older format without checksums",
+                Box::new(|j| edit_line(&j, 2, |l| l[9..].to_owned())),
+                JournalCheck {
+                    unchecked: 1,
+                    ..JournalCheck::default()
+                },
+            ),
+        ];
+        for (name, corrupt, mut expected) in cases {
+            let summary = resume_corrupted(corrupt).unwrap_or_else(|e| panic!("{name}: {e}"));
+            // Each case damages one point's line, except those that add lines beside the
+            // intact ones (repeats, another sweep's lines, garbage).
+            let intact = expected.duplicates + expected.foreign + expected.unreadable > 0;
+            expected.trusted = s.len() - usize::from(!intact);
+            assert_eq!(summary.journal, expected, "{name}");
+            assert_eq!(summary.resumed, expected.trusted, "{name}");
+        }
+        // A journal of another sweep entirely is refused, not taken for this one's.
+        let e = resume_corrupted(|_| (0..30).map(|p| line(&sweep(), p, "other")).collect())
+            .unwrap_err();
+        assert!(e.to_string().contains("different sweep"), "{e}");
+    }
+
     #[test]
     fn resume_refuses_another_sweeps_journal() {
         let dir = tempfile::tempdir().unwrap();
         let s = sweep();
-        let r = s.run_point(&Toy, 1);
-        let entry = JournalEntry {
-            sweep: "other".into(),
-            point: 1,
-            rows: point_rows(&Toy, &r),
-        };
-        fs::write(
-            dir.path().join("sweep.journal.jsonl"),
-            serde_json::to_string(&entry).unwrap() + "\n",
-        )
-        .unwrap();
+        fs::write(dir.path().join("sweep.journal.jsonl"), line(&s, 1, "other")).unwrap();
         let mut opts = options(dir.path(), 1);
         opts.resume = true;
         let err = run_to_disk(&Toy, &s, "toy", &opts).unwrap_err();
@@ -783,20 +1489,20 @@ mod tests {
         assert_eq!(merge(&shards, &merged).unwrap(), 30);
         assert_eq!(fs::read(&merged).unwrap(), fs::read(&whole.table).unwrap());
         // A missing shard is an error, not a silently short table.
-        let err = merge(&shards[..2], &dir.path().join("short.csv")).unwrap_err();
-        assert!(err.to_string().contains("missing"), "{err}");
+        // shards = [3/3, 1/3, 2/3]: leaving out the last, the first, the middle one.
+        for (given, missing) in [([1, 2], "3/3"), ([0, 2], "1/3"), ([0, 1], "2/3")] {
+            let out = dir.path().join("short.csv");
+            let subset = [shards[given[0]].clone(), shards[given[1]].clone()];
+            let err = merge(&subset, &out).unwrap_err().to_string();
+            assert!(err.contains(&format!("1 of the 3 shards")), "{err}");
+            assert!(err.contains(missing), "{err}");
+            assert!(!out.exists());
+        }
         let dup = merge(
             &[shards[0].clone(), shards[0].clone()],
             &dir.path().join("d.csv"),
         );
-        assert!(dup.unwrap_err().to_string().contains("more than one shard"));
-        // Without the first shard the table would not start at point 0.
-        let late = merge(&shards[..1], &dir.path().join("late.csv")).unwrap_err();
-        assert!(
-            late.to_string().contains("points 0..=19 are missing"),
-            "{late}"
-        );
-        assert!(!dir.path().join("late.csv").exists());
+        assert!(dup.unwrap_err().to_string().contains("given twice"));
     }
 
     #[cfg(feature = "parquet")]

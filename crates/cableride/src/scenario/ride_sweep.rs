@@ -2,7 +2,7 @@
 //! runs [`super::simulate`], one [`RideRecord`] per run. It lives with the scenario (which it
 //! drives) so that the sweep engine stays generic and knows nothing about scenarios.
 
-use super::{Scenario, simulate};
+use super::{Scenario, ShaperChoice, simulate};
 use crate::error::Error;
 use crate::sweep::{Cell, SweepModel};
 
@@ -76,6 +76,14 @@ impl SweepModel for RideSweep {
                 }
             })
             .collect())
+    }
+
+    /// One record per run: the unshaped one (unless a shaper runs without comparison) and
+    /// the shaped one (unless `shaper.kind = "none"`), as [`super::ResolvedScenario::simulate`]
+    /// runs them. None when the kind is not a valid name (such a point fails).
+    fn expected_records(&self, scenario: &Scenario) -> Option<usize> {
+        let shaped = !matches!(scenario.shaper.kind().ok()?, ShaperChoice::None);
+        Some(usize::from(!shaped || scenario.shaper.compare_unshaped) + usize::from(shaped))
     }
 
     fn cells(&self, r: &RideRecord) -> Vec<Cell> {
