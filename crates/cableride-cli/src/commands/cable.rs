@@ -20,7 +20,7 @@ pub use crate::commands::cable_args::{
 use crate::output::plot::{Format, LinePlot, Series};
 use crate::output::table::{Table, json_number};
 use crate::output::{emit, emit_json};
-use anyhow::{Context, bail};
+use anyhow::bail;
 use cableride::cable::compare::LoadTrajectory;
 use cableride::cable::conductor::{Conductor, preset};
 use cableride::cable::study::{ComparisonRow, SweepGrid, compare_models, compare_sweep};
@@ -309,7 +309,7 @@ fn response(args: ResponseArgs) -> anyhow::Result<()> {
     if let Some(path) = &args.out {
         trajectory_table(t)
             .write_csv(path)
-            .with_context(|| format!("writing {}", path.display()))?;
+            .map_err(|e| crate::output::atomic::naming_path(e, "writing", path))?;
     }
     if let Some(path) = &args.plot {
         LinePlot {

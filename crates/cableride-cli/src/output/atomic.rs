@@ -89,6 +89,18 @@ impl Drop for Temporary {
     }
 }
 
+/// `error` as one line that names `path` (with `what`, e.g. "writing table"), unless its
+/// text names the path already: the first line of an error is what a user reads, so a full
+/// disk must say there which file it stopped.
+pub fn naming_path(error: anyhow::Error, what: &str, path: &Path) -> anyhow::Error {
+    let text = format!("{error:#}");
+    if text.contains(&path.display().to_string()) {
+        error
+    } else {
+        anyhow::anyhow!("{what} {}: {text}", path.display())
+    }
+}
+
 /// A file that must not outlive this process's use of it (a lock file): removed when the
 /// guard drops, and by the interrupt handler ([`remove_temporaries_on_interrupt`]) when the
 /// process is ended by SIGINT, SIGTERM or SIGHUP.
@@ -310,14 +322,7 @@ pub fn finish_atomic(
     };
     let tmp = Temporary::register(tmp_path);
     // An encoder's error (a full disk, say) may not name the file: name it here.
-    produce(&tmp.path).map_err(|e| {
-        let text = format!("{e:#}");
-        if text.contains(&final_path.display().to_string()) {
-            e
-        } else {
-            anyhow::anyhow!("cannot write {}: {text}", final_path.display())
-        }
-    })?;
+    produce(&tmp.path).map_err(|e| naming_path(e, "cannot write", &final_path))?;
     match target {
         Target::Replace(p) => {
             fs::rename(&tmp.path, &p).with_context(|| format!("cannot write {}", p.display()))

@@ -10,7 +10,7 @@
 //! fresh lock in between, which needs both to read the stale PID before either removes it.)
 
 use crate::output::atomic::{RemovedOnExit, process_is_running};
-use anyhow::{Context, bail};
+use anyhow::bail;
 use std::fs::{self, OpenOptions};
 use std::io::{ErrorKind, Write};
 use std::path::Path;
@@ -35,15 +35,13 @@ impl OutputLock {
                     let guard = Self {
                         file: RemovedOnExit::register(path.to_owned()),
                     };
-                    writeln!(file, "{}", std::process::id())
-                        .with_context(|| format!("cannot write the lock {}", path.display()))?;
+                    if let Err(e) = writeln!(file, "{}", std::process::id()) {
+                        bail!("cannot write the lock {}: {e}", path.display());
+                    }
                     return Ok(guard);
                 }
                 Err(e) if e.kind() == ErrorKind::AlreadyExists => {}
-                Err(e) => {
-                    return Err(e)
-                        .with_context(|| format!("cannot create the lock {}", path.display()));
-                }
+                Err(e) => bail!("cannot create the lock {}: {e}", path.display()),
             }
             let holder = fs::read_to_string(path).unwrap_or_default();
             let pid = holder.trim().parse::<u32>().ok();

@@ -164,7 +164,7 @@ pub fn write_parquet_streaming(
             .with_context(|| format!("cannot write {}", tmp.display()))?;
         Ok(())
     })
-    .with_context(|| format!("writing {}", path.display()))
+    .map_err(|e| crate::output::atomic::naming_path(e, "writing", path))
 }
 
 /// The text of row `i` of `column` as [`write_parquet_streaming`]'s input had it: integers and strings

@@ -4,8 +4,8 @@
 //! redistribute) is compiled into the binary and registered with plotters once, so text
 //! renders identically on any machine. Plots are written atomically.
 
-use crate::output::atomic::{finish_atomic, write_atomic};
-use anyhow::{Context, bail};
+use crate::output::atomic::{finish_atomic, naming_path, write_atomic};
+use anyhow::bail;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::Path;
@@ -118,7 +118,7 @@ pub fn render_to_file(plot: &impl Drawable, path: &Path) -> anyhow::Result<()> {
             Ok(())
         }),
     }
-    .with_context(|| format!("writing plot {}", path.display()))
+    .map_err(|e| naming_path(e, "writing plot", path))
 }
 
 /// Maps a plotters drawing error into an `anyhow` error.

@@ -120,10 +120,16 @@ impl JournalCheck {
         .iter()
         .filter(|(n, _)| *n > 0)
         .map(|(n, what)| format!("{n} {what}"))
-        .chain((self.duplicates > 0).then(|| format!("{} exact repeats dropped", self.duplicates)))
+        .chain(
+            (self.duplicates > 0)
+                .then(|| format!("{} exact repeats of trusted lines dropped", self.duplicates)),
+        )
         .collect();
+        if self.rejected() == 0 {
+            return format!("{}: {}", journal.display(), parts.join(", "));
+        }
         format!(
-            "{}: {} journal lines not trusted ({}); their points are re-computed",
+            "{}: {} journal lines not trusted ({}); any point they held is computed again",
             journal.display(),
             self.rejected(),
             parts.join(", ")
@@ -388,9 +394,10 @@ pub fn run_to_disk<M: SweepModel>(
         }
     };
     let mut reader = JournalReader::open(&journal_path)?;
-    let resume_hint = || {
-        format!(
-            "the finished points stay in {}: run again with --resume",
+    // One line: what failed (naming the file), then where the finished points are.
+    let resume_hint = |e: anyhow::Error| {
+        anyhow::anyhow!(
+            "{e:#} (the finished points stay in {}: run again with --resume)",
             journal_path.display()
         )
     };
@@ -408,7 +415,7 @@ pub fn run_to_disk<M: SweepModel>(
             csv.flush()?;
             Ok(())
         })
-        .with_context(resume_hint)?,
+        .map_err(resume_hint)?,
         #[cfg(feature = "parquet")]
         TableFormat::Parquet => {
             // Two passes over the journal: the column types, then the rows in batches.
@@ -428,7 +435,7 @@ pub fn run_to_disk<M: SweepModel>(
                 }
                 Ok(())
             })
-            .with_context(resume_hint)?;
+            .map_err(resume_hint)?;
         }
         #[cfg(not(feature = "parquet"))]
         TableFormat::Parquet => bail!("this build has no parquet support"),
@@ -439,7 +446,7 @@ pub fn run_to_disk<M: SweepModel>(
         })?;
         ShardManifest::describe(&table, fingerprint, (k, n), &points, sweep.len(), rows)?
             .write(&table)
-            .with_context(resume_hint)?;
+            .map_err(resume_hint)?;
     }
     fs::remove_file(&journal_path)
         .with_context(|| format!("cannot remove {}", journal_path.display()))?;

@@ -6,7 +6,7 @@
 //! so a CSV read back gives the same bits; NaN is written as an empty cell (read as null/NaN).
 
 use crate::output::atomic::write_atomic;
-use anyhow::{Context, ensure};
+use anyhow::ensure;
 use serde_json::{Map, Value, json};
 use std::path::Path;
 
@@ -137,7 +137,7 @@ impl Table {
     /// Writes the table as a CSV file, atomically (see [`crate::output::atomic`]).
     pub fn write_csv(&self, path: &Path) -> anyhow::Result<()> {
         write_atomic(path, |w| self.write_csv_to(w))
-            .with_context(|| format!("writing table {}", path.display()))
+            .map_err(|e| crate::output::atomic::naming_path(e, "writing table", path))
     }
 
     /// The table as JSON: `{"units": {name: unit}, "rows": [{name: value, ...}, ...]}`
