@@ -4,9 +4,12 @@
 //! uninterrupted run's, or the run fails (exit 2) saying why; never a wrong table with exit 0,
 //! never a partial file or a leftover temporary.
 //!
-//! Interrupt counts: `CABLERIDE_FAULT_INTERRUPTS` per signal (default 20), seeded by
-//! `CABLERIDE_FAULT_SEED` (default fixed). Each test prints what it saw (how many interrupts
-//! landed mid-run, which corruption gave which outcome) for docs/reliability.md.
+//! Interrupts per signal: 4 in the normal test run, 20 in the `#[ignore]`d `*_in_full` tests
+//! (about two minutes in a debug build: `cargo test -p cableride-cli --test fault_injection
+//! -- --ignored`, which `.ci/run` runs); `CABLERIDE_FAULT_INTERRUPTS` overrides both, and
+//! `CABLERIDE_FAULT_SEED` (default fixed) seeds the moments. Each test prints what it saw (how
+//! many interrupts landed mid-run, which corruption gave which outcome) for
+//! docs/reliability.md.
 
 use std::os::unix::process::ExitStatusExt;
 use std::path::{Path, PathBuf};
@@ -25,12 +28,17 @@ fn text(bytes: &[u8]) -> String {
     String::from_utf8_lossy(bytes).into_owned()
 }
 
-fn interrupts_per_signal() -> usize {
+/// Interrupts per signal: `CABLERIDE_FAULT_INTERRUPTS`, else `default`.
+fn interrupts_per_signal(default: usize) -> usize {
     std::env::var("CABLERIDE_FAULT_INTERRUPTS")
         .ok()
         .and_then(|v| v.parse().ok())
-        .unwrap_or(20)
+        .unwrap_or(default)
 }
+
+/// Interrupts per signal in the normal run and in the full (ignored) tests.
+const QUICK: usize = 4;
+const FULL: usize = 20;
 
 /// xorshift64* (Vigna 2016): a small seeded generator, so a failing schedule can be replayed.
 struct Rng(u64);
@@ -104,13 +112,23 @@ const SWEEP: &[&str] = &[
 
 #[test]
 fn interrupted_sweeps_resume_to_the_uninterrupted_table() {
+    interrupt_sweeps(interrupts_per_signal(QUICK));
+}
+
+#[test]
+#[ignore = "two minutes in debug: run with --ignored (.ci/run does)"]
+fn interrupted_sweeps_resume_to_the_uninterrupted_table_in_full() {
+    interrupt_sweeps(interrupts_per_signal(FULL));
+}
+
+fn interrupt_sweeps(count: usize) {
     let root = tempfile::tempdir().unwrap();
     let reference = reference_table(SWEEP, &root.path().join("reference"));
     let mut rng = Rng::seeded(1);
     for (signal, number) in SIGNALS {
         let out = root.path().join(format!("sig{signal}"));
         let (mut landed, mut finished) = (0, 0);
-        for k in 0..interrupts_per_signal() {
+        for k in 0..count {
             let mut resume = args(SWEEP, &out);
             resume.push("--resume".into());
             let mut child = bin()
@@ -152,22 +170,19 @@ fn interrupted_sweeps_resume_to_the_uninterrupted_table() {
         println!(
             "sweep, SIG{signal}: {} interrupts, {landed} landed mid-run, {finished} runs \
              finished first; final table identical",
-            interrupts_per_signal()
+            count
         );
-        assert!(
-            landed * 2 > interrupts_per_signal(),
-            "too few interrupts landed"
-        );
+        assert!(landed * 2 > count, "too few interrupts landed");
     }
 }
 
-/// A cheap sweep with a big table (15001 points, 4.4 MB): the linear solver is fast.
+/// A cheap sweep with a big table (5001 points, 1.5 MB): the linear solver is fast.
 const BIG: &[&str] = &[
     "sweep",
     "--set",
     "solver.method=linear",
     "--axis",
-    "command.distance=2:3.5:0.0001",
+    "command.distance=2:3.5:0.0003",
     "--threads",
     "2",
 ];
@@ -194,6 +209,16 @@ fn wait_for_table_write(child: &mut Child, dir: &Path) -> bool {
 
 #[test]
 fn interrupts_during_a_big_table_write_leave_no_partial_file() {
+    interrupt_table_writes(interrupts_per_signal(QUICK));
+}
+
+#[test]
+#[ignore = "a minute in debug: run with --ignored (.ci/run does)"]
+fn interrupts_during_a_big_table_write_leave_no_partial_file_in_full() {
+    interrupt_table_writes(interrupts_per_signal(FULL));
+}
+
+fn interrupt_table_writes(count: usize) {
     let root = tempfile::tempdir().unwrap();
     let reference = reference_table(BIG, &root.path().join("reference"));
     let mut rng = Rng::seeded(2);
@@ -201,7 +226,7 @@ fn interrupts_during_a_big_table_write_leave_no_partial_file() {
         let out = root.path().join(format!("sig{signal}"));
         let (mut landed, mut finished) = (0, 0);
         let mut k = 0;
-        while k < interrupts_per_signal() {
+        while k < count {
             let mut resume = args(BIG, &out);
             resume.push("--resume".into());
             let mut child = bin()
@@ -212,7 +237,7 @@ fn interrupts_during_a_big_table_write_leave_no_partial_file() {
                 .unwrap();
             // The first run journals every point; later ones go straight to the table.
             let writing = wait_for_table_write(&mut child, &out);
-            std::thread::sleep(Duration::from_millis(rng.between(0, 60)));
+            std::thread::sleep(Duration::from_millis(rng.between(0, 25)));
             let temporary_before = table_temporary(&out, child.id()).exists();
             send(signal, &child);
             let status = child.wait().unwrap();
@@ -249,12 +274,9 @@ fn interrupts_during_a_big_table_write_leave_no_partial_file() {
         println!(
             "big table write, SIG{signal}: {} interrupts, {landed} landed while the table \
              was being written, {finished} runs finished first; final table identical",
-            interrupts_per_signal()
+            count
         );
-        assert!(
-            landed * 2 > interrupts_per_signal(),
-            "too few interrupts landed"
-        );
+        assert!(landed * 2 > count, "too few interrupts landed");
     }
 }
 

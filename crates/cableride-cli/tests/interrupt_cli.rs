@@ -88,3 +88,95 @@ fn temporaries_of_a_killed_run_are_removed_by_the_next_run() {
     assert!(left.is_empty(), "left after the rerun: {left:?}");
     assert!(!planted.exists());
 }
+
+/// Every file of `dir` (not the temporaries), by name, with its bytes.
+fn files(dir: &Path) -> Vec<(String, Vec<u8>)> {
+    let mut out: Vec<(String, Vec<u8>)> = std::fs::read_dir(dir)
+        .map(|entries| {
+            entries
+                .map(|e| e.unwrap())
+                .filter(|e| !e.file_name().to_string_lossy().contains(".tmp-"))
+                .map(|e| {
+                    (
+                        e.file_name().to_string_lossy().into_owned(),
+                        std::fs::read(e.path()).unwrap(),
+                    )
+                })
+                .collect()
+        })
+        .unwrap_or_default();
+    out.sort();
+    out
+}
+
+/// xorshift64* (Vigna 2016), seeded by `CABLERIDE_FAULT_SEED` (default fixed).
+fn moments(count: usize, from_ms: u64, to_ms: u64) -> Vec<u64> {
+    let mut x = std::env::var("CABLERIDE_FAULT_SEED")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(0x5eed_cab1_e71d_e000_u64)
+        | 1;
+    (0..count)
+        .map(|_| {
+            x ^= x >> 12;
+            x ^= x << 25;
+            x ^= x >> 27;
+            from_ms + x.wrapping_mul(0x2545_f491_4f6c_dd1d) % (to_ms - from_ms)
+        })
+        .collect()
+}
+
+/// `count` interrupts by each of SIGINT, SIGTERM and SIGKILL at seeded moments of `reproduce`
+/// runs into one directory (each run starting over, as a user would): after every interrupt
+/// each file present is complete (byte-identical to an uninterrupted run's), SIGINT and
+/// SIGTERM leave no temporary, and a final rerun gives the uninterrupted run's files.
+fn interrupt_reproduce(count: usize) {
+    let root = tempfile::tempdir().unwrap();
+    let reference_dir = root.path().join("reference");
+    assert!(start_reproduce(&reference_dir).wait().unwrap().success());
+    let reference = files(&reference_dir);
+    for (signal, number) in [("INT", 2), ("TERM", 15), ("KILL", 9)] {
+        let dir = root.path().join(signal);
+        let mut landed = 0;
+        for (k, ms) in moments(count, 50, 3500).into_iter().enumerate() {
+            let mut child = start_reproduce(&dir);
+            std::thread::sleep(Duration::from_millis(ms));
+            send(signal, &child);
+            let status = child.wait().unwrap();
+            match (status.code(), status.signal()) {
+                (None, Some(s)) if s == number => landed += 1,
+                (Some(0), None) => {}
+                other => panic!("SIG{signal} #{k}: unexpected end {other:?}"),
+            }
+            if signal != "KILL" {
+                let left = temporaries(&dir);
+                assert!(left.is_empty(), "SIG{signal} #{k} left {left:?}");
+            }
+            for (name, bytes) in files(&dir) {
+                let expected = reference.iter().find(|(n, _)| *n == name);
+                assert!(
+                    expected.is_some_and(|(_, b)| *b == bytes),
+                    "SIG{signal} #{k}: {name} is not the complete file"
+                );
+            }
+        }
+        assert!(start_reproduce(&dir).wait().unwrap().success());
+        assert!(temporaries(&dir).is_empty());
+        assert!(files(&dir) == reference, "SIG{signal}: the rerun differs");
+        println!(
+            "reproduce, SIG{signal}: {count} interrupts, {landed} landed mid-run; rerun identical"
+        );
+        assert!(landed * 2 > count, "too few interrupts landed");
+    }
+}
+
+#[test]
+fn interrupted_reproduce_runs_leave_only_complete_files() {
+    interrupt_reproduce(2);
+}
+
+#[test]
+#[ignore = "two to three minutes in debug: run with --ignored (.ci/run does)"]
+fn interrupted_reproduce_runs_leave_only_complete_files_in_full() {
+    interrupt_reproduce(20);
+}

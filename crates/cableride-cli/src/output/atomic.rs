@@ -203,11 +203,21 @@ fn stale_pid(path: &Path, candidate: &Path) -> Option<u32> {
     digits.parse().ok()
 }
 
-/// Whether a process with this PID runs (on Linux, by `/proc`; where `/proc` is missing,
-/// every PID counts as running, so nothing of another process is ever removed).
+/// Whether a process with this PID runs (on Linux, by `/proc`; a zombie, dead but not yet
+/// reaped by its parent, does not count; where `/proc` is missing, every PID counts as
+/// running, so nothing of another process is ever removed).
 pub fn process_is_running(pid: u32) -> bool {
-    // Where /proc is missing, assume the owner may still run: never delete another's file.
-    !Path::new("/proc/self").exists() || Path::new(&format!("/proc/{pid}")).exists()
+    if !Path::new("/proc/self").exists() {
+        return true;
+    }
+    let Ok(stat) = fs::read_to_string(format!("/proc/{pid}/stat")) else {
+        return false;
+    };
+    // "PID (COMM) STATE …": COMM may hold spaces and parentheses, so look after the last ')'.
+    let state = stat
+        .rfind(')')
+        .and_then(|i| stat[i + 1..].split_whitespace().next());
+    !matches!(state, Some("Z" | "X"))
 }
 
 /// How a target path is written.
