@@ -84,7 +84,10 @@ fn leftovers(dir: &Path, lock_too: bool) -> Vec<String> {
     };
     entries
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .filter(|n| n.contains(".tmp-") || (lock_too && n.ends_with(".lock")))
+        .filter(|n| {
+            n.contains(".tmp-")
+                || (lock_too && Path::new(n).extension().is_some_and(|e| e == "lock"))
+        })
         .collect()
 }
 
@@ -128,6 +131,7 @@ fn interrupt_sweeps(count: usize) {
     for (signal, number) in SIGNALS {
         let out = root.path().join(format!("sig{signal}"));
         let (mut landed, mut finished) = (0, 0);
+        let mut journalled = Vec::new();
         for k in 0..count {
             let mut resume = args(SWEEP, &out);
             resume.push("--resume".into());
@@ -158,6 +162,8 @@ fn interrupt_sweeps(count: usize) {
             if let Ok(table) = std::fs::read(out.join("sweep.csv")) {
                 assert_eq!(table, reference, "SIG{signal} #{k}: a partial table");
             }
+            let journal = std::fs::read(out.join("sweep.journal.jsonl")).unwrap_or_default();
+            journalled.push(journal.iter().filter(|&&b| b == b'\n').count());
         }
         let mut resume = args(SWEEP, &out);
         resume.push("--resume".into());
@@ -168,9 +174,9 @@ fn interrupt_sweeps(count: usize) {
         assert!(left.is_empty(), "after the final resume: {left:?}");
         assert!(!out.join("sweep.journal.jsonl").exists());
         println!(
-            "sweep, SIG{signal}: {} interrupts, {landed} landed mid-run, {finished} runs \
-             finished first; final table identical",
-            count
+            "sweep, SIG{signal}: {count} interrupts, {landed} landed mid-run, {finished} runs \
+             finished first; journal lines after each: {journalled:?} of 1201; final table \
+             identical"
         );
         assert!(landed * 2 > count, "too few interrupts landed");
     }
@@ -272,9 +278,8 @@ fn interrupt_table_writes(count: usize) {
         let left = leftovers(&out, true);
         assert!(left.is_empty(), "after the final resume: {left:?}");
         println!(
-            "big table write, SIG{signal}: {} interrupts, {landed} landed while the table \
-             was being written, {finished} runs finished first; final table identical",
-            count
+            "big table write, SIG{signal}: {count} interrupts, {landed} landed while the table \
+             was being written, {finished} runs finished first; final table identical"
         );
         assert!(landed * 2 > count, "too few interrupts landed");
     }
@@ -600,7 +605,7 @@ fn fails_naming_the_path(args: &[String], disk: &Path, what: &str) -> String {
     let mut left = Vec::new();
     for entry in walk(disk) {
         let name = entry.file_name().unwrap().to_string_lossy().into_owned();
-        if name.contains(".tmp-") || name.ends_with(".lock") {
+        if name.contains(".tmp-") || Path::new(&name).extension().is_some_and(|e| e == "lock") {
             left.push(name);
         }
     }

@@ -109,7 +109,7 @@ fn check(reference: &[u8], journal: &[u8]) -> Result<(), String> {
     let left: Vec<String> = std::fs::read_dir(dir.path())
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .filter(|n| n.contains(".tmp-") || n.ends_with(".lock"))
+        .filter(|n| n.contains(".tmp-") || Path::new(n).extension().is_some_and(|e| e == "lock"))
         .collect();
     if left.is_empty() {
         Ok(())

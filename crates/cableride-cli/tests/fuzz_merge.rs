@@ -114,7 +114,7 @@ fn check(reference: &[u8], input: &[u8]) -> Result<(), String> {
     for (name, bytes) in unbundle(input) {
         let path = dir.path().join(&name);
         std::fs::write(&path, &bytes).map_err(|e| e.to_string())?;
-        if name.ends_with(".csv") && !shards.contains(&path) {
+        if path.extension().is_some_and(|e| e == "csv") && !shards.contains(&path) {
             shards.push(path);
         }
     }

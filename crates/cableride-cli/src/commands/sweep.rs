@@ -70,7 +70,8 @@ pub struct Args {
 enum MergeCommand {
     /// Join shard tables into the table an unsharded run writes.
     Merge {
-        /// Shard tables (sweep-shard-K-of-N.csv or .parquet), in any order.
+        /// Shard tables (sweep-shard-K-of-N.csv or .parquet), in any order, each with the
+        /// manifest its run wrote beside it (NAME.manifest.json): all N shards of one sweep.
         #[arg(required = true)]
         inputs: Vec<PathBuf>,
         /// Merged table to write: .csv, or .parquet (in builds with the parquet feature).

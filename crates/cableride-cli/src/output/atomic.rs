@@ -478,6 +478,24 @@ mod tests {
     }
 
     #[test]
+    fn a_zombie_process_counts_as_dead() {
+        assert!(process_is_running(std::process::id()));
+        // A child that has exited but is not yet waited for is a zombie: it cannot write.
+        let mut child = std::process::Command::new("true").spawn().unwrap();
+        let pid = child.id();
+        let start = std::time::Instant::now();
+        while process_is_running(pid) && start.elapsed().as_secs() < 10 {
+            std::thread::sleep(std::time::Duration::from_millis(5));
+        }
+        assert!(
+            !process_is_running(pid),
+            "the exited child still counts as running"
+        );
+        child.wait().unwrap();
+        assert!(!process_is_running(4_194_304));
+    }
+
+    #[test]
     fn temporary_names_round_trip_their_pid() {
         let path = Path::new("out/sweep.csv");
         let tmp = temporary_path_of_process(path, 1234);

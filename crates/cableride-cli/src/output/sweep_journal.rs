@@ -365,7 +365,8 @@ pub fn run_to_disk<M: SweepModel>(
     }
     drop(journal);
 
-    let (slots, check) = index_journal(&journal_path, &checker)?;
+    // Every resumed line was checked in full above; the rest this process wrote itself.
+    let (slots, check) = index_journal(&journal_path, &checker.with_depth(false))?;
     let missing = slots.iter().filter(|s| !matches!(s, Slot::Line(_))).count();
     ensure!(
         missing == 0 && check.rejected() == 0,
@@ -512,6 +513,10 @@ struct LineChecker<'a, M: SweepModel> {
     width: usize,
     /// The model's cells of a failed point's row (NaN, written as empty text).
     failed_cells: Vec<String>,
+    /// Check each line's rows against its point ([`LineChecker::consistent`]); without it,
+    /// only the checksum, the fingerprint and the point's range are checked (enough for the
+    /// lines this process wrote itself, after the resumed ones were checked in full).
+    deep: bool,
 }
 
 impl<'a, M: SweepModel> LineChecker<'a, M> {
@@ -529,6 +534,20 @@ impl<'a, M: SweepModel> LineChecker<'a, M> {
             points,
             width: 1 + sweep.axes().len() + columns + 2,
             failed_cells: vec![format_float(f64::NAN); columns],
+            deep: true,
+        }
+    }
+
+    /// The same checker, checking rows (`deep`) or not.
+    fn with_depth(&self, deep: bool) -> Self {
+        Self {
+            model: self.model,
+            sweep: self.sweep,
+            fingerprint: self.fingerprint,
+            points: self.points.clone(),
+            width: self.width,
+            failed_cells: self.failed_cells.clone(),
+            deep,
         }
     }
 
@@ -551,7 +570,8 @@ impl<'a, M: SweepModel> LineChecker<'a, M> {
         if entry.sweep != self.fingerprint {
             return Verdict::Foreign;
         }
-        if self.consistent(&entry) {
+        let in_range = self.points.contains(&entry.point);
+        if in_range && (!self.deep || self.consistent(&entry)) {
             Verdict::Trusted(entry.point, crc)
         } else {
             Verdict::Inconsistent
@@ -1324,7 +1344,8 @@ mod tests {
         let s = sweep();
         // Line 7 holds point 7: x = 0.25, a = 7, rows y = 0.4375 and 0.4375 / 3. A flipped
         // bit: '3' (0x33) ^ 0x04 = '7'.
-        let cases: Vec<(&str, Box<dyn Fn(String) -> String>, JournalCheck)> = vec![
+        type Corrupt = Box<dyn Fn(String) -> String>;
+        let cases: Vec<(&str, Corrupt, JournalCheck)> = vec![
             (
                 "a flipped bit in a cell",
                 Box::new(|j| edit_line(&j, 7, |l| l.replacen("0.4375", "0.4775", 1))),
@@ -1501,7 +1522,7 @@ mod tests {
             let out = dir.path().join("short.csv");
             let subset = [shards[given[0]].clone(), shards[given[1]].clone()];
             let err = merge(&subset, &out).unwrap_err().to_string();
-            assert!(err.contains(&format!("1 of the 3 shards")), "{err}");
+            assert!(err.contains("1 of the 3 shards"), "{err}");
             assert!(err.contains(missing), "{err}");
             assert!(!out.exists());
         }

@@ -47,10 +47,10 @@ fn env_or<T: std::str::FromStr>(name: &str, default: T) -> T {
 /// code under test syncs what it writes and a disk sync costs milliseconds.
 pub fn scratch_dir() -> tempfile::TempDir {
     let shm = Path::new("/dev/shm");
-    if shm.is_dir() {
-        if let Ok(dir) = tempfile::tempdir_in(shm) {
-            return dir;
-        }
+    if shm.is_dir()
+        && let Ok(dir) = tempfile::tempdir_in(shm)
+    {
+        return dir;
     }
     tempfile::tempdir().unwrap()
 }

@@ -99,3 +99,30 @@ impl SweepModel for RideSweep {
         ]
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn expected_records_match_the_runs_simulate_makes() {
+        // The reference is the model itself: the count it promises must be the count a run
+        // gives, for every combination of shaper kind and comparison.
+        for (kind, compare) in [("zv", true), ("zv", false), ("none", true), ("none", false)] {
+            let mut s = Scenario::default();
+            s.set("solver.method", "linear").unwrap();
+            s.set("shaper.kind", kind).unwrap();
+            s.set("shaper.compare_unshaped", &compare.to_string())
+                .unwrap();
+            let runs = RideSweep.run(&s).unwrap().len();
+            assert_eq!(
+                RideSweep.expected_records(&s),
+                Some(runs),
+                "{kind} {compare}"
+            );
+        }
+        let mut s = Scenario::default();
+        s.shaper.kind = "no-such-shaper".into();
+        assert_eq!(RideSweep.expected_records(&s), None);
+    }
+}
