@@ -735,6 +735,17 @@ fn a_full_disk_is_an_error_naming_the_file_and_the_journal_survives() {
             ],
         ),
         (
+            "cable response --out",
+            vec![
+                "cable".into(),
+                "response".into(),
+                "--model".into(),
+                "beam".into(),
+                "--out".into(),
+                d("beam.csv"),
+            ],
+        ),
+        (
             "catenary --plot svg",
             vec![
                 "catenary".into(),

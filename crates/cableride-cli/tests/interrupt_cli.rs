@@ -2,7 +2,10 @@
 //! temporary files of unfinished writes; a SIGKILL's leftovers are removed by the next run.
 //!
 //! `reproduce --only ride` writes 26 files (CSV, PNG, SVG, report), most of its run time is
-//! spent inside those writes, so interrupts at spread-out times land inside one of them.
+//! spent inside those writes, so interrupts at spread-out times land inside one of them. After
+//! each interrupt every file present must be the uninterrupted run's, byte for byte. The
+//! `#[ignore]`d `*_in_full` test does 20 interrupts by each of SIGINT, SIGTERM and SIGKILL at
+//! seeded moments (`cargo test -p cableride-cli --test interrupt_cli -- --ignored`).
 
 use std::os::unix::process::ExitStatusExt;
 use std::path::Path;
@@ -41,6 +44,15 @@ fn temporaries(dir: &Path) -> Vec<String> {
 
 #[test]
 fn sigint_and_sigterm_leave_no_temporaries() {
+    // What every file must be if it exists at all: the uninterrupted run's.
+    let reference_dir = tempfile::tempdir().unwrap();
+    assert!(
+        start_reproduce(reference_dir.path())
+            .wait()
+            .unwrap()
+            .success()
+    );
+    let reference = files(reference_dir.path());
     let mut interrupted = 0;
     // Signal numbers on Linux: SIGINT 2, SIGTERM 15.
     for (k, (signal, number)) in [("INT", 2), ("TERM", 15)]
@@ -62,6 +74,13 @@ fn sigint_and_sigterm_leave_no_temporaries() {
         }
         let left = temporaries(dir.path());
         assert!(left.is_empty(), "SIG{signal} #{k} left {left:?}");
+        for (name, bytes) in files(dir.path()) {
+            let expected = reference.iter().find(|(n, _)| *n == name);
+            assert!(
+                expected.is_some_and(|(_, b)| *b == bytes),
+                "SIG{signal} #{k}: {name} is not the complete file"
+            );
+        }
     }
     // Otherwise every run finished before its signal and nothing was tested.
     assert!(
@@ -168,11 +187,6 @@ fn interrupt_reproduce(count: usize) {
         );
         assert!(landed * 2 > count, "too few interrupts landed");
     }
-}
-
-#[test]
-fn interrupted_reproduce_runs_leave_only_complete_files() {
-    interrupt_reproduce(2);
 }
 
 #[test]

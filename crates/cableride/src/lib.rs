@@ -18,6 +18,7 @@
 //! | the linear closed form of a ride's residual | [`robot::linear`] |
 //! | a whole scenario (TOML or defaults + dotted keys), unshaped vs shaped | [`scenario::Scenario`], [`scenario::simulate`] |
 //! | a grid of scenario keys, in parallel, typed records | [`sweep::Sweep`], [`scenario::RideSweep`], [`scenario::SweepFile`] |
+//! | check a stored sweep point against its model (its scenario, its row count) | [`sweep::Sweep::scenario_at`], [`sweep::SweepModel::expected_records`] |
 //! | integrators (DOP853, DP5(4), RK4; fixed- and slice-sized states) | [`ode::integrate`], [`ode::rk4`] |
 //! | root finding, quadrature, damped single-degree closed forms | [`numerics`] |
 //! | what went wrong | [`Error`](enum@Error): one enum, variants carry names, values and ranges |
