@@ -163,7 +163,7 @@ fn interrupt_sweeps(count: usize) {
                 assert_eq!(table, reference, "SIG{signal} #{k}: a partial table");
             }
             let journal = std::fs::read(out.join("sweep.journal.jsonl")).unwrap_or_default();
-            journalled.push(journal.iter().filter(|&&b| b == b'\n').count());
+            journalled.push(journal.split(|&b| b == b'\n').count() - 1);
         }
         let mut resume = args(SWEEP, &out);
         resume.push("--resume".into());
