@@ -812,3 +812,89 @@ fn two_sweeps_into_one_directory_the_second_is_refused() {
     );
     assert!(!lock.exists());
 }
+
+/// Runs shard `k`/`n` of `sweep` (plus `extra` flags) into `dir`; returns its table.
+fn shard(sweep: &[&str], extra: &[&str], dir: &Path, k: usize, n: usize) -> String {
+    let mut a = args(sweep, dir);
+    a.extend(extra.iter().map(|s| (*s).to_owned()));
+    a.extend(["--shard".into(), format!("{k}/{n}")]);
+    let o = run(&a);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    dir.join(format!("sweep-shard-{k}-of-{n}.csv"))
+        .to_str()
+        .unwrap()
+        .to_owned()
+}
+
+fn merge_args(shards: &[&String], out: &Path) -> Vec<String> {
+    let mut a: Vec<String> = vec!["sweep".into(), "merge".into()];
+    a.extend(shards.iter().map(|s| (*s).clone()));
+    a.extend(["--out".into(), out.to_str().unwrap().to_owned()]);
+    a
+}
+
+#[test]
+fn merge_refuses_shards_of_other_sweeps_missing_shards_and_changed_tables() {
+    let root = tempfile::tempdir().unwrap();
+    let reference = reference_table(SMALL, &root.path().join("reference"));
+    let d = root.path().join("shards");
+    let s: Vec<String> = (1..=4).map(|k| shard(SMALL, &[], &d, k, 4)).collect();
+    let out = root.path().join("merged.csv");
+    // All four, in any order: the unsharded table.
+    let o = run(&merge_args(&[&s[2], &s[0], &s[3], &s[1]], &out));
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert_eq!(std::fs::read(&out).unwrap(), reference);
+    std::fs::remove_file(&out).unwrap();
+
+    let refused = |shards: &[&String], needles: &[&str]| {
+        let o = run(&merge_args(shards, &out));
+        let stderr = text(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{stderr}");
+        for needle in needles {
+            assert!(stderr.contains(needle), "{needle:?} not in: {stderr}");
+        }
+        assert!(!out.exists(), "a refused merge wrote {}", out.display());
+        stderr.lines().next().unwrap_or("").to_owned()
+    };
+    // The first, a middle and the last shard left out, each named.
+    refused(
+        &[&s[1], &s[2], &s[3]],
+        &["1 of the 4 shards", "1/4 (sweep-shard-1-of-4)"],
+    );
+    refused(&[&s[0], &s[1], &s[3]], &["3/4 (sweep-shard-3-of-4)"]);
+    refused(&[&s[0], &s[1], &s[2]], &["4/4 (sweep-shard-4-of-4)"]);
+    refused(&[&s[0], &s[3]], &["2 of the 4 shards", "2/4", "3/4"]);
+    refused(
+        &[&s[0], &s[1], &s[1], &s[2], &s[3]],
+        &["shard 2/4 is given twice"],
+    );
+    // Shards of other sweeps: another shaper, other axis values; named with their sweep.
+    let zvd = shard(
+        SMALL,
+        &["--set", "shaper.kind=zvd"],
+        &root.path().join("zvd"),
+        2,
+        4,
+    );
+    refused(&[&s[0], &zvd, &s[2], &s[3]], &["2 different sweeps", &zvd]);
+    let mut other_axes = SMALL.to_vec();
+    other_axes[2] = "command.distance=2:3.5:0.1";
+    let axes = shard(&other_axes, &[], &root.path().join("axes"), 4, 4);
+    refused(&[&s[0], &s[1], &s[2], &axes], &["different sweeps", &axes]);
+    // A shard of another split of the same sweep.
+    let half = shard(SMALL, &[], &root.path().join("halves"), 2, 2);
+    refused(&[&s[0], &s[1], &half], &["shards of one split only"]);
+    // A cell changed after the shard run wrote the table.
+    let table = std::fs::read_to_string(&s[1]).unwrap();
+    let changed = table.replacen("0.47", "0.48", 1);
+    assert_ne!(changed, table);
+    std::fs::write(&s[1], changed).unwrap();
+    refused(
+        &[&s[0], &s[1], &s[2], &s[3]],
+        &["changed after its shard run wrote it", &s[1]],
+    );
+    std::fs::write(&s[1], table).unwrap();
+    // A table without its manifest (an older shard, or copied alone).
+    std::fs::remove_file(format!("{}.manifest.json", s[3])).unwrap();
+    refused(&[&s[0], &s[1], &s[2], &s[3]], &["no shard manifest", &s[3]]);
+}
