@@ -1492,6 +1492,34 @@ mod tests {
     }
 
     #[test]
+    fn journal_checksums_are_the_standard_crc32() {
+        // The published check value of CRC-32 (IEEE 802.3: reflected, init and xorout
+        // 0xFFFFFFFF) over the ASCII digits "123456789" is 0xCBF43926 (Greg Cook's "Catalogue
+        // of parametrised CRC algorithms", entry CRC-32/ISO-HDLC). Pinned so that journals
+        // written by one build stay readable by the next.
+        assert_eq!(crc32fast::hash(b"123456789"), 0xcbf4_3926);
+        let line = encode_journal_line("fp", 3, &[vec!["3".into(), "x".into()]]);
+        let json = r#"{"sweep":"fp","point":3,"rows":[["3","x"]]}"#;
+        assert_eq!(
+            line,
+            format!("{:08x}\t{json}\n", crc32fast::hash(json.as_bytes()))
+        );
+        assert_eq!(
+            split_checksum(line.trim_end().as_bytes()),
+            Some((crc32fast::hash(json.as_bytes()), json.as_bytes()))
+        );
+        for bad in [
+            "",
+            "cbf43926",
+            "CBF43926\t{}",
+            "cbf4392g\t{}",
+            "cbf43926 {}",
+        ] {
+            assert_eq!(split_checksum(bad.as_bytes()), None, "{bad:?}");
+        }
+    }
+
+    #[test]
     fn resume_refuses_another_sweeps_journal() {
         let dir = tempfile::tempdir().unwrap();
         let s = sweep();
