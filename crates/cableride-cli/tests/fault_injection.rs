@@ -667,6 +667,22 @@ fn a_full_disk_is_an_error_naming_the_file_and_the_journal_survives() {
         journal,
         "the journal must survive a failed table write"
     );
+    // A damaged journal is rewritten with its trusted lines first: no room for that either.
+    disk.free();
+    let damaged = journal.replacen("\"ok\"", "\"ok \"", 1);
+    std::fs::write(out.join("sweep.journal.jsonl"), &damaged).unwrap();
+    disk.fill(1);
+    seen.push(format!(
+        "journal compaction: {}",
+        fails_naming_the_path(&resume, disk.path(), "journal compaction")
+    ));
+    assert_eq!(
+        std::fs::read_to_string(out.join("sweep.journal.jsonl")).unwrap(),
+        damaged,
+        "the journal must survive a failed compaction"
+    );
+    disk.free();
+    std::fs::write(out.join("sweep.journal.jsonl"), &journal).unwrap();
     // Room again: the resumed table is the uninterrupted one.
     disk.free();
     let o = run(&resume);
