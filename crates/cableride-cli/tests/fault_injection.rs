@@ -126,7 +126,11 @@ fn interrupted_sweeps_resume_to_the_uninterrupted_table_in_full() {
 
 fn interrupt_sweeps(count: usize) {
     let root = tempfile::tempdir().unwrap();
+    let started = Instant::now();
     let reference = reference_table(SWEEP, &root.path().join("reference"));
+    // Moments scaled to this machine: a resumed run is cut after 1/20 to 1/3 of a whole run,
+    // so that several interrupts fall into each pass over the sweep.
+    let whole = (started.elapsed().as_millis() as u64).max(60);
     let mut rng = Rng::seeded(1);
     for (signal, number) in SIGNALS {
         let out = root.path().join(format!("sig{signal}"));
@@ -141,7 +145,7 @@ fn interrupt_sweeps(count: usize) {
                 .stderr(Stdio::null())
                 .spawn()
                 .unwrap();
-            std::thread::sleep(Duration::from_millis(rng.between(20, 400)));
+            std::thread::sleep(Duration::from_millis(rng.between(whole / 20, whole / 3)));
             send(signal, &child);
             let status = child.wait().unwrap();
             match (status.code(), status.signal()) {
@@ -198,6 +202,26 @@ fn table_temporary(dir: &Path, pid: u32) -> PathBuf {
     dir.join(format!(".sweep.csv.tmp-{pid}.csv"))
 }
 
+/// The table of an uninterrupted run, and how long its table write took (from the temporary's
+/// appearance to the table's, polled every millisecond).
+fn reference_with_write_time(sweep: &[&str], dir: &Path) -> (Vec<u8>, Duration) {
+    let mut child = bin()
+        .args(args(sweep, dir))
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    assert!(wait_for_table_write(&mut child, dir), "no table write seen");
+    let began = Instant::now();
+    while !dir.join("sweep.csv").exists() {
+        std::thread::sleep(Duration::from_millis(1));
+    }
+    let write = began.elapsed();
+    assert!(child.wait().unwrap().success());
+    println!("table write of the reference run: {write:?}");
+    (std::fs::read(dir.join("sweep.csv")).unwrap(), write)
+}
+
 /// Waits (up to a minute) until the run writes its table; false if it ended first.
 fn wait_for_table_write(child: &mut Child, dir: &Path) -> bool {
     let start = Instant::now();
@@ -226,7 +250,11 @@ fn interrupts_during_a_big_table_write_leave_no_partial_file_in_full() {
 
 fn interrupt_table_writes(count: usize) {
     let root = tempfile::tempdir().unwrap();
-    let reference = reference_table(BIG, &root.path().join("reference"));
+    let reference_dir = root.path().join("reference");
+    let (reference, write) = reference_with_write_time(BIG, &reference_dir);
+    // Moments scaled to this machine: within the first eighth of the reference run's table
+    // write (which a busy machine makes several times longer than a quiet one's).
+    let window = (write.as_millis() as u64 / 8).max(2);
     let mut rng = Rng::seeded(2);
     for (signal, number) in SIGNALS {
         let out = root.path().join(format!("sig{signal}"));
@@ -243,7 +271,7 @@ fn interrupt_table_writes(count: usize) {
                 .unwrap();
             // The first run journals every point; later ones go straight to the table.
             let writing = wait_for_table_write(&mut child, &out);
-            std::thread::sleep(Duration::from_millis(rng.between(0, 25)));
+            std::thread::sleep(Duration::from_millis(rng.between(0, window)));
             let temporary_before = table_temporary(&out, child.id()).exists();
             send(signal, &child);
             let status = child.wait().unwrap();

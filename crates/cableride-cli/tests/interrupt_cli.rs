@@ -152,12 +152,18 @@ fn moments(count: usize, from_ms: u64, to_ms: u64) -> Vec<u64> {
 fn interrupt_reproduce(count: usize) {
     let root = tempfile::tempdir().unwrap();
     let reference_dir = root.path().join("reference");
+    let started = std::time::Instant::now();
     assert!(start_reproduce(&reference_dir).wait().unwrap().success());
+    // Moments scaled to this machine: from 2 % to 95 % of an uninterrupted run.
+    let whole = (started.elapsed().as_millis() as u64).max(100);
     let reference = files(&reference_dir);
     for (signal, number) in [("INT", 2), ("TERM", 15), ("KILL", 9)] {
         let dir = root.path().join(signal);
         let mut landed = 0;
-        for (k, ms) in moments(count, 50, 3500).into_iter().enumerate() {
+        for (k, ms) in moments(count, whole / 50, whole * 19 / 20)
+            .into_iter()
+            .enumerate()
+        {
             let mut child = start_reproduce(&dir);
             std::thread::sleep(Duration::from_millis(ms));
             send(signal, &child);
