@@ -244,6 +244,98 @@ pub enum Error {
         /// What is wrong.
         reason: &'static str,
     },
+    // ---- identification (issue 16) ---------------------------------------------------------
+    /// A record's time and signal columns differ in length.
+    #[error("the record's columns differ in length: {times} times, {values} values")]
+    RecordLengthMismatch {
+        /// Number of times.
+        times: usize,
+        /// Number of values.
+        values: usize,
+    },
+    /// A record (or its fit window) with too few samples.
+    #[error("{samples} samples, fewer than the {minimum} an identification needs")]
+    RecordTooShort {
+        /// Samples available.
+        samples: usize,
+        /// Required minimum.
+        minimum: usize,
+    },
+    /// A NaN or infinite value in a record.
+    #[error("{column} value {value} at sample {sample} is not finite")]
+    RecordNotFinite {
+        /// Which column.
+        column: crate::identify::RecordColumn,
+        /// 0-based sample index.
+        sample: usize,
+        /// The value.
+        value: f64,
+    },
+    /// Times that do not strictly increase (a duplicate or a step back).
+    #[error("time {time_s} s at sample {sample} does not increase (previous {previous_s} s)")]
+    RecordTimeNotIncreasing {
+        /// 0-based sample index.
+        sample: usize,
+        /// Time of the sample before, s.
+        previous_s: f64,
+        /// This sample's time, s.
+        time_s: f64,
+    },
+    /// A fit window not inside the record (or empty).
+    #[error(
+        "window [{from_s}, {to_s}] s is outside the record [{record_start_s}, {record_end_s}] s \
+         or empty"
+    )]
+    WindowOutsideRecord {
+        /// Window start, s.
+        from_s: f64,
+        /// Window end, s.
+        to_s: f64,
+        /// First time of the record, s.
+        record_start_s: f64,
+        /// Last time of the record, s.
+        record_end_s: f64,
+    },
+    /// The motion column moves until the record's end: no free decay to fit.
+    #[error("the motion column still moves at the record's end ({end_s} s): no free decay to fit")]
+    MotionNeverStops {
+        /// Record end, s.
+        end_s: f64,
+    },
+    /// No oscillation stands above the record's noise.
+    #[error(
+        "no oscillation above the noise (noise floor {noise_std}, {samples} samples): nothing to \
+         identify"
+    )]
+    NoOscillation {
+        /// Samples in the window.
+        samples: usize,
+        /// Noise standard deviation, signal unit.
+        noise_std: f64,
+    },
+    /// Fewer oscillatory modes found than requested.
+    #[error("{requested} modes requested, the record shows {found} above its noise")]
+    TooFewModes {
+        /// Requested modes.
+        requested: usize,
+        /// Modes found.
+        found: usize,
+    },
+    /// A key to fit outside `[robot]` (only those change the rocking frequency).
+    #[error(
+        "{key} does not change the model's rocking frequency: fit one of robot.m_t, \
+         robot.m_act, robot.l_up, robot.l_low, robot.l_act, robot.pulley_inertia, robot.gravity"
+    )]
+    FitKeyNotRobot {
+        /// The key.
+        key: String,
+    },
+    /// No valid value of the key in the searched range.
+    #[error("no valid value of {key} in [10⁻³, 10³] × its scale reproduces the frequency")]
+    FitKeyNoSolution {
+        /// The key.
+        key: String,
+    },
 }
 
 /// A named input outside its allowed domain. `name` is the parameter's name as the library

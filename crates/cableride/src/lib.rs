@@ -20,6 +20,10 @@
 //! | a grid of scenario keys, in parallel, typed records | [`sweep::Sweep`], [`scenario::RideSweep`], [`scenario::SweepFile`] |
 //! | integrators (DOP853, DP5(4), RK4; fixed- and slice-sized states) | [`ode::integrate`], [`ode::rk4`] |
 //! | root finding, quadrature, damped single-degree closed forms | [`numerics`] |
+//! | rocking frequency and damping with 95 % intervals from a measured record (matrix pencil + Levenberg–Marquardt, CRB, warnings) | [`identify::identify`], [`identify::select_window`], [`identify::IdentifyOptions`] |
+//! | a Welch spectrum and its peak, refusing unresolved damping | [`identify::welch_psd`], [`identify::spectrum_peak`] |
+//! | seeded synthetic records, IMU noise on a simulated ride | [`identify::synthetic`] |
+//! | the scenario key that reproduces identified frequencies; the shaper for the identified interval | [`identify::calibrate`] |
 //! | what went wrong | [`Error`](enum@Error): one enum, variants carry names, values and ranges |
 //!
 //! Conventions (see `docs/conventions.md`): SI units inside (m, s, kg, N, rad); world frame x
@@ -31,6 +35,7 @@
 
 pub mod cable;
 pub mod error;
+pub mod identify;
 pub mod numerics;
 pub mod ode;
 pub mod reference;
