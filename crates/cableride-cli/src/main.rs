@@ -30,6 +30,9 @@ enum Command {
     Sweep(commands::sweep::Args),
     /// Regenerate the thesis's figures (CSV, PNG, SVG) with a report of claims vs our numbers.
     Reproduce(commands::reproduce::Args),
+    /// Rocking frequency and damping with 95 % intervals from a measured record; the shaper
+    /// that follows; calibrating a scenario key.
+    Identify(Box<commands::identify::Args>),
 }
 
 fn main() -> ExitCode {
@@ -57,6 +60,7 @@ fn main() -> ExitCode {
         Command::Shaper(a) => commands::shaper::run(a),
         Command::Sweep(a) => commands::sweep::run(a),
         Command::Reproduce(a) => commands::reproduce::run(a),
+        Command::Identify(a) => commands::identify::run(*a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -33,6 +33,44 @@ pub struct Args {
     /// Print the resolved scenario (every key, defaults filled in) as TOML and exit.
     #[arg(long)]
     dump_scenario: bool,
+    /// Write what an IMU would log on the ride into this CSV (time_s, theta_deg,
+    /// theta_rate_deg_per_s, command_velocity_m_per_s), for `cableride identify`.
+    #[arg(long, value_name = "OUT.csv")]
+    record: Option<PathBuf>,
+    #[command(flatten)]
+    imu: RecordArgs,
+}
+
+/// Flags of `simulate --record` (the synthetic IMU log).
+#[derive(clap::Args, Debug)]
+pub struct RecordArgs {
+    /// White-noise standard deviation of the angle column, deg.
+    #[arg(long, default_value_t = 0.0, requires = "record")]
+    noise_deg: f64,
+    /// White-noise standard deviation of the rate column, deg/s (default: --noise-deg's number).
+    #[arg(long, requires = "record")]
+    rate_noise_deg_per_s: Option<f64>,
+    /// Sampling rate of the record, Hz.
+    #[arg(long, default_value_t = 100.0, requires = "record")]
+    sample_rate_hz: f64,
+    /// Seed of the noise (the same seed gives the same record).
+    #[arg(long, default_value_t = 1, requires = "record")]
+    seed: u64,
+    /// Constant bias of the angle column, deg.
+    #[arg(long, default_value_t = 0.0, requires = "record")]
+    bias_deg: f64,
+    /// Drift of the angle column, deg/s.
+    #[arg(long, default_value_t = 0.0, requires = "record")]
+    drift_deg_per_s: f64,
+    /// Constant bias of the rate column (gyro offset), deg/s.
+    #[arg(long, default_value_t = 0.0, requires = "record")]
+    rate_bias_deg_per_s: f64,
+    /// Free decay recorded after the ride ends, s (sets solver.residual_window_periods).
+    #[arg(long, default_value_t = 15.0, requires = "record")]
+    decay_s: f64,
+    /// Which run to record: `unshaped` (default when compared) or `shaped`.
+    #[arg(long, requires = "record")]
+    record_run: Option<String>,
 }
 
 /// Runs `cableride simulate`.
@@ -50,6 +88,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     if args.out.is_some() && scenario.solver.sample_interval == 0.0 {
         scenario.solver.sample_interval = DEFAULT_SAMPLE_INTERVAL_S;
     }
+    if args.record.is_some() {
+        prepare_record(&mut scenario, &args.imu)?;
+    }
     let resolved = scenario.resolve()?;
     if args.dump_scenario {
         return emit(&dump(&resolved)?);
@@ -63,7 +104,81 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     if let Some(dir) = &args.out {
         write_outputs(dir, &result)?;
     }
+    if let Some(path) = &args.record {
+        write_record(path, &result, &args.imu)?;
+    }
     Ok(())
+}
+
+/// Checks the record flags and sets the sampling and the free-decay length.
+fn prepare_record(scenario: &mut Scenario, imu: &RecordArgs) -> anyhow::Result<()> {
+    let f = imu.sample_rate_hz;
+    if !(f.is_finite() && f > 0.0 && f <= 1e5) {
+        anyhow::bail!("--sample-rate-hz = {f} Hz is outside (0, 100000]");
+    }
+    for (flag, v) in [
+        ("--noise-deg", imu.noise_deg),
+        ("--rate-noise-deg-per-s", imu.rate_noise_deg_per_s.unwrap_or(0.0)),
+    ] {
+        if !(v.is_finite() && v >= 0.0) {
+            anyhow::bail!("{flag} = {v} is outside [0, ∞)");
+        }
+    }
+    for (flag, v) in [
+        ("--bias-deg", imu.bias_deg),
+        ("--drift-deg-per-s", imu.drift_deg_per_s),
+        ("--rate-bias-deg-per-s", imu.rate_bias_deg_per_s),
+    ] {
+        if !v.is_finite() {
+            anyhow::bail!("{flag} = {v} is not finite");
+        }
+    }
+    if !(imu.decay_s.is_finite() && imu.decay_s >= 0.0 && imu.decay_s <= 3600.0) {
+        anyhow::bail!("--decay-s = {} s is outside [0, 3600]", imu.decay_s);
+    }
+    if let Some(run) = &imu.record_run
+        && run != "unshaped"
+        && run != "shaped"
+    {
+        anyhow::bail!("--record-run = {run} is not a run; expected unshaped or shaped");
+    }
+    scenario.solver.sample_interval = 1.0 / f;
+    let r = scenario.robot;
+    r.validate().map_err(|e| crate::args::flag_error(e.prefixed("robot.")))?;
+    let periods = imu.decay_s * r.natural_frequency_hz(r.l_act);
+    scenario.solver.residual_window_periods = scenario.solver.residual_window_periods.max(periods);
+    Ok(())
+}
+
+fn write_record(path: &Path, result: &RideResult, imu: &RecordArgs) -> anyhow::Result<()> {
+    let want_shaped = imu.record_run.as_deref() == Some("shaped");
+    let run = result
+        .runs
+        .iter()
+        .find(|r| r.shaper.is_some() == want_shaped)
+        .or_else(|| result.runs.first())
+        .context("the scenario has no run to record")?;
+    let ts = run
+        .series
+        .as_ref()
+        .context("the run has no time series (solver.method = \"linear\" records nothing)")?;
+    let noise = cableride::identify::synthetic::ImuNoise {
+        angle_noise_rad: imu.noise_deg.to_radians(),
+        rate_noise_rad_per_s: imu.rate_noise_deg_per_s.unwrap_or(imu.noise_deg).to_radians(),
+        angle_bias_rad: imu.bias_deg.to_radians(),
+        angle_drift_rad_per_s: imu.drift_deg_per_s.to_radians(),
+        rate_bias_rad_per_s: imu.rate_bias_deg_per_s.to_radians(),
+        seed: imu.seed,
+    };
+    let (angle, rate) =
+        cableride::identify::synthetic::imu_record(&ts.time, &ts.theta, &ts.theta_rate, &noise);
+    let deg = |v: &[f64]| v.iter().map(|x| x.to_degrees()).collect::<Vec<_>>();
+    Table::new()
+        .with_f64("time_s", "s", ts.time.clone())
+        .with_f64("theta_deg", "deg", deg(&angle))
+        .with_f64("theta_rate_deg_per_s", "deg/s", deg(&rate))
+        .with_f64("command_velocity_m_per_s", "m/s", ts.command_velocity.clone())
+        .write_csv(path)
 }
 
 fn dump(resolved: &ResolvedScenario) -> anyhow::Result<String> {
