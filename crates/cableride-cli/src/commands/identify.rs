@@ -67,7 +67,7 @@ pub struct Args {
     #[arg(long, default_value = "fit")]
     method: String,
     /// Welch segment length for --method spectrum, s (rounded down to a power-of-two count of
-    /// samples; default: a quarter of the window).
+    /// samples; default: half the window, i.e. at least three overlapping segments).
     #[arg(long)]
     segment_s: Option<f64>,
     /// Draw data, fit and residual into this file (.png or .svg; first record).
@@ -513,11 +513,11 @@ fn run_spectrum(args: &Args) -> anyhow::Result<()> {
     let seg_samples = match args.segment_s {
         Some(s) if s.is_finite() && s > 0.0 => (s * fs) as usize,
         Some(s) => bail!("--segment-s = {s} s is outside (0, ∞)"),
-        None => t.len() / 4,
+        None => t.len() / 2,
     };
     let seg = if seg_samples >= 8 { 1usize << seg_samples.ilog2() } else { seg_samples };
     let psd = identify::welch_psd(&y, fs, seg).map_err(lib_flag_error)?;
-    let est = identify::spectrum_peak(&psd, 2.0 * psd.bin_width_hz).map_err(|e| anyhow!("{}: {e}", file.display()))?;
+    let est = identify::spectrum_peak(&psd, 0.5 * psd.bin_width_hz).map_err(|e| anyhow!("{}: {e}", file.display()))?;
     let refusal = "the peak is narrower than 4 bins: the bins are too wide for this mode's \
                    half-power bandwidth, so no damping is reported (record longer or use --method fit on a free decay)";
     if args.json {

@@ -144,11 +144,14 @@ pub(crate) fn pencil(y: &[f64], dt: f64, noise: f64, tau0: f64) -> PencilResult 
         let omega = sigma.hypot(omega_d);
         let f = omega / (2.0 * PI);
         let zeta = sigma / omega;
-        if f > 0.0 && f < 0.9 * nyquist && zeta > -0.2 && zeta < 0.9 {
+        // Below half a cycle in the record, or damped out within a cycle (ζ ≥ 0.5), a pole is
+        // the trend's, not a mode's.
+        let duration = dt * (n - 1) as f64;
+        if f * duration >= 0.5 && f < 0.9 * nyquist && zeta > -0.2 && zeta < 0.5 {
             candidates.push((f, zeta));
         }
     }
-    let modes = amplitudes(&yd, dt, &candidates, tau0);
+    let modes = amplitudes(&yd, dt, &candidates, tau0, dt * (n - 1) as f64);
     PencilResult { modes, order }
 }
 
@@ -168,8 +171,15 @@ fn line_fit(y: &[f64]) -> (f64, f64) {
 }
 
 /// Cosine/sine coefficients of each candidate pole by linear least squares (with an offset
-/// and a drift column), moved to τ = `tau0`, sorted by amplitude.
-fn amplitudes(y: &[f64], dt: f64, candidates: &[(f64, f64)], tau0: f64) -> Vec<PencilMode> {
+/// and a drift column), moved to τ = `tau0`, sorted by their energy over `duration` (s): a
+/// heavily damped pole can have a large start amplitude and little else.
+fn amplitudes(
+    y: &[f64],
+    dt: f64,
+    candidates: &[(f64, f64)],
+    tau0: f64,
+    duration: f64,
+) -> Vec<PencilMode> {
     if candidates.is_empty() {
         return Vec::new();
     }
@@ -219,6 +229,15 @@ fn amplitudes(y: &[f64], dt: f64, candidates: &[(f64, f64)], tau0: f64) -> Vec<P
             }
         })
         .collect();
-    modes.sort_by(|x, y| y.amplitude().total_cmp(&x.amplitude()));
+    let energy = |m: &PencilMode| {
+        let sigma = m.damping * 2.0 * PI * m.frequency_hz;
+        let decay = if (sigma * duration).abs() < 1e-9 {
+            duration
+        } else {
+            (1.0 - (-2.0 * sigma * duration).exp()) / (2.0 * sigma)
+        };
+        m.amplitude().powi(2) * decay
+    };
+    modes.sort_by(|x, y| energy(y).total_cmp(&energy(x)));
     modes
 }
