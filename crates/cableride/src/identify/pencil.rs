@@ -8,8 +8,9 @@ use core::f64::consts::PI;
 use nalgebra::{DMatrix, DVector};
 
 /// Largest number of samples handed to the pencil (block averages beyond that): keeps the
-/// SVD small (≈ 160 × 81) whatever the sampling rate.
-const PENCIL_SAMPLES: usize = 240;
+/// SVD small (≈ 107 × 54) whatever the sampling rate: 240 samples took 5.0 ms per
+/// identification, 160 take 2.4 ms (docs/performance.md).
+const PENCIL_SAMPLES: usize = 160;
 /// Largest model order (poles) the pencil keeps.
 const MAX_ORDER: usize = 12;
 
