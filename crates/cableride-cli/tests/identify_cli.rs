@@ -38,24 +38,54 @@ fn chain_simulate_record_identify_recommend() {
     let scenario = dir.path().join("ride.toml");
     std::fs::write(&scenario, "[robot]\ndamping_ratio = 0.03\n").unwrap();
     let o = cableride(&[
-        "simulate", path_str(&scenario), "--record", path_str(&rec), "--noise-deg", "0.05",
-        "--sample-rate-hz", "100", "--seed", "7", "--bias-deg", "0.2", "--drift-deg-per-s", "0.001",
+        "simulate",
+        path_str(&scenario),
+        "--record",
+        path_str(&rec),
+        "--noise-deg",
+        "0.05",
+        "--sample-rate-hz",
+        "100",
+        "--seed",
+        "7",
+        "--bias-deg",
+        "0.2",
+        "--drift-deg-per-s",
+        "0.001",
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let v = json(&[
-        "identify", path_str(&rec), "--signal-column", "theta_deg",
-        "--motion-column", "command_velocity_m_per_s", "--recommend",
-        "--scenario", path_str(&scenario), "--json",
+        "identify",
+        path_str(&rec),
+        "--signal-column",
+        "theta_deg",
+        "--motion-column",
+        "command_velocity_m_per_s",
+        "--recommend",
+        "--scenario",
+        path_str(&scenario),
+        "--json",
     ]);
     let z = v["damping_ratio"].as_f64().unwrap();
     assert!((z - 0.03).abs() < 0.003, "{v}");
-    let ratio = v["scenario_check"]["shaped_over_unshaped"].as_f64().unwrap();
+    let ratio = v["scenario_check"]["shaped_over_unshaped"]
+        .as_f64()
+        .unwrap();
     assert!(ratio <= 0.05, "{v}");
-    assert!(v["recommend"]["recommended"]["meets_tolerance"].as_bool().unwrap());
+    assert!(
+        v["recommend"]["recommended"]["meets_tolerance"]
+            .as_bool()
+            .unwrap()
+    );
     // The same with the gyro column (derivative model).
     let g = json(&[
-        "identify", path_str(&rec), "--signal-column", "theta_rate_deg_per_s",
-        "--motion-column", "command_velocity_m_per_s", "--json",
+        "identify",
+        path_str(&rec),
+        "--signal-column",
+        "theta_rate_deg_per_s",
+        "--motion-column",
+        "command_velocity_m_per_s",
+        "--json",
     ]);
     let fg = g["frequency_hz"].as_f64().unwrap();
     let fa = v["frequency_hz"].as_f64().unwrap();
@@ -69,8 +99,17 @@ fn records_are_reproducible_from_the_seed() {
     let run = |seed: &str, name: &str| {
         let p = dir.path().join(name);
         let o = cableride(&[
-            "simulate", "--set", "solver.residual_window_periods=2", "--record", path_str(&p),
-            "--noise-deg", "0.1", "--seed", seed, "--decay-s", "2",
+            "simulate",
+            "--set",
+            "solver.residual_window_periods=2",
+            "--record",
+            path_str(&p),
+            "--noise-deg",
+            "0.1",
+            "--seed",
+            seed,
+            "--decay-s",
+            "2",
         ]);
         assert!(o.status.success(), "{}", stderr(&o));
         std::fs::read(p).unwrap()
@@ -93,8 +132,14 @@ fn json_has_the_documented_fields() {
     }
     assert!(v["modes"].as_array().unwrap()[0]["frequency_hz_ci95"].is_array());
     assert!(v["warnings"].is_array());
-    assert!((v["frequency_hz"].as_f64().unwrap() - 0.47).abs() < 1e-4, "{v}");
-    assert!((v["damping_ratio"].as_f64().unwrap() - 0.02).abs() < 1e-3, "{v}");
+    assert!(
+        (v["frequency_hz"].as_f64().unwrap() - 0.47).abs() < 1e-4,
+        "{v}"
+    );
+    assert!(
+        (v["damping_ratio"].as_f64().unwrap() - 0.02).abs() < 1e-3,
+        "{v}"
+    );
 }
 
 /// `--plot` writes a PNG.
@@ -113,7 +158,10 @@ fn plot_is_written() {
 fn two_modes_with_modes_auto() {
     let dir = tempfile::tempdir().unwrap();
     let mut s = String::from("time_s,theta_deg\n");
-    let (w1, w2) = (2.0 * std::f64::consts::PI * 0.42, 2.0 * std::f64::consts::PI * 0.55);
+    let (w1, w2) = (
+        2.0 * std::f64::consts::PI * 0.42,
+        2.0 * std::f64::consts::PI * 0.55,
+    );
     for i in 0..2000 {
         let t = f64::from(i) * 0.01;
         let y = 2.0 * (-0.02 * w1 * t).exp() * (w1 * t).cos()
@@ -126,9 +174,15 @@ fn two_modes_with_modes_auto() {
     let v = json(&["identify", path_str(&f), "--modes", "auto", "--json"]);
     let modes = v["modes"].as_array().unwrap();
     assert_eq!(modes.len(), 2, "{v}");
-    let mut fs: Vec<f64> = modes.iter().map(|m| m["frequency_hz"].as_f64().unwrap()).collect();
+    let mut fs: Vec<f64> = modes
+        .iter()
+        .map(|m| m["frequency_hz"].as_f64().unwrap())
+        .collect();
     fs.sort_by(f64::total_cmp);
-    assert!((fs[0] - 0.42).abs() < 1e-3 && (fs[1] - 0.55).abs() < 1e-3, "{fs:?}");
+    assert!(
+        (fs[0] - 0.42).abs() < 1e-3 && (fs[1] - 0.55).abs() < 1e-3,
+        "{fs:?}"
+    );
 }
 
 /// A one-cycle record is reported NOT RELIABLE, and `--recommend` refuses it (exit 2).
@@ -156,7 +210,10 @@ fn bad(content: &[u8], extra: &[&str]) -> String {
     assert_eq!(o.status.code(), Some(2), "{args:?}");
     let e = stderr(&o);
     assert_eq!(e.trim_end().lines().count(), 1, "not one line: {e}");
-    assert!(e.contains("bad.csv") || extra.iter().any(|a| a.starts_with("--")), "{e}");
+    assert!(
+        e.contains("bad.csv") || extra.iter().any(|a| a.starts_with("--")),
+        "{e}"
+    );
     e
 }
 
@@ -172,9 +229,14 @@ fn rows(n: usize) -> String {
 #[test]
 fn bad_inputs_are_one_line_errors() {
     let e = bad(rows(50).as_bytes(), &["--signal-column", "angle_deg"]);
-    assert!(e.contains("no column `angle_deg`") && e.contains("time_s, theta_deg, v"), "{e}");
+    assert!(
+        e.contains("no column `angle_deg`") && e.contains("time_s, theta_deg, v"),
+        "{e}"
+    );
     let mut s = rows(50);
-    s = s.replacen("\n1,", "\n0.1,", 1).replacen("\n0.2,", "\n0.1,", 1);
+    s = s
+        .replacen("\n1,", "\n0.1,", 1)
+        .replacen("\n0.2,", "\n0.1,", 1);
     let e = bad(s.as_bytes(), &[]);
     assert!(e.contains("row 4") && e.contains("repeats"), "{e}");
     let s = rows(50).replacen("\n0.30000000000000004,", "\n0.05,", 1);
@@ -182,7 +244,10 @@ fn bad_inputs_are_one_line_errors() {
     assert!(e.contains("row 5") && e.contains("goes back"), "{e}");
     let s = rows(50).replacen(",0.8414709848078965,", ",NaN,", 1);
     let e = bad(s.as_bytes(), &[]);
-    assert!(e.contains("row 3") && e.contains("`theta_deg`") && e.contains("not a finite"), "{e}");
+    assert!(
+        e.contains("row 3") && e.contains("`theta_deg`") && e.contains("not a finite"),
+        "{e}"
+    );
     let e = bad(b"", &[]);
     assert!(e.contains("empty"), "{e}");
     let e = bad(rows(1).as_bytes(), &[]);
@@ -226,8 +291,15 @@ fn several_records_fit_one_key() {
     args.extend(files.iter().map(|f| path_str(f)));
     let out = dir.path().join("cal.toml");
     args.extend_from_slice(&[
-        "--scenario", path_str(&scenario), "--fit-key", "robot.pulley_inertia",
-        "--record-set", "robot.l_act=0.4,0.6,0.75", "--write-scenario", path_str(&out), "--json",
+        "--scenario",
+        path_str(&scenario),
+        "--fit-key",
+        "robot.pulley_inertia",
+        "--record-set",
+        "robot.l_act=0.4,0.6,0.75",
+        "--write-scenario",
+        path_str(&out),
+        "--json",
     ]);
     let v = json(&args);
     let value = v["fit"]["value"].as_f64().unwrap();
@@ -236,7 +308,10 @@ fn several_records_fit_one_key() {
         assert!(r["misfit_sigmas"].as_f64().unwrap().abs() < 3.0, "{r}");
     }
     let text = std::fs::read_to_string(&out).unwrap();
-    assert!(text.contains("pulley_inertia = 0.8") || text.contains("pulley_inertia = 0.79"), "{text}");
+    assert!(
+        text.contains("pulley_inertia = 0.8") || text.contains("pulley_inertia = 0.79"),
+        "{text}"
+    );
 }
 
 /// The spectrum path refuses the damping of a short record's lightly damped peak.
@@ -246,5 +321,8 @@ fn spectrum_refuses_unresolved_damping() {
     let f = decay_csv(dir.path(), "d.csv");
     let v = json(&["identify", path_str(&f), "--method", "spectrum", "--json"]);
     assert!(v["damping_ratio"].is_null(), "{v}");
-    assert!((v["frequency_hz"].as_f64().unwrap() - 0.47).abs() < 0.05, "{v}");
+    assert!(
+        (v["frequency_hz"].as_f64().unwrap() - 0.47).abs() < 0.05,
+        "{v}"
+    );
 }

@@ -16,16 +16,18 @@ use anyhow::{Context, anyhow, bail};
 use cableride::Error as LibError;
 use cableride::identify::calibrate::{self, FrequencyObservation, KeyFit};
 use cableride::identify::{
-    self, IdentifiedMode, Identification, IdentifyOptions, ModeCount, Sensor, WindowChoice,
+    self, Identification, IdentifiedMode, IdentifyOptions, ModeCount, Sensor, WindowChoice,
     WindowReason,
 };
 use cableride::scenario::Scenario;
-use cableride_shaping::recommend::{Candidate, CandidateKind};
 use cableride_shaping::DEFAULT_VTOL;
+use cableride_shaping::recommend::{Candidate, CandidateKind};
 use serde_json::{Value, json};
 use std::path::{Path, PathBuf};
 
 /// Flags of `cableride identify`.
+// Each bool is an independent switch of the command line (--json, --recommend, …).
+#[allow(clippy::struct_excessive_bools)]
 #[derive(clap::Args, Debug)]
 pub struct Args {
     /// Record(s): CSV with a header row. Several files (with --fit-key) fit one scenario key.
@@ -142,7 +144,7 @@ fn units(args: &Args) -> anyhow::Result<Units> {
             })
     };
     if let Some(u) = &args.units {
-        let u = u.replace('/', "_per_").replace("m_per_s2", "m_per_s2");
+        let u = u.replace('/', "_per_");
         return pick(&u).ok_or_else(|| {
             anyhow!(
                 "--units = {u} is not a unit; expected one of: deg, rad, deg_per_s, rad_per_s, m_per_s2"
@@ -167,14 +169,17 @@ fn sensor(args: &Args, u: Units) -> anyhow::Result<Sensor> {
         SensorKind::Angle => Sensor::Angle,
         SensorKind::Rate => Sensor::Rate,
         SensorKind::Accelerometer => {
-            let r = args
-                .radius_m
-                .ok_or_else(|| anyhow!("--units m_per_s2 (a tangential accelerometer) needs --radius-m"))?;
+            let r = args.radius_m.ok_or_else(|| {
+                anyhow!("--units m_per_s2 (a tangential accelerometer) needs --radius-m")
+            })?;
             if !(r.is_finite() && r >= 0.0) {
                 bail!("--radius-m = {r} m is outside [0, ∞)");
             }
             if !args.gravity_projection.is_finite() {
-                bail!("--gravity-projection = {} m/s² is not finite", args.gravity_projection);
+                bail!(
+                    "--gravity-projection = {} m/s² is not finite",
+                    args.gravity_projection
+                );
             }
             Sensor::TangentialAccelerometer {
                 radius_m: r,
@@ -193,7 +198,12 @@ struct Columns {
 
 /// Reads the named columns of `path`; every error is one line naming the file and the row
 /// (file line, header = 1) or column.
-fn read_columns(path: &Path, time: &str, signal: &str, motion: Option<&str>) -> anyhow::Result<Columns> {
+fn read_columns(
+    path: &Path,
+    time: &str,
+    signal: &str,
+    motion: Option<&str>,
+) -> anyhow::Result<Columns> {
     let file = path.display();
     let bytes = std::fs::read(path).map_err(|e| anyhow!("cannot read {file}: {e}"))?;
     if bytes.is_empty() {
@@ -203,7 +213,10 @@ fn read_columns(path: &Path, time: &str, signal: &str, motion: Option<&str>) -> 
         bail!("{file} is not a text CSV file (byte {i} is NUL)");
     }
     if let Err(e) = std::str::from_utf8(&bytes) {
-        bail!("{file} is not a text CSV file (byte {} is not UTF-8)", e.valid_up_to());
+        bail!(
+            "{file} is not a text CSV file (byte {} is not UTF-8)",
+            e.valid_up_to()
+        );
     }
     let mut reader = csv::ReaderBuilder::new()
         .has_headers(true)
@@ -255,7 +268,11 @@ fn read_columns(path: &Path, time: &str, signal: &str, motion: Option<&str>) -> 
     let t = &cols[0];
     for i in 1..rows {
         if t[i] <= t[i - 1] {
-            let what = if t[i] == t[i - 1] { "repeats" } else { "goes back from" };
+            let what = if t[i] == t[i - 1] {
+                "repeats"
+            } else {
+                "goes back from"
+            };
             bail!(
                 "{file}: row {}, column `{time}`: time {} s {what} the previous row's {} s (times must increase)",
                 i + 2,
@@ -303,7 +320,10 @@ fn mode_count(spec: &str) -> anyhow::Result<ModeCount> {
     }
     match spec.parse::<usize>() {
         Ok(n) if (1..=identify::MAX_MODES).contains(&n) => Ok(ModeCount::Fixed(n)),
-        _ => bail!("--modes = {spec} is outside [1, {}] (or `auto`)", identify::MAX_MODES),
+        _ => bail!(
+            "--modes = {spec} is outside [1, {}] (or `auto`)",
+            identify::MAX_MODES
+        ),
     }
 }
 
@@ -326,9 +346,14 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         bail!("--vtol = {} is outside (0, 1)", args.vtol);
     }
     if args.files.len() > 1 && args.fit_key.is_none() {
-        bail!("several records are fitted together only with --fit-key (got {} files)", args.files.len());
+        bail!(
+            "several records are fitted together only with --fit-key (got {} files)",
+            args.files.len()
+        );
     }
-    if (args.fit_key.is_some() || args.fit_damping || args.write_scenario.is_some()) && args.scenario.is_none() {
+    if (args.fit_key.is_some() || args.fit_damping || args.write_scenario.is_some())
+        && args.scenario.is_none()
+    {
         bail!("--fit-key, --fit-damping and --write-scenario need --scenario FILE");
     }
     match args.method.as_str() {
@@ -352,7 +377,12 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     if needs_reliable {
         for r in &results {
             if !r.id.reliable() {
-                let why: Vec<String> = r.id.warnings.iter().filter(|w| w.makes_unreliable()).map(ToString::to_string).collect();
+                let why: Vec<String> =
+                    r.id.warnings
+                        .iter()
+                        .filter(|w| w.makes_unreliable())
+                        .map(ToString::to_string)
+                        .collect();
                 bail!(
                     "{}: the identification is not reliable, no shaper or calibration follows from it: {}",
                     r.file.display(),
@@ -386,7 +416,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         s.robot.damping_ratio = results[0].id.primary().damping_ratio.max(0.0);
     }
     let ranking = if args.recommend {
-        Some(calibrate::recommend(results[0].id.primary(), args.margin, args.vtol).map_err(lib_flag_error)?)
+        Some(
+            calibrate::recommend(results[0].id.primary(), args.margin, args.vtol)
+                .map_err(lib_flag_error)?,
+        )
     } else {
         None
     };
@@ -400,7 +433,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     };
     if let (Some(path), Some(s)) = (&args.write_scenario, scenario.as_mut()) {
         if let Some(r) = &ranking
-            && let Some(c) = r.iter().find(|c| matches!(c.kind, CandidateKind::Standard(_)) && c.meets_tolerance)
+            && let Some(c) = r
+                .iter()
+                .find(|c| matches!(c.kind, CandidateKind::Standard(_)) && c.meets_tolerance)
             && let CandidateKind::Standard(kind) = c.kind
         {
             s.shaper.kind = kind.name().to_string();
@@ -416,7 +451,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         ranking: ranking.as_deref(),
         check,
         key_fit: key_fit.as_ref(),
-        damping_set: if args.fit_damping { scenario.as_ref().map(|s| s.robot.damping_ratio) } else { None },
+        damping_set: if args.fit_damping {
+            scenario.as_ref().map(|s| s.robot.damping_ratio)
+        } else {
+            None
+        },
         units: u,
     };
     if args.json {
@@ -434,8 +473,17 @@ fn lib_flag_error(e: LibError) -> anyhow::Error {
     }
 }
 
-fn identify_file(file: &Path, args: &Args, options: &IdentifyOptions) -> anyhow::Result<Identified> {
-    let cols = read_columns(file, &args.time_column, &args.signal_column, args.motion_column.as_deref())?;
+fn identify_file(
+    file: &Path,
+    args: &Args,
+    options: &IdentifyOptions,
+) -> anyhow::Result<Identified> {
+    let cols = read_columns(
+        file,
+        &args.time_column,
+        &args.signal_column,
+        args.motion_column.as_deref(),
+    )?;
     let choice = match (&cols.motion, args.auto_window) {
         (Some(m), _) => WindowChoice::AfterMotion {
             motion: m.clone(),
@@ -458,7 +506,12 @@ fn identify_file(file: &Path, args: &Args, options: &IdentifyOptions) -> anyhow:
     })
 }
 
-fn fit_key(args: &Args, key: &str, scenario: &Scenario, results: &[Identified]) -> anyhow::Result<KeyFit> {
+fn fit_key(
+    args: &Args,
+    key: &str,
+    scenario: &Scenario,
+    results: &[Identified],
+) -> anyhow::Result<KeyFit> {
     let mut per_file: Vec<Vec<(String, f64)>> = vec![Vec::new(); results.len()];
     for spec in &args.record_set {
         let (k, values) = spec
@@ -497,14 +550,31 @@ fn fit_key(args: &Args, key: &str, scenario: &Scenario, results: &[Identified]) 
 
 fn run_spectrum(args: &Args) -> anyhow::Result<()> {
     if args.recommend || args.fit_key.is_some() || args.fit_damping {
-        bail!("--method spectrum gives no intervals: use --method fit for --recommend, --fit-key, --fit-damping");
+        bail!(
+            "--method spectrum gives no intervals: use --method fit for --recommend, --fit-key, --fit-damping"
+        );
     }
     let file = &args.files[0];
-    let cols = read_columns(file, &args.time_column, &args.signal_column, args.motion_column.as_deref())?;
-    let (from, to) = (args.from.unwrap_or(cols.time[0]), args.to.unwrap_or(cols.time[cols.time.len() - 1]));
-    let idx: Vec<usize> = (0..cols.time.len()).filter(|&i| cols.time[i] >= from && cols.time[i] <= to).collect();
+    let cols = read_columns(
+        file,
+        &args.time_column,
+        &args.signal_column,
+        args.motion_column.as_deref(),
+    )?;
+    let (from, to) = (
+        args.from.unwrap_or(cols.time[0]),
+        args.to.unwrap_or(cols.time[cols.time.len() - 1]),
+    );
+    let idx: Vec<usize> = (0..cols.time.len())
+        .filter(|&i| cols.time[i] >= from && cols.time[i] <= to)
+        .collect();
     if idx.len() < identify::MIN_SAMPLES {
-        bail!("--from/--to: window [{from}, {to}] s holds {} samples of {}, fewer than {}", idx.len(), file.display(), identify::MIN_SAMPLES);
+        bail!(
+            "--from/--to: window [{from}, {to}] s holds {} samples of {}, fewer than {}",
+            idx.len(),
+            file.display(),
+            identify::MIN_SAMPLES
+        );
     }
     let t: Vec<f64> = idx.iter().map(|&i| cols.time[i]).collect();
     let y: Vec<f64> = idx.iter().map(|&i| cols.signal[i]).collect();
@@ -515,9 +585,14 @@ fn run_spectrum(args: &Args) -> anyhow::Result<()> {
         Some(s) => bail!("--segment-s = {s} s is outside (0, ∞)"),
         None => t.len() / 2,
     };
-    let seg = if seg_samples >= 8 { 1usize << seg_samples.ilog2() } else { seg_samples };
+    let seg = if seg_samples >= 8 {
+        1usize << seg_samples.ilog2()
+    } else {
+        seg_samples
+    };
     let psd = identify::welch_psd(&y, fs, seg).map_err(lib_flag_error)?;
-    let est = identify::spectrum_peak(&psd, 0.5 * psd.bin_width_hz).map_err(|e| anyhow!("{}: {e}", file.display()))?;
+    let est = identify::spectrum_peak(&psd, 0.5 * psd.bin_width_hz)
+        .map_err(|e| anyhow!("{}: {e}", file.display()))?;
     let refusal = "the peak is narrower than 4 bins: the bins are too wide for this mode's \
                    half-power bandwidth, so no damping is reported (record longer or use --method fit on a free decay)";
     if args.json {
@@ -535,11 +610,20 @@ fn run_spectrum(args: &Args) -> anyhow::Result<()> {
     }
     let mut s = format!(
         "Spectrum (Welch, {} segments of {} samples, bins {:.4} Hz) of {}, column {}\n",
-        psd.segments, seg, est.bin_width_hz, file.display(), args.signal_column
+        psd.segments,
+        seg,
+        est.bin_width_hz,
+        file.display(),
+        args.signal_column
     );
-    s += &format!("  peak frequency {:.5} Hz, half-power bandwidth {:.4} Hz\n", est.frequency_hz, est.half_power_bandwidth_hz);
+    s += &format!(
+        "  peak frequency {:.5} Hz, half-power bandwidth {:.4} Hz\n",
+        est.frequency_hz, est.half_power_bandwidth_hz
+    );
     match est.damping_ratio {
-        Some(z) => s += &format!("  damping ratio ζ ≈ {z:.4} (half-power; no interval from a spectrum)\n"),
+        Some(z) => {
+            s += &format!("  damping ratio ζ ≈ {z:.4} (half-power; no interval from a spectrum)\n");
+        }
         None => s += &format!("  damping: refused — {refusal}\n"),
     }
     emit(&s)
@@ -585,8 +669,14 @@ fn record_json(r: &Identified, args: &Args, units: Units) -> Value {
     o.insert("file".into(), json!(r.file.display().to_string()));
     o.insert("signal_column".into(), json!(args.signal_column));
     o.insert("units".into(), json!(units.name));
-    o.insert("modes".into(), Value::Array(id.modes.iter().map(mode_json).collect()));
-    o.insert("window_s".into(), json!([json_number(id.window_s[0]), json_number(id.window_s[1])]));
+    o.insert(
+        "modes".into(),
+        Value::Array(id.modes.iter().map(mode_json).collect()),
+    );
+    o.insert(
+        "window_s".into(),
+        json!([json_number(id.window_s[0]), json_number(id.window_s[1])]),
+    );
     o.insert("window_reason".into(), json!(reason_name(r.reason)));
     o.insert("samples".into(), json!(id.samples));
     o.insert("rms_residual".into(), json_number(id.rms_residual));
@@ -601,7 +691,15 @@ fn record_json(r: &Identified, args: &Args, units: Units) -> Value {
         }),
     );
     o.insert("reliable".into(), json!(id.reliable()));
-    o.insert("warnings".into(), json!(id.warnings.iter().map(ToString::to_string).collect::<Vec<_>>()));
+    o.insert(
+        "warnings".into(),
+        json!(
+            id.warnings
+                .iter()
+                .map(ToString::to_string)
+                .collect::<Vec<_>>()
+        ),
+    );
     o.insert("iterations".into(), json!(id.iterations));
     v
 }
@@ -624,11 +722,17 @@ impl Outcome<'_> {
         if self.results.len() > 1 {
             o.insert(
                 "records".into(),
-                Value::Array(self.results.iter().map(|r| record_json(r, args, self.units)).collect()),
+                Value::Array(
+                    self.results
+                        .iter()
+                        .map(|r| record_json(r, args, self.units))
+                        .collect(),
+                ),
             );
         }
         if let Some(ranking) = self.ranking {
-            let band = calibrate::shaper_band(self.results[0].id.primary(), args.margin).unwrap_or([f64::NAN; 2]);
+            let band = calibrate::shaper_band(self.results[0].id.primary(), args.margin)
+                .unwrap_or([f64::NAN; 2]);
             o.insert(
                 "recommend".into(),
                 json!({
@@ -700,11 +804,19 @@ impl Outcome<'_> {
             for (k, m) in id.modes.iter().enumerate() {
                 s += &format!(
                     "  mode {}: frequency {:.5} Hz, 95 % [{:.5}, {:.5}] Hz (CRB σ {:.2e} Hz)\n",
-                    k + 1, m.frequency_hz, m.frequency_hz_ci95[0], m.frequency_hz_ci95[1], m.frequency_hz_crb
+                    k + 1,
+                    m.frequency_hz,
+                    m.frequency_hz_ci95[0],
+                    m.frequency_hz_ci95[1],
+                    m.frequency_hz_crb
                 );
                 s += &format!(
                     "          damping ratio {:.5}, 95 % [{:.5}, {:.5}] (CRB σ {:.2e}); amplitude {:.4} {unit} at the window start\n",
-                    m.damping_ratio, m.damping_ratio_ci95[0], m.damping_ratio_ci95[1], m.damping_ratio_crb, m.amplitude
+                    m.damping_ratio,
+                    m.damping_ratio_ci95[0],
+                    m.damping_ratio_ci95[1],
+                    m.damping_ratio_crb,
+                    m.amplitude
                 );
             }
             s += &format!(
@@ -723,32 +835,45 @@ impl Outcome<'_> {
             }
         }
         if let Some(ranking) = self.ranking {
-            let band = calibrate::shaper_band(self.results[0].id.primary(), args.margin).unwrap_or([f64::NAN; 2]);
+            let band = calibrate::shaper_band(self.results[0].id.primary(), args.margin)
+                .unwrap_or([f64::NAN; 2]);
             s += &format!(
                 "\nShapers for {:.4}–{:.4} Hz (95 % interval ± {} %), damping {:.4}, V_tol {}:\n",
-                band[0], band[1], 100.0 * args.margin,
-                self.results[0].id.primary().damping_ratio_ci95[0].clamp(0.0, 0.9), args.vtol
+                band[0],
+                band[1],
+                100.0 * args.margin,
+                self.results[0].id.primary().damping_ratio_ci95[0].clamp(0.0, 0.9),
+                args.vtol
             );
             s += "  kind   design_hz  worst_V    duration_s  meets\n";
             for c in ranking {
                 s += &format!(
                     "  {:<6} {:>9.4}  {:<9.5}  {:>10.4}  {}\n",
-                    c.kind.to_string(), c.design_frequency_hz, c.max_residual_vibration, c.duration_s,
+                    c.kind.to_string(),
+                    c.design_frequency_hz,
+                    c.max_residual_vibration,
+                    c.duration_s,
                     if c.meets_tolerance { "yes" } else { "no" }
                 );
             }
             match ranking.first() {
-                Some(c) if c.meets_tolerance => s += &format!(
-                    "  recommended: {} at {:.4} Hz ({:.3} s added, worst V {:.4} over the band)\n",
-                    c.kind, c.design_frequency_hz, c.duration_s, c.max_residual_vibration
-                ),
-                _ => s += "  none meets V_tol over the band: widen --vtol or narrow the interval (longer record)\n",
+                Some(c) if c.meets_tolerance => {
+                    s += &format!(
+                        "  recommended: {} at {:.4} Hz ({:.3} s added, worst V {:.4} over the band)\n",
+                        c.kind, c.design_frequency_hz, c.duration_s, c.max_residual_vibration
+                    );
+                }
+                _ => {
+                    s += "  none meets V_tol over the band: widen --vtol or narrow the interval (longer record)\n";
+                }
             }
         }
         if let Some((u, sh)) = self.check {
             s += &format!(
                 "\nOn the scenario's ride: residual {:.5}° unshaped, {:.5}° with the recommended shaper ({:.2} %)\n",
-                u.to_degrees(), sh.to_degrees(), 100.0 * sh / u
+                u.to_degrees(),
+                sh.to_degrees(),
+                100.0 * sh / u
             );
         }
         if let Some(fit) = self.key_fit {
@@ -756,7 +881,10 @@ impl Outcome<'_> {
             for (m, r) in fit.misfits.iter().zip(self.results) {
                 s += &format!(
                     "  {}: identified {:.5} Hz, model {:.5} Hz, misfit {:+.2} σ\n",
-                    r.file.display(), m.identified_hz, m.model_hz, m.sigmas
+                    r.file.display(),
+                    m.identified_hz,
+                    m.model_hz,
+                    m.sigmas
                 );
             }
         }
@@ -776,16 +904,30 @@ fn plot_fit(r: &Identified, args: &Args, path: &Path) -> anyhow::Result<()> {
     LinePlot {
         title: format!(
             "{}: f = {:.4} Hz, ζ = {:.4} (data, fit, residual)",
-            r.file.file_name().map_or(String::new(), |n| n.to_string_lossy().into_owned()),
+            r.file
+                .file_name()
+                .map_or(String::new(), |n| n.to_string_lossy().into_owned()),
             id.primary().frequency_hz,
             id.primary().damping_ratio
         ),
         x_label: "time (s)".into(),
         y_label: args.signal_column.clone(),
         series: vec![
-            Series { label: "data".into(), x: id.time_s.clone(), y: id.data.clone() },
-            Series { label: "fit".into(), x: id.time_s.clone(), y: id.fitted.clone() },
-            Series { label: "residual".into(), x: id.time_s.clone(), y: residual },
+            Series {
+                label: "data".into(),
+                x: id.time_s.clone(),
+                y: id.data.clone(),
+            },
+            Series {
+                label: "fit".into(),
+                x: id.time_s.clone(),
+                y: id.fitted.clone(),
+            },
+            Series {
+                label: "residual".into(),
+                x: id.time_s.clone(),
+                y: residual,
+            },
         ],
     }
     .render(path)

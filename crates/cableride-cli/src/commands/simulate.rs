@@ -118,7 +118,10 @@ fn prepare_record(scenario: &mut Scenario, imu: &RecordArgs) -> anyhow::Result<(
     }
     for (flag, v) in [
         ("--noise-deg", imu.noise_deg),
-        ("--rate-noise-deg-per-s", imu.rate_noise_deg_per_s.unwrap_or(0.0)),
+        (
+            "--rate-noise-deg-per-s",
+            imu.rate_noise_deg_per_s.unwrap_or(0.0),
+        ),
     ] {
         if !(v.is_finite() && v >= 0.0) {
             anyhow::bail!("{flag} = {v} is outside [0, ∞)");
@@ -144,7 +147,8 @@ fn prepare_record(scenario: &mut Scenario, imu: &RecordArgs) -> anyhow::Result<(
     }
     scenario.solver.sample_interval = 1.0 / f;
     let r = scenario.robot;
-    r.validate().map_err(|e| crate::args::flag_error(e.prefixed("robot.")))?;
+    r.validate()
+        .map_err(|e| crate::args::flag_error(e.prefixed("robot.")))?;
     let periods = imu.decay_s * r.natural_frequency_hz(r.l_act);
     scenario.solver.residual_window_periods = scenario.solver.residual_window_periods.max(periods);
     Ok(())
@@ -164,7 +168,10 @@ fn write_record(path: &Path, result: &RideResult, imu: &RecordArgs) -> anyhow::R
         .context("the run has no time series (solver.method = \"linear\" records nothing)")?;
     let noise = cableride::identify::synthetic::ImuNoise {
         angle_noise_rad: imu.noise_deg.to_radians(),
-        rate_noise_rad_per_s: imu.rate_noise_deg_per_s.unwrap_or(imu.noise_deg).to_radians(),
+        rate_noise_rad_per_s: imu
+            .rate_noise_deg_per_s
+            .unwrap_or(imu.noise_deg)
+            .to_radians(),
         angle_bias_rad: imu.bias_deg.to_radians(),
         angle_drift_rad_per_s: imu.drift_deg_per_s.to_radians(),
         rate_bias_rad_per_s: imu.rate_bias_deg_per_s.to_radians(),
@@ -177,7 +184,11 @@ fn write_record(path: &Path, result: &RideResult, imu: &RecordArgs) -> anyhow::R
         .with_f64("time_s", "s", ts.time.clone())
         .with_f64("theta_deg", "deg", deg(&angle))
         .with_f64("theta_rate_deg_per_s", "deg/s", deg(&rate))
-        .with_f64("command_velocity_m_per_s", "m/s", ts.command_velocity.clone())
+        .with_f64(
+            "command_velocity_m_per_s",
+            "m/s",
+            ts.command_velocity.clone(),
+        )
         .write_csv(path)
 }
 

@@ -78,7 +78,9 @@ pub fn fit_key(
     observations: &[FrequencyObservation],
 ) -> Result<KeyFit, Error> {
     if !key.starts_with("robot.") || key == "robot.damping_ratio" {
-        return Err(Error::FitKeyNotRobot { key: key.to_string() });
+        return Err(Error::FitKeyNotRobot {
+            key: key.to_string(),
+        });
     }
     let mut probe = scenario.clone();
     probe.set_number(key, 1.0)?;
@@ -95,11 +97,16 @@ pub fn fit_key(
     const GRID: usize = 240;
     let mut grid: Vec<f64> = vec![0.0];
     grid.extend((0..=GRID).map(|i| scale * 10f64.powf(-3.0 + 6.0 * i as f64 / GRID as f64)));
-    let costs: Vec<Option<f64>> = grid.iter().map(|&v| cost(v)).collect();
+    let costs: Vec<f64> = grid
+        .iter()
+        .map(|&v| cost(v).unwrap_or(f64::INFINITY))
+        .collect();
     let best = (0..grid.len())
-        .filter(|&i| costs[i].is_some())
-        .min_by(|&a, &b| costs[a].unwrap().total_cmp(&costs[b].unwrap()))
-        .ok_or_else(|| Error::FitKeyNoSolution { key: key.to_string() })?;
+        .filter(|&i| costs[i].is_finite())
+        .min_by(|&a, &b| costs[a].total_cmp(&costs[b]))
+        .ok_or_else(|| Error::FitKeyNoSolution {
+            key: key.to_string(),
+        })?;
     // Golden-section refinement between the neighbours of the best grid point.
     let (mut a, mut b) = (
         grid[best.saturating_sub(1)],
@@ -129,7 +136,7 @@ pub fn fit_key(
         }
     }
     let mut value = 0.5 * (a + b);
-    if eval(value) > costs[best].unwrap() {
+    if eval(value) > costs[best] {
         value = grid[best];
     }
     let misfits = observations
@@ -177,12 +184,12 @@ pub fn shaper_band(mode: &IdentifiedMode, margin: f64) -> Result<[f64; 2], Error
     Ok([lo.max(1e-6) * (1.0 - margin), hi * (1.0 + margin)])
 }
 
-/// The robust ranking ([`cableride_shaping::recommend`]) for the identified mode: its widened
+/// The robust ranking ([`cableride_shaping::recommend()`]) for the identified mode: its widened
 /// interval and its damping (negative estimates taken as 0; the lower end of the damping
 /// interval is used, the conservative choice for the residual).
 ///
 /// # Errors
-/// As [`shaper_band`] and [`cableride_shaping::recommend`].
+/// As [`shaper_band`] and [`cableride_shaping::recommend()`].
 pub fn recommend(mode: &IdentifiedMode, margin: f64, v_tol: f64) -> Result<Vec<Candidate>, Error> {
     let [lo, hi] = shaper_band(mode, margin)?;
     let damping = mode.damping_ratio_ci95[0].clamp(0.0, 0.9);
@@ -195,7 +202,10 @@ pub fn recommend(mode: &IdentifiedMode, margin: f64, v_tol: f64) -> Result<Vec<C
 ///
 /// # Errors
 /// The ride's errors ([`ResolvedScenario::ride`], [`simulate_ride`]).
-pub fn residuals_with_shaper(resolved: &ResolvedScenario, shaper: &Shaper) -> Result<[f64; 2], Error> {
+pub fn residuals_with_shaper(
+    resolved: &ResolvedScenario,
+    shaper: &Shaper,
+) -> Result<[f64; 2], Error> {
     let unshaped = resolved.ride(resolved.command.clone())?;
     let shaped = resolved.shaped_ride(resolved.command.shaped(shaper))?;
     if resolved.method == SolverMethod::Linear {
@@ -222,9 +232,17 @@ mod tests {
         let f = 0.40;
         let w = 2.0 * core::f64::consts::PI * f;
         let expected = r.gravity * r.restoring_moment(r.l_act) / (w * w) - r.inertia(r.l_act);
-        let obs = [FrequencyObservation { settings: vec![], frequency_hz: f, frequency_hz_std: 1e-3 }];
+        let obs = [FrequencyObservation {
+            settings: vec![],
+            frequency_hz: f,
+            frequency_hz_std: 1e-3,
+        }];
         let fit = fit_key(&s, "robot.pulley_inertia", &obs).unwrap();
-        assert!((fit.value - expected).abs() < 1e-6 * expected, "{} vs {expected}", fit.value);
+        assert!(
+            (fit.value - expected).abs() < 1e-6 * expected,
+            "{} vs {expected}",
+            fit.value
+        );
         assert!(fit.misfits[0].sigmas.abs() < 1e-3);
     }
 
@@ -254,7 +272,11 @@ mod tests {
     /// A cable key does not change the rocking frequency: refused by name.
     #[test]
     fn non_robot_key_is_refused() {
-        let obs = [FrequencyObservation { settings: vec![], frequency_hz: 0.4, frequency_hz_std: 1e-3 }];
+        let obs = [FrequencyObservation {
+            settings: vec![],
+            frequency_hz: 0.4,
+            frequency_hz_std: 1e-3,
+        }];
         let e = fit_key(&Scenario::default(), "cable.span", &obs).unwrap_err();
         assert!(matches!(e, Error::FitKeyNotRobot { ref key } if key == "cable.span"));
     }

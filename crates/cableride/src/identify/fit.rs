@@ -34,7 +34,12 @@ fn clamp(p: &mut [f64]) {
 }
 
 /// Fits `start` to (τ, y) by Levenberg–Marquardt with Marquardt's diagonal scaling.
-pub(crate) fn levenberg_marquardt(sensor: Sensor, tau: &[f64], y: &[f64], start: &[f64]) -> FitOutcome {
+pub(crate) fn levenberg_marquardt(
+    sensor: Sensor,
+    tau: &[f64],
+    y: &[f64],
+    start: &[f64],
+) -> FitOutcome {
     let n = tau.len();
     let np = start.len();
     let mut p = start.to_vec();
@@ -136,7 +141,13 @@ pub(crate) fn inverse_normal_matrix(jac: &[f64], np: usize) -> Option<DMatrix<f6
 
 /// Newey–West (Bartlett-kernel) covariance of the least-squares parameters for correlated
 /// residuals: (JᵀJ)⁻¹ S (JᵀJ)⁻¹ with S = Σ_ℓ w_ℓ Σ_i (g_i g_{i−ℓ}ᵀ + g_{i−ℓ} g_iᵀ), g_i = J_i r_i.
-pub(crate) fn newey_west(jac: &[f64], r: &[f64], np: usize, inv: &DMatrix<f64>, lags: usize) -> DMatrix<f64> {
+pub(crate) fn newey_west(
+    jac: &[f64],
+    r: &[f64],
+    np: usize,
+    inv: &DMatrix<f64>,
+    lags: usize,
+) -> DMatrix<f64> {
     let n = r.len();
     let g: Vec<f64> = jac
         .chunks_exact(np)
@@ -145,14 +156,22 @@ pub(crate) fn newey_west(jac: &[f64], r: &[f64], np: usize, inv: &DMatrix<f64>, 
         .collect();
     let mut s = DMatrix::zeros(np, np);
     for lag in 0..=lags.min(n - 1) {
-        let w = if lag == 0 { 1.0 } else { 1.0 - lag as f64 / (lags as f64 + 1.0) };
+        let w = if lag == 0 {
+            1.0
+        } else {
+            1.0 - lag as f64 / (lags as f64 + 1.0)
+        };
         for i in lag..n {
             let gi = &g[i * np..(i + 1) * np];
             let gj = &g[(i - lag) * np..(i - lag + 1) * np];
             for a in 0..np {
                 for b in 0..np {
                     let v = gi[a] * gj[b];
-                    s[(a, b)] += if lag == 0 { w * v } else { w * (v + gi[b] * gj[a]) };
+                    s[(a, b)] += if lag == 0 {
+                        w * v
+                    } else {
+                        w * (v + gi[b] * gj[a])
+                    };
                 }
             }
         }

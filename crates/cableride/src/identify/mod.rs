@@ -1,5 +1,5 @@
 //! Identification of damped modes (rocking frequency and damping, with error bars) from a
-//! measured record, and the shaper that follows (method: `docs/physics.md` §15, usage:
+//! measured record, and the shaper that follows (method: `docs/physics.md` §10, usage:
 //! `docs/identification.md`).
 //!
 //! The estimator, in three steps:
@@ -27,7 +27,7 @@ mod stats;
 pub mod synthetic;
 mod window;
 
-pub use spectrum::{Psd, SpectrumEstimate, spectrum_peak, welch_psd};
+pub use spectrum::{MIN_BINS_PER_BANDWIDTH, Psd, SpectrumEstimate, spectrum_peak, welch_psd};
 pub use window::{SelectedWindow, WindowChoice, WindowReason, select_window};
 
 use crate::error::{Error, ParameterError};
@@ -458,7 +458,11 @@ pub fn identify(
             best = Some((bic, m, outcome));
         }
     }
-    let (_, m, outcome) = best.expect("at least one fit");
+    // `fits` is never empty (a fixed count ≥ 1, or 1..=found with found ≥ 1).
+    let (_, m, outcome) = best.ok_or(Error::NoOscillation {
+        samples: t.len(),
+        noise_std,
+    })?;
     Ok(summarize(
         options,
         t,
@@ -543,7 +547,11 @@ fn summarize(
             let white = inv * sigma2;
             (
                 nalgebra::DMatrix::from_fn(np, np, |i, j| {
-                    if i == j { nw[(i, i)].max(white[(i, i)]) } else { nw[(i, j)] }
+                    if i == j {
+                        nw[(i, i)].max(white[(i, i)])
+                    } else {
+                        nw[(i, j)]
+                    }
                 }),
                 CovarianceMethod::NeweyWest,
             )
@@ -555,7 +563,8 @@ fn summarize(
         ),
     };
     let tq = stats::t_975(dof);
-    let crb_var = |i: usize| inv.as_ref().map_or(f64::INFINITY, |v| v[(i, i)]) * noise_std * noise_std;
+    let crb_var =
+        |i: usize| inv.as_ref().map_or(f64::INFINITY, |v| v[(i, i)]) * noise_std * noise_std;
     let mut modes: Vec<IdentifiedMode> = (0..m)
         .map(|k| {
             let i = k * PER_MODE;
@@ -564,7 +573,8 @@ fn summarize(
             let zs = cov[(i + 1, i + 1)].max(0.0).sqrt();
             let amp = a.hypot(b);
             let amp_var = if amp > 0.0 {
-                (a * a * cov[(i + 2, i + 2)] + b * b * cov[(i + 3, i + 3)]
+                (a * a * cov[(i + 2, i + 2)]
+                    + b * b * cov[(i + 3, i + 3)]
                     + 2.0 * a * b * cov[(i + 2, i + 3)])
                     / (amp * amp)
             } else {
@@ -624,7 +634,7 @@ fn summarize(
     }
     for mode in &modes {
         let snr = mode.amplitude / mode.amplitude_std;
-        if !(snr >= MIN_AMPLITUDE_SNR) {
+        if snr.is_nan() || snr < MIN_AMPLITUDE_SNR {
             warnings.push(Warning::NotSignificant {
                 frequency_hz: mode.frequency_hz,
                 snr,
@@ -656,7 +666,11 @@ fn summarize(
             iterations: outcome.iterations,
         });
     }
-    let fitted: Vec<f64> = y.iter().zip(&outcome.residual).map(|(a, r)| a - r).collect();
+    let fitted: Vec<f64> = y
+        .iter()
+        .zip(&outcome.residual)
+        .map(|(a, r)| a - r)
+        .collect();
     Identification {
         modes,
         offset: p[np - 2],

@@ -100,7 +100,7 @@ mod tests {
     #[test]
     fn jacobian_matches_finite_differences() {
         let p = [0.47, 0.03, 1.2, -0.4, 0.55, 0.01, 0.3, 0.2, 0.05, -0.002];
-        let tau: Vec<f64> = (0..50).map(|i| i as f64 * 0.17).collect();
+        let tau: Vec<f64> = (0..50).map(|i| f64::from(i) * 0.17).collect();
         for sensor in [
             Sensor::Angle,
             Sensor::Rate,

@@ -80,7 +80,10 @@ pub fn welch_psd(values: &[f64], sample_rate_hz: f64, segment_length: usize) -> 
             "segment_length",
             segment_length as f64,
             "",
-            format!("powers of two in [8, {}] (the record's samples)", values.len()),
+            format!(
+                "powers of two in [8, {}] (the record's samples)",
+                values.len()
+            ),
         )
         .into());
     }
@@ -136,9 +139,17 @@ pub fn spectrum_peak(psd: &Psd, min_hz: f64) -> Result<SpectrumEstimate, Error> 
             noise_std: 0.0,
         })?;
     let d = &psd.density;
-    let (l, c, r) = (d[peak - 1].max(1e-300).ln(), d[peak].ln(), d[peak + 1].max(1e-300).ln());
+    let (l, c, r) = (
+        d[peak - 1].max(1e-300).ln(),
+        d[peak].ln(),
+        d[peak + 1].max(1e-300).ln(),
+    );
     let denom = l - 2.0 * c + r;
-    let shift = if denom < 0.0 { 0.5 * (l - r) / denom } else { 0.0 };
+    let shift = if denom < 0.0 {
+        0.5 * (l - r) / denom
+    } else {
+        0.0
+    };
     let frequency_hz = (peak as f64 + shift.clamp(-0.5, 0.5)) * psd.bin_width_hz;
     let half = 0.5 * d[peak];
     let mut left = peak;
@@ -151,7 +162,11 @@ pub fn spectrum_peak(psd: &Psd, min_hz: f64) -> Result<SpectrumEstimate, Error> 
     }
     let cross = |a: usize, b: usize| {
         let (da, db) = (d[a], d[b]);
-        let w = if da == db { 0.0 } else { (half - da) / (db - da) };
+        let w = if da == db {
+            0.0
+        } else {
+            (half - da) / (db - da)
+        };
         psd.frequency_hz[a] + w * (psd.frequency_hz[b] - psd.frequency_hz[a])
     };
     let f_left = cross(left, left + 1);
@@ -175,17 +190,18 @@ mod tests {
     #[test]
     fn fft_matches_direct_dft() {
         let x: Vec<Complex<f64>> = (0..64)
-            .map(|i| Complex::new((i as f64 * 0.37).sin() + 0.1 * i as f64, (i as f64).cos()))
+            .map(f64::from)
+            .map(|i| Complex::new((i * 0.37).sin() + 0.1 * i, i.cos()))
             .collect();
         let mut y = x.clone();
         fft(&mut y);
-        for k in 0..64 {
+        for (k, got) in y.iter().enumerate() {
             let direct: Complex<f64> = x
                 .iter()
                 .enumerate()
                 .map(|(n, v)| v * Complex::from_polar(1.0, -2.0 * PI * (k * n) as f64 / 64.0))
                 .sum();
-            assert!((direct - y[k]).norm() < 1e-9 * 64.0, "bin {k}");
+            assert!((direct - got).norm() < 1e-9 * 64.0, "bin {k}");
         }
     }
 

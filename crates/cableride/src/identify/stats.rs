@@ -61,7 +61,9 @@ mod tests {
     /// An alternating sequence is maximally correlated at lag 1: ρ₁ = −1 ⇒ Q ≥ n(n+2)/(n−1).
     #[test]
     fn ljung_box_sees_correlation() {
-        let r: Vec<f64> = (0..100).map(|i| if i % 2 == 0 { 1.0 } else { -1.0 }).collect();
+        let r: Vec<f64> = (0..100)
+            .map(|i| if i % 2 == 0 { 1.0 } else { -1.0 })
+            .collect();
         assert!(ljung_box(&r, 1) > 100.0);
     }
 }

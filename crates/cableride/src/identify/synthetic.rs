@@ -180,18 +180,21 @@ mod tests {
     #[test]
     fn uniform_and_normal_statistics() {
         let mut r = Rng::new(42);
-        let n = 100_000;
+        let n = 100_000_u32;
         let mut bins = [0usize; 20];
         for _ in 0..n {
             bins[(r.uniform() * 20.0) as usize] += 1;
         }
-        let expected = n as f64 / 20.0;
-        let chi2: f64 = bins.iter().map(|&b| (b as f64 - expected).powi(2) / expected).sum();
+        let expected = f64::from(n) / 20.0;
+        let chi2: f64 = bins
+            .iter()
+            .map(|&b| (b as f64 - expected).powi(2) / expected)
+            .sum();
         assert!(chi2 < 43.8, "χ² = {chi2}");
         let x: Vec<f64> = (0..n).map(|_| r.normal()).collect();
-        let mean = x.iter().sum::<f64>() / n as f64;
-        let var = x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n as f64;
-        assert!(mean.abs() < 4.0 / (n as f64).sqrt(), "{mean}");
+        let mean = x.iter().sum::<f64>() / f64::from(n);
+        let var = x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / f64::from(n);
+        assert!(mean.abs() < 4.0 / f64::from(n).sqrt(), "{mean}");
         assert!((var - 1.0).abs() < 0.02, "{var}");
     }
 
@@ -228,7 +231,8 @@ mod tests {
         let (t, y) = spec.generate();
         for (t, y) in t.iter().zip(&y) {
             let e = 2.0 * (-z * w * t).exp();
-            let want = -z * w * e * (wd * t + 0.7).cos() - wd * e * (wd * t + 0.7).sin() + 0.3 + 0.01 * t;
+            let want =
+                -z * w * e * (wd * t + 0.7).cos() - wd * e * (wd * t + 0.7).sin() + 0.3 + 0.01 * t;
             assert!((y - want).abs() < 1e-12);
         }
     }

@@ -62,8 +62,14 @@ fn sensors_and_non_uniform_samples() {
         };
         let id = identify(&t, &y, whole(&t), &opts).unwrap();
         let m = id.primary();
-        assert!((m.frequency_hz - 0.47).abs() < 4.0 * m.frequency_hz_std, "{sensor:?} {m:?}");
-        assert!((m.damping_ratio - 0.03).abs() < 4.0 * m.damping_ratio_std, "{sensor:?} {m:?}");
+        assert!(
+            (m.frequency_hz - 0.47).abs() < 4.0 * m.frequency_hz_std,
+            "{sensor:?} {m:?}"
+        );
+        assert!(
+            (m.damping_ratio - 0.03).abs() < 4.0 * m.damping_ratio_std,
+            "{sensor:?} {m:?}"
+        );
         assert!(m.frequency_hz_std < 0.01 * 0.47, "{sensor:?} {m:?}");
         assert!(id.reliable(), "{sensor:?} {:?}", id.warnings);
     }
@@ -89,7 +95,11 @@ fn cramer_rao_bound_matches_kay_for_a_sinusoid() {
     let kay = (24.0 * sigma * sigma * fs * fs
         / ((2.0 * core::f64::consts::PI).powi(2) * a * a * nf * (nf * nf - 1.0)))
         .sqrt();
-    assert!((crb[0][0] / kay - 1.0).abs() < 0.03, "{} vs {kay}", crb[0][0]);
+    assert!(
+        (crb[0][0] / kay - 1.0).abs() < 0.03,
+        "{} vs {kay}",
+        crb[0][0]
+    );
 }
 
 /// Two modes, 0.42 and 0.55 Hz, 20 s at 100 Hz, 2 % noise: `Auto` resolves both, each within
@@ -121,16 +131,27 @@ fn two_modes_are_resolved_with_auto() {
     let id = identify(&t, &y, whole(&t), &opts).unwrap();
     assert_eq!(id.modes.len(), 2, "{:?}", id.modes);
     for (m, (f, z)) in id.modes.iter().zip([(0.42, 0.02), (0.55, 0.03)]) {
-        assert!((m.frequency_hz - f).abs() < 4.0 * m.frequency_hz_std, "{m:?}");
-        assert!((m.damping_ratio - z).abs() < 4.0 * m.damping_ratio_std, "{m:?}");
+        assert!(
+            (m.frequency_hz - f).abs() < 4.0 * m.frequency_hz_std,
+            "{m:?}"
+        );
+        assert!(
+            (m.damping_ratio - z).abs() < 4.0 * m.damping_ratio_std,
+            "{m:?}"
+        );
     }
-    assert!(!id.warnings.iter().any(|w| matches!(w, Warning::CloseModes { .. })));
+    assert!(
+        !id.warnings
+            .iter()
+            .any(|w| matches!(w, Warning::CloseModes { .. }))
+    );
     // A single-mode fit of the same record warns about the second mode.
     let one = identify(&t, &y, whole(&t), &IdentifyOptions::default()).unwrap();
     assert!(
-        one.warnings
-            .iter()
-            .any(|w| matches!(w, Warning::SecondModeNearby { .. } | Warning::ColoredResidual { .. })),
+        one.warnings.iter().any(|w| matches!(
+            w,
+            Warning::SecondModeNearby { .. } | Warning::ColoredResidual { .. }
+        )),
         "{:?}",
         one.warnings
     );
@@ -142,7 +163,11 @@ fn single_cycle_record_is_flagged() {
     let (t, y) = record(0.47, 0.02, 2.1, 100.0, 0.03, 2).generate();
     let id = identify(&t, &y, whole(&t), &IdentifyOptions::default()).unwrap();
     assert!(!id.reliable());
-    assert!(id.warnings.iter().any(|w| matches!(w, Warning::FewCycles { .. })));
+    assert!(
+        id.warnings
+            .iter()
+            .any(|w| matches!(w, Warning::FewCycles { .. }))
+    );
 }
 
 /// Pure white noise: either no oscillation is found (an error) or whatever is fitted is
@@ -151,10 +176,13 @@ fn single_cycle_record_is_flagged() {
 fn pure_noise_is_never_reliable() {
     for seed in 0..20 {
         let mut rng = Rng::new(seed);
-        let t: Vec<f64> = (0..1500).map(|i| i as f64 / 100.0).collect();
+        let t: Vec<f64> = (0..1500).map(|i| f64::from(i) / 100.0).collect();
         let y: Vec<f64> = t.iter().map(|_| rng.normal()).collect();
         match identify(&t, &y, whole(&t), &IdentifyOptions::default()) {
-            Err(e) => assert!(matches!(e, Error::NoOscillation { .. } | Error::TooFewModes { .. }), "{e}"),
+            Err(e) => assert!(
+                matches!(e, Error::NoOscillation { .. } | Error::TooFewModes { .. }),
+                "{e}"
+            ),
             Ok(id) => assert!(!id.reliable(), "seed {seed}: {:?}", id.modes),
         }
     }
@@ -163,7 +191,7 @@ fn pure_noise_is_never_reliable() {
 /// Bad records are refused with the sample that is wrong.
 #[test]
 fn bad_records_are_refused() {
-    let t: Vec<f64> = (0..100).map(|i| i as f64 * 0.1).collect();
+    let t: Vec<f64> = (0..100).map(|i| f64::from(i) * 0.1).collect();
     let mut y = vec![0.0; 100];
     y[7] = f64::NAN;
     let e = identify(&t, &y, whole(&t), &IdentifyOptions::default()).unwrap_err();
@@ -171,7 +199,10 @@ fn bad_records_are_refused() {
     let mut t2 = t.clone();
     t2[50] = t2[49];
     let e = identify(&t2, &vec![0.0; 100], whole(&t), &IdentifyOptions::default()).unwrap_err();
-    assert!(matches!(e, Error::RecordTimeNotIncreasing { sample: 50, .. }), "{e}");
+    assert!(
+        matches!(e, Error::RecordTimeNotIncreasing { sample: 50, .. }),
+        "{e}"
+    );
     let e = identify(&t[..5], &y[..5], [0.0, 0.4], &IdentifyOptions::default()).unwrap_err();
     assert!(matches!(e, Error::RecordTooShort { samples: 5, .. }), "{e}");
     let (t, y) = record(0.47, 0.02, 10.0, 50.0, 0.01, 1).generate();
@@ -255,7 +286,10 @@ pub(crate) fn monte_carlo(records: usize, seed: u64) -> MonteCarlo {
 fn monte_carlo_small() {
     let mc = monte_carlo(40, 11);
     assert!(mc.frequency_std_z < 1.5 && mc.damping_std_z < 1.5, "{mc:?}");
-    assert!(mc.frequency_mean_z.abs() < 0.5 * mc.frequency_std_z, "{mc:?}");
+    assert!(
+        mc.frequency_mean_z.abs() < 0.5 * mc.frequency_std_z,
+        "{mc:?}"
+    );
     assert!(mc.damping_mean_z.abs() < 0.5 * mc.damping_std_z, "{mc:?}");
 }
 
@@ -267,10 +301,20 @@ fn monte_carlo_small() {
 #[ignore = "600 records: run in release (see the doc comment)"]
 fn monte_carlo_full() {
     let mc = monte_carlo(600, 2026);
-    eprintln!("{mc:?}");
-    assert!(mc.frequency_mean_z.abs() < 0.2 * mc.frequency_std_z, "{mc:?}");
+    // The numbers for docs/validation.md (run with --nocapture).
+    #[allow(clippy::print_stderr)]
+    {
+        eprintln!("{mc:?}");
+    }
+    assert!(
+        mc.frequency_mean_z.abs() < 0.2 * mc.frequency_std_z,
+        "{mc:?}"
+    );
     assert!(mc.damping_mean_z.abs() < 0.2 * mc.damping_std_z, "{mc:?}");
-    assert!(mc.frequency_std_z <= 1.5 && mc.damping_std_z <= 1.5, "{mc:?}");
+    assert!(
+        mc.frequency_std_z <= 1.5 && mc.damping_std_z <= 1.5,
+        "{mc:?}"
+    );
     for c in [mc.frequency_coverage, mc.damping_coverage] {
         assert!((0.93..=0.97).contains(&c), "{mc:?}");
     }

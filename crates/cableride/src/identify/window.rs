@@ -21,8 +21,8 @@ pub enum WindowChoice {
         /// Window end, s (default: the record's end).
         to_s: Option<f64>,
     },
-    /// After the last block (1/40 of the record) whose envelope grew by more than 10 % over the
-    /// block before: a free decay's envelope only shrinks.
+    /// After the last block (1/40 of the record, or 1.5 periods if longer) whose envelope grew by
+    /// more than 10 % over the block before: a free decay's envelope only shrinks.
     AfterLastChange {
         /// Window end, s (default: the record's end).
         to_s: Option<f64>,
@@ -101,7 +101,13 @@ pub fn select_window(
             WindowReason::AfterLastChange,
         ),
     };
-    if !(from.is_finite() && to.is_finite()) || from >= to || from >= last || to <= first || from < first - 1e-9 * first.abs().max(1.0) || to > last + 1e-9 * last.abs().max(1.0) {
+    if !(from.is_finite() && to.is_finite())
+        || from >= to
+        || from >= last
+        || to <= first
+        || from < first - 1e-9 * first.abs().max(1.0)
+        || to > last + 1e-9 * last.abs().max(1.0)
+    {
         return Err(outside(from, to));
     }
     Ok(SelectedWindow {
@@ -142,7 +148,26 @@ fn last_change(time_s: &[f64], values: &[f64]) -> f64 {
     let tail = &values[n - n / 5..];
     let level = tail.iter().sum::<f64>() / tail.len() as f64;
     let noise = super::pencil::noise_from_second_differences(values);
-    let block = (n / BLOCKS).max(2);
+    // A block must hold at least about a period, or its peak depends on the phase: the period
+    // from the crossings of the level (with a ±3σ hysteresis so noise does not cross).
+    let band = 3.0 * noise;
+    let (mut crossings, mut side) = (0usize, 0i8);
+    for v in values {
+        let d = v - level;
+        let now = if d > band {
+            1
+        } else if d < -band {
+            -1
+        } else {
+            side
+        };
+        if side != 0 && now != side {
+            crossings += 1;
+        }
+        side = now;
+    }
+    let period = if crossings >= 2 { 2 * n / crossings } else { 0 };
+    let block = (n / BLOCKS).max(period + period / 2).max(2);
     let peaks: Vec<f64> = values
         .chunks(block)
         .map(|c| c.iter().fold(0.0_f64, |m, v| m.max((v - level).abs())))
@@ -165,10 +190,21 @@ mod tests {
     /// A ride then a decay: the velocity column ends at sample 499, the window starts at 500.
     #[test]
     fn window_after_velocity_stops() {
-        let t: Vec<f64> = (0..1000).map(|i| i as f64 * 0.01).collect();
-        let v: Vec<f64> = t.iter().map(|&t| if t < 5.0 { (t * 0.6).sin() } else { 0.0 }).collect();
+        let t: Vec<f64> = (0..1000).map(|i| f64::from(i) * 0.01).collect();
+        let v: Vec<f64> = t
+            .iter()
+            .map(|&t| if t < 5.0 { (t * 0.6).sin() } else { 0.0 })
+            .collect();
         let y: Vec<f64> = t.iter().map(|&t| (3.0 * t).sin()).collect();
-        let w = select_window(&t, &y, &WindowChoice::AfterMotion { motion: v, to_s: None }).unwrap();
+        let w = select_window(
+            &t,
+            &y,
+            &WindowChoice::AfterMotion {
+                motion: v,
+                to_s: None,
+            },
+        )
+        .unwrap();
         assert_eq!(w.window_s, [t[500], t[999]]);
         assert_eq!(w.reason, WindowReason::AfterMotion);
     }
@@ -176,26 +212,43 @@ mod tests {
     /// A position column that stops changing at 4 s.
     #[test]
     fn window_after_position_stops() {
-        let t: Vec<f64> = (0..1000).map(|i| i as f64 * 0.01).collect();
+        let t: Vec<f64> = (0..1000).map(|i| f64::from(i) * 0.01).collect();
         let x: Vec<f64> = t.iter().map(|&t| 1.0 + t.min(4.0)).collect();
         let y: Vec<f64> = t.iter().map(|&t| (3.0 * t).sin()).collect();
-        let w = select_window(&t, &y, &WindowChoice::AfterMotion { motion: x, to_s: None }).unwrap();
+        let w = select_window(
+            &t,
+            &y,
+            &WindowChoice::AfterMotion {
+                motion: x,
+                to_s: None,
+            },
+        )
+        .unwrap();
         assert!((w.window_s[0] - 4.01).abs() < 0.011, "{:?}", w.window_s);
     }
 
-    /// Growing (driven) for 6 s, then decaying: the window starts within a block of 6 s.
+    /// Growing (driven) for 6 s, then decaying: the window starts after 6 s, within a block.
     #[test]
     fn window_after_last_growth() {
-        let t: Vec<f64> = (0..2000).map(|i| i as f64 * 0.01).collect();
+        let t: Vec<f64> = (0..2000).map(|i| f64::from(i) * 0.01).collect();
         let y: Vec<f64> = t
             .iter()
             .map(|&t| {
-                let env = if t < 6.0 { t / 6.0 } else { (-(t - 6.0) * 0.2).exp() };
+                let env = if t < 6.0 {
+                    t / 6.0
+                } else {
+                    (-(t - 6.0) * 0.2).exp()
+                };
                 env * (2.0 * core::f64::consts::PI * 0.8 * t).sin()
             })
             .collect();
         let w = select_window(&t, &y, &WindowChoice::AfterLastChange { to_s: None }).unwrap();
-        assert!((w.window_s[0] - 6.0).abs() <= 1.0, "{:?}", w.window_s);
+        // Never before the drive stops; at most 1.6 blocks (1.5 periods of 1.25 s each) late.
+        assert!(
+            w.window_s[0] >= 6.0 && w.window_s[0] <= 6.0 + 1.6 * 1.875,
+            "{:?}",
+            w.window_s
+        );
     }
 
     /// Given times outside the record are refused with the record's range.
@@ -203,7 +256,15 @@ mod tests {
     fn given_window_outside_is_refused() {
         let t: Vec<f64> = (0..100).map(f64::from).collect();
         let y = vec![0.0; 100];
-        let e = select_window(&t, &y, &WindowChoice::Between { from_s: Some(120.0), to_s: None }).unwrap_err();
+        let e = select_window(
+            &t,
+            &y,
+            &WindowChoice::Between {
+                from_s: Some(120.0),
+                to_s: None,
+            },
+        )
+        .unwrap_err();
         assert!(matches!(e, Error::WindowOutsideRecord { from_s, .. } if from_s == 120.0));
     }
 }
