@@ -265,7 +265,7 @@ pub enum Error {
     #[error("{column} value {value} at sample {sample} is not finite")]
     RecordNotFinite {
         /// Which column.
-        column: crate::identify::RecordColumn,
+        column: RecordColumn,
         /// 0-based sample index.
         sample: usize,
         /// The value.
@@ -518,6 +518,28 @@ pub enum EmptyAxis {
         /// Last value.
         to: f64,
     },
+}
+
+/// Which column of a record an error is about (carried by [`Error::RecordNotFinite`];
+/// re-exported as `identify::RecordColumn`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RecordColumn {
+    /// The time column.
+    Time,
+    /// The signal column.
+    Signal,
+    /// The motion (velocity or position) column.
+    Motion,
+}
+
+impl core::fmt::Display for RecordColumn {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(match self {
+            RecordColumn::Time => "time",
+            RecordColumn::Signal => "signal",
+            RecordColumn::Motion => "motion",
+        })
+    }
 }
 
 /// Largest number of values one range axis may expand to (guards against typos such as a

@@ -93,8 +93,8 @@ pub struct Args {
     /// Override a scenario key (repeatable), as in `simulate`.
     #[arg(long = "set", value_name = "KEY=VALUE")]
     set: Vec<String>,
-    /// Fit this scenario key (a robot.* key, e.g. robot.pulley_inertia) to the identified
-    /// frequency (several files: weighted least squares).
+    /// Fit this scenario key (a robot.* key, e.g. robot.pulley_inertia, alias robot.J_p) to the
+    /// identified frequency (several files: weighted least squares).
     #[arg(long, value_name = "KEY")]
     fit_key: Option<String>,
     /// Per-file scenario settings for --fit-key: KEY=V1,V2,… with one value per file
@@ -405,7 +405,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let key_fit = match (&args.fit_key, scenario.as_mut()) {
         (Some(key), Some(s)) => {
             let fit = fit_key(&args, key, s, &results)?;
-            s.set_number(key, fit.value)?;
+            s.set_number(&fit.key, fit.value)?;
             Some(fit)
         }
         _ => None,

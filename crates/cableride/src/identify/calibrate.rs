@@ -64,7 +64,7 @@ fn model_frequency(
     Ok(robot.natural_frequency_hz(robot.l_act))
 }
 
-/// Fits `key` (a `robot.*` key) so that the model's linear frequency matches `observations` in
+/// Fits `key` (a `robot.*` key; `robot.J_p` is taken as `robot.pulley_inertia`) so that the model's linear frequency matches `observations` in
 /// weighted least squares (for one observation: exactly, when the key can reach it). Searches
 /// the key over [10⁻³, 10³] × its scale (its current value, or 1 if that is 0), plus 0.
 ///
@@ -77,6 +77,12 @@ pub fn fit_key(
     key: &str,
     observations: &[FrequencyObservation],
 ) -> Result<KeyFit, Error> {
+    // The thesis's name for the pulley inertia.
+    let key = if key.eq_ignore_ascii_case("robot.J_p") {
+        "robot.pulley_inertia"
+    } else {
+        key
+    };
     if !key.starts_with("robot.") || key == "robot.damping_ratio" {
         return Err(Error::FitKeyNotRobot {
             key: key.to_string(),

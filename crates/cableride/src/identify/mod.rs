@@ -30,6 +30,7 @@ mod window;
 pub use spectrum::{MIN_BINS_PER_BANDWIDTH, Psd, SpectrumEstimate, spectrum_peak, welch_psd};
 pub use window::{SelectedWindow, WindowChoice, WindowReason, select_window};
 
+pub use crate::error::RecordColumn;
 use crate::error::{Error, ParameterError};
 use core::f64::consts::PI;
 use model::PER_MODE;
@@ -363,27 +364,6 @@ pub fn validate_record(time_s: &[f64], values: &[f64]) -> Result<(), Error> {
         }
     }
     Ok(())
-}
-
-/// Which column of a record an error is about.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum RecordColumn {
-    /// The time column.
-    Time,
-    /// The signal column.
-    Signal,
-    /// The motion (velocity or position) column.
-    Motion,
-}
-
-impl core::fmt::Display for RecordColumn {
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        f.write_str(match self {
-            RecordColumn::Time => "time",
-            RecordColumn::Signal => "signal",
-            RecordColumn::Motion => "motion",
-        })
-    }
 }
 
 /// Identifies the damped modes of `values` (sampled at `time_s`, s) inside `window` ([t₀, t₁],
