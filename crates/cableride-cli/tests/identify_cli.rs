@@ -326,3 +326,58 @@ fn spectrum_refuses_unresolved_damping() {
         "{v}"
     );
 }
+
+/// `--auto-window` on a simulated ride starts after the ride (the command ends at 10.3 s for
+/// the default ride; the window may start later, never before) and finds ζ = 0.03 within 10 %.
+#[test]
+fn auto_window_on_a_simulated_ride() {
+    let dir = tempfile::tempdir().unwrap();
+    let rec = dir.path().join("ride.csv");
+    let o = cableride(&[
+        "simulate",
+        "--set",
+        "robot.damping_ratio=0.03",
+        "--record",
+        path_str(&rec),
+        "--noise-deg",
+        "0.05",
+        "--seed",
+        "4",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for column in ["theta_deg", "theta_rate_deg_per_s"] {
+        let v = json(&[
+            "identify",
+            path_str(&rec),
+            "--signal-column",
+            column,
+            "--auto-window",
+            "--json",
+        ]);
+        let start = v["window_s"][0].as_f64().unwrap();
+        assert!(start >= 10.29, "{column}: {v}");
+        assert!(
+            (v["damping_ratio"].as_f64().unwrap() - 0.03).abs() < 0.003,
+            "{column}: {v}"
+        );
+    }
+}
+
+/// A tangential accelerometer column needs its radius; the unit of an unnamed column must be
+/// given.
+#[test]
+fn accelerometer_needs_a_radius_and_units_a_name() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = dir.path().join("a.csv");
+    let mut s = String::from("time_s,acc_m_per_s2,raw\n");
+    for i in 0..100 {
+        writeln!(s, "{},{},0", f64::from(i) * 0.1, (f64::from(i) * 0.3).sin()).unwrap();
+    }
+    std::fs::write(&f, s).unwrap();
+    let o = cableride(&["identify", path_str(&f), "--signal-column", "acc_m_per_s2"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("--radius-m"), "{}", stderr(&o));
+    let o = cableride(&["identify", path_str(&f), "--signal-column", "raw"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("give --units"), "{}", stderr(&o));
+}
