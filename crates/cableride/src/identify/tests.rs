@@ -319,3 +319,76 @@ fn monte_carlo_full() {
         assert!((0.93..=0.97).contains(&c), "{mc:?}");
     }
 }
+
+/// Colored (AR(1), ρ = 0.9) noise: the whiteness test fires, the Newey–West covariance is used,
+/// and its standard error is not below the white-noise formula's (the CRB, here with the
+/// second-difference noise floor, which colored noise makes small).
+#[test]
+fn colored_noise_is_detected() {
+    let (t, clean) = record(0.47, 0.02, 20.0, 100.0, 0.0, 1).generate();
+    let mut rng = Rng::new(8);
+    let mut e = 0.0;
+    let y: Vec<f64> = clean
+        .iter()
+        .map(|v| {
+            e = 0.9 * e + 0.02 * rng.normal();
+            v + e
+        })
+        .collect();
+    let id = identify(&t, &y, whole(&t), &IdentifyOptions::default()).unwrap();
+    assert!(
+        id.warnings
+            .iter()
+            .any(|w| matches!(w, Warning::ColoredResidual { .. }))
+    );
+    assert_eq!(id.covariance, CovarianceMethod::NeweyWest);
+    assert!(id.primary().frequency_hz_std >= id.primary().frequency_hz_crb);
+}
+
+/// The nonlinear rocking (the integrated Table 7 ride, ζ = 0.03): a pendulum's frequency falls
+/// with amplitude as ω₀(1 − A²/16). Fitted over the large early decay (≈ 5° → 1.4°) the
+/// frequency lies below the linear 0.4747 Hz, above ω₀(1 − A₀²/16), and the amplitude warning
+/// fires; over the late decay (A < 1°) it is within 0.01 % of the linear frequency.
+#[test]
+fn amplitude_dependent_frequency_of_the_nonlinear_ride() {
+    let mut s = crate::scenario::Scenario::default();
+    s.robot.damping_ratio = 0.03;
+    s.shaper.kind = "none".into();
+    s.solver.sample_interval = 0.01;
+    s.solver.residual_window_periods = 20.0;
+    let resolved = s.resolve().unwrap();
+    let linear = resolved.robot.natural_frequency_hz(resolved.robot.l_act);
+    let r = resolved.simulate().unwrap();
+    let ts = r.runs[0].series.as_ref().unwrap();
+    let end = resolved.command.end_time();
+    let deg: Vec<f64> = ts.theta.iter().map(|v| v.to_degrees()).collect();
+    let opts = IdentifyOptions::default();
+    let early = identify(&ts.time, &deg, [end, end + 15.0], &opts).unwrap();
+    let a0 = early.primary().amplitude.to_radians();
+    let f = early.primary().frequency_hz;
+    assert!(
+        f < linear && f > linear * (1.0 - a0 * a0 / 16.0),
+        "{f} vs {linear}, A0 {a0}"
+    );
+    assert!(
+        early
+            .warnings
+            .iter()
+            .any(|w| matches!(w, Warning::AmplitudeDependentFrequency { .. })),
+        "{:?}",
+        early.warnings
+    );
+    let t_last = ts.time[ts.time.len() - 1];
+    let late = identify(&ts.time, &deg, [end + 25.0, t_last], &opts).unwrap();
+    assert!(late.primary().amplitude < 1.0, "{:?}", late.primary());
+    assert!(
+        (late.primary().frequency_hz / linear - 1.0).abs() < 1e-4,
+        "{:?} vs {linear}",
+        late.primary()
+    );
+    assert!(
+        (late.primary().damping_ratio - 0.03).abs() < 1e-3,
+        "{:?}",
+        late.primary()
+    );
+}
