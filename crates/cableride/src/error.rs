@@ -141,6 +141,45 @@ pub enum Error {
         /// Comma-separated list of the known names.
         known: String,
     },
+    // ---- move planning ----------------------------------------------------------------------
+    /// A band whose lower edge is above its upper edge.
+    #[error(
+        "band_low_hz = {low_hz} Hz is above band_high_hz = {high_hz} Hz at position {position_m} m \
+         (the band is reversed; allowed: band_low_hz ≤ band_high_hz)"
+    )]
+    PlanBandReversed {
+        /// Lower edge given, Hz.
+        low_hz: f64,
+        /// Upper edge given, Hz.
+        high_hz: f64,
+        /// Position along the move where it occurs, m.
+        position_m: f64,
+    },
+    /// No command within the limits meets the residual tolerance up to the longest duration
+    /// tried.
+    #[error(
+        "residual tolerance {tolerance} {unit} is infeasible within the limits: the best \
+         achievable worst-case residual over the band is {best_achievable} {unit} (moves up to \
+         {max_duration_s} s tried); allowed: a tolerance ≥ the best achievable"
+    )]
+    PlanInfeasible {
+        /// The tolerance asked for, in `unit`.
+        tolerance: f64,
+        /// The smallest worst-case residual found at the longest duration tried, in `unit`.
+        best_achievable: f64,
+        /// `°` or `(V)`.
+        unit: &'static str,
+        /// The longest duration tried, s.
+        max_duration_s: f64,
+    },
+    /// The conic solver stopped without a usable answer.
+    #[error("the conic solver stopped at duration {duration_s} s: {status}")]
+    PlanSolver {
+        /// The duration being tried, s.
+        duration_s: f64,
+        /// The solver's status, in words.
+        status: &'static str,
+    },
     // ---- integrators, robot, scenario, sweep -----------------------------------------------
     /// The ODE integrator gave up (see [`IntegrationFailure`]).
     #[error("integration failed: {0}")]

@@ -18,6 +18,7 @@
 //! | the linear closed form of a ride's residual | [`robot::linear`] |
 //! | a whole scenario (TOML or defaults + dotted keys), unshaped vs shaped | [`scenario::Scenario`], [`scenario::simulate`] |
 //! | a grid of scenario keys, in parallel, typed records | [`sweep::Sweep`], [`scenario::RideSweep`], [`scenario::SweepFile`] |
+//! | the fastest move whose residual rocking stays below a tolerance over an uncertain band, with the candidates (shapers, SI, tuned speed) and their nonlinear check | [`plan::plan`], [`plan::plan_for_scenario`] with a [`plan::BandMap`] ([`plan::ConstantBand`], [`plan::BandTable`], a closure) |
 //! | integrators (DOP853, DP5(4), RK4; fixed- and slice-sized states) | [`ode::integrate`], [`ode::rk4`] |
 //! | root finding, quadrature, damped single-degree closed forms | [`numerics`] |
 //! | what went wrong | [`Error`](enum@Error): one enum, variants carry names, values and ranges |
@@ -33,6 +34,7 @@ pub mod cable;
 pub mod error;
 pub mod numerics;
 pub mod ode;
+pub mod plan;
 pub mod reference;
 pub mod robot;
 pub mod scenario;

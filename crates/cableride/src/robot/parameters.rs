@@ -157,6 +157,32 @@ impl RobotParameters {
         self.natural_angular_frequency(l_act) / (2.0 * PI)
     }
 
+    /// The same robot scaled geometrically so that its natural frequency at its riding l_act
+    /// is `frequency_hz`: every length × λ and J_p × λ² with λ = (f / f_target)². D grows
+    /// as λ and I_P as λ², so ω scales as 1/√λ, while θ_eq (a ratio of moments) and the
+    /// linear gain δ_static / a = cos φ / g stay the same: the nonlinear equation keeps its
+    /// shape in dimensionless time. Returns λ with the robot.
+    ///
+    /// # Errors
+    /// [`ParameterError`] naming `frequency_hz` unless finite and > 0, or the robot's own
+    /// field errors from [`RobotParameters::validate`].
+    pub fn scaled_to_frequency(&self, frequency_hz: f64) -> Result<(Self, f64), ParameterError> {
+        self.validate()?;
+        require_positive("frequency_hz", frequency_hz, "Hz")?;
+        let ratio = self.natural_frequency_hz(self.l_act) / frequency_hz;
+        let lambda = ratio * ratio;
+        Ok((
+            Self {
+                l_up: self.l_up * lambda,
+                l_low: self.l_low * lambda,
+                l_act: self.l_act * lambda,
+                pulley_inertia: self.pulley_inertia * lambda * lambda,
+                ..*self
+            },
+            lambda,
+        ))
+    }
+
     /// Constant rotational damping c_θ = 2 ζ √(g D I_P) at the riding l_act, N m s/rad.
     pub fn rotational_damping(&self) -> f64 {
         2.0 * self.damping_ratio

@@ -1,0 +1,626 @@
+//! The conic formulation at a fixed duration and the bisection on the duration (see
+//! docs/planning.md for the derivation).
+//!
+//! Variables x = (a_0 … a_{N−1}, v_1 … v_{N−1}, t): the acceleration on each of N grid
+//! intervals of length h = T/N, the velocity at the inner grid points, and the worst residual
+//! t in units of G a_max. Constraints (clarabel's form A x + s = b, s in a cone):
+//!
+//! * zero cone: v_j = v_{j−1} + h a_{j−1} (v_0 = 0), v_N = 0, Σ_k (h v_k + h² a_k / 2) = d;
+//! * non-negative cone: |a_k| ≤ a_max, |v_j| ≤ v_max (v is piecewise linear, so its grid
+//!   values bound it), and with a jerk limit |a_k − a_{k−1}| ≤ j_max h (a_{−1} = a_N = 0);
+//! * one second-order cone per band sample: ‖M_i a‖ ≤ t, M_i the two response rows of
+//!   [`super::model`] scaled by 1/(G a_max).
+//!
+//! Objective: minimise t. The problem is convex, so the solver's t* is the best residual at
+//! the sampled frequencies for this T; T is feasible when the solution meets the tolerance at
+//! the check samples (10× denser). Bisection between the rigid-body lower bound and an upper
+//! bound (the best candidate meeting the tolerance, or growing multiples of the period).
+
+use super::band::{check_band, sample_fractions};
+use super::model::{grid_command, response_rows, worst_residual};
+use super::{
+    CandidateKind, OptimumSource, Plan, PlanProblem, PlannedMove, assess, candidates,
+    check_samples, meets,
+};
+use crate::error::Error;
+use clarabel::algebra::CscMatrix;
+use clarabel::solver::{
+    DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
+};
+
+/// Plans `problem`: the optimum and the candidates.
+///
+/// # Errors
+/// [`Error::Parameter`] for invalid limits, tolerance or options (named), band errors from
+/// [`check_band`] at the start or end of the move, and [`Error::PlanInfeasible`] (with the
+/// best residual achieved) when no command up to the longest duration tried meets the
+/// tolerance.
+pub fn plan(problem: &PlanProblem<'_>) -> Result<Plan, Error> {
+    let l = problem.limits;
+    l.validate()?;
+    problem.options.validate()?;
+    require_plant(problem)?;
+    let band = problem.band;
+    for s in [0.0, 0.5 * l.distance, l.distance] {
+        let (lo, hi) = band.band_hz(s);
+        check_band(lo, hi, Some(s))?;
+    }
+    let tolerance_rad = problem
+        .tolerance
+        .radians(problem.plant.gain_rad_per_m_s2, l.max_acceleration)?;
+    let candidates = candidates(problem, tolerance_rad)?;
+    let best_candidate = candidates
+        .iter()
+        .filter(|c| c.within_limits && c.meets_tolerance)
+        .min_by(|a, b| a.duration_s.total_cmp(&b.duration_s))
+        .cloned();
+    let lower = l.rigid_time_optimal();
+    let geometry = BandGeometry::of(problem);
+    let resolution = problem
+        .options
+        .duration_resolution_s
+        .unwrap_or(geometry.min_period / 64.0);
+    let max_duration = problem
+        .options
+        .max_duration_s
+        .unwrap_or(lower + 20.0 * geometry.max_period);
+    let mut search = Search {
+        problem,
+        geometry,
+        tolerance_rad,
+        solves: 0,
+    };
+
+    // The rigid-body time-optimal move is unique (bang-coast-bang): the grid can only tie
+    // it, and only if it meets the tolerance itself, so T = lower is decided without a solve.
+    let mut feasible: Option<(f64, Attempt)> = None;
+    let mut best_infeasible: Option<Attempt> = None;
+    let mut lo_t = lower;
+    let mut lo_g = f64::INFINITY;
+    let unshaped_meets = candidates[0].within_limits && candidates[0].meets_tolerance;
+    if !unshaped_meets {
+        // Upper bound: the best candidate's duration if the grid reaches the tolerance there,
+        // otherwise growing steps past the lower bound up to max_duration.
+        let mut step = geometry.max_period;
+        let mut t = match &best_candidate {
+            Some(c) => c.duration_s.min(max_duration),
+            None => (lower + step).min(max_duration),
+        };
+        loop {
+            let n = search.intervals(t);
+            let at = search.attempt(t, n)?;
+            if at.feasible {
+                feasible = Some((t, at));
+                break;
+            }
+            lo_t = t;
+            lo_g = at.excess;
+            best_infeasible = Some(at);
+            if t >= max_duration || best_candidate.is_some() {
+                break;
+            }
+            step *= 2.0;
+            t = (t + step).min(max_duration);
+        }
+    }
+    if let Some((mut hi_t, mut hi_at)) = feasible {
+        // Illinois regula falsi on g(T) = worst residual − tolerance, on a fixed grid of N
+        // intervals (h = T/N, so the family is continuous in T); bisection while g(lo) is
+        // unknown (the solver found no command). Stops when the bracket is below the
+        // resolution or the feasible end is within 1 % of the tolerance.
+        let n = hi_at.accelerations.len();
+        let mut hi_g = hi_at.excess;
+        let mut side = 0i8;
+        while hi_t - lo_t > resolution && hi_g < -0.01 * search.allowed() {
+            let width = hi_t - lo_t;
+            let mut t = if lo_g.is_finite() {
+                (lo_t * hi_g - hi_t * lo_g) / (hi_g - lo_g)
+            } else {
+                0.5 * (lo_t + hi_t)
+            };
+            t = t.clamp(lo_t + 0.05 * width, hi_t - 0.05 * width);
+            let at = search.attempt(t, n)?;
+            if at.feasible {
+                hi_t = t;
+                hi_g = at.excess;
+                hi_at = at;
+                if side == 1 {
+                    lo_g *= 0.5;
+                }
+                side = 1;
+            } else {
+                lo_t = t;
+                lo_g = at.excess;
+                if side == -1 {
+                    hi_g *= 0.5;
+                }
+                side = -1;
+            }
+        }
+        feasible = Some((hi_t, hi_at));
+    }
+
+    let grid = feasible.map(|(_, at)| {
+        let intervals = at.accelerations.len();
+        let command = grid_command(&at.accelerations, at.h);
+        (
+            assess(
+                problem,
+                "optimum".into(),
+                CandidateKind::Optimum,
+                command,
+                tolerance_rad,
+            ),
+            intervals,
+        )
+    });
+    let solves = search.solves;
+    let (optimum, source) = match (grid, best_candidate) {
+        (Some((g, _)), Some(c)) if c.duration_s < g.duration_s => {
+            let grid_duration_s = g.duration_s;
+            (
+                c.clone(),
+                OptimumSource::Candidate {
+                    name: c.name,
+                    grid_duration_s,
+                    solves,
+                },
+            )
+        }
+        (Some((g, intervals)), _) => (g, OptimumSource::Grid { intervals, solves }),
+        (None, Some(c)) => (
+            c.clone(),
+            OptimumSource::Candidate {
+                name: c.name,
+                grid_duration_s: f64::NAN,
+                solves,
+            },
+        ),
+        (None, None) => {
+            let best = best_infeasible.map_or(f64::NAN, |a| a.worst_rad);
+            let unit_deg = matches!(problem.tolerance, super::ResidualTolerance::Degrees(_));
+            let scale = if unit_deg {
+                1.0_f64.to_degrees()
+            } else {
+                1.0 / (problem.plant.gain_rad_per_m_s2 * l.max_acceleration)
+            };
+            return Err(Error::PlanInfeasible {
+                tolerance: tolerance_rad * scale,
+                best_achievable: best * scale,
+                unit: if unit_deg { "°" } else { "(V)" },
+                max_duration_s: max_duration,
+            });
+        }
+    };
+    let mut optimum = optimum;
+    optimum.name = "optimum".into();
+    Ok(Plan {
+        optimum,
+        source,
+        candidates,
+        tolerance_rad,
+        lower_bound_s: lower,
+    })
+}
+
+fn require_plant(problem: &PlanProblem<'_>) -> Result<(), Error> {
+    crate::error::require_positive("gain", problem.plant.gain_rad_per_m_s2, "rad/(m/s²)")?;
+    let z = problem.plant.damping;
+    if !(z.is_finite() && (0.0..1.0).contains(&z)) {
+        return Err(crate::error::ParameterError::new("damping", z, "", "[0, 1)").into());
+    }
+    Ok(())
+}
+
+/// Periods of the band's extreme frequencies (at the start, middle and end of the move).
+#[derive(Debug, Clone, Copy)]
+struct BandGeometry {
+    min_period: f64,
+    max_period: f64,
+}
+
+impl BandGeometry {
+    fn of(problem: &PlanProblem<'_>) -> Self {
+        let d = problem.limits.distance;
+        let (mut f_min, mut f_max) = (f64::INFINITY, 0.0_f64);
+        for k in 0..=16 {
+            let (lo, hi) = problem.band.band_hz(d * f64::from(k) / 16.0);
+            f_min = f_min.min(lo);
+            f_max = f_max.max(hi);
+        }
+        Self {
+            min_period: 1.0 / f_max,
+            max_period: 1.0 / f_min,
+        }
+    }
+}
+
+/// The result of one fixed-duration attempt.
+#[derive(Debug, Clone)]
+struct Attempt {
+    feasible: bool,
+    accelerations: Vec<f64>,
+    h: f64,
+    /// Worst residual at the check samples, rad (∞ if the solver found no command).
+    worst_rad: f64,
+    /// `worst_rad` minus the allowed residual (tolerance and slack), rad.
+    excess: f64,
+}
+
+struct Search<'p, 'a> {
+    problem: &'p PlanProblem<'a>,
+    geometry: BandGeometry,
+    tolerance_rad: f64,
+    solves: usize,
+}
+
+impl Search<'_, '_> {
+    /// The residual that still counts as meeting the tolerance, rad.
+    fn allowed(&self) -> f64 {
+        let p = self.problem;
+        self.tolerance_rad * (1.0 + 1e-9)
+            + super::RESIDUAL_SLACK_V * p.plant.gain_rad_per_m_s2 * p.limits.max_acceleration
+    }
+
+    fn intervals(&self, duration: f64) -> usize {
+        let o = &self.problem.options;
+        let n = (duration / self.geometry.min_period * o.intervals_per_period).ceil();
+        (n as usize).clamp(8, o.max_intervals)
+    }
+
+    /// Solves at duration `duration` (re-linearising a position-dependent band) and checks
+    /// the result on the check samples.
+    fn attempt(&mut self, duration: f64, n: usize) -> Result<Attempt, Error> {
+        let p = self.problem;
+        let h = duration / n as f64;
+        let d = p.limits.distance;
+        // First linearisation: constant speed along the move.
+        let mut positions: Vec<f64> = (0..n).map(|k| d * (k as f64 + 0.5) / n as f64).collect();
+        let passes = if p.band.is_constant() {
+            1
+        } else {
+            p.options.linearisation_passes
+        };
+        let mut accelerations = None;
+        for _ in 0..passes {
+            self.solves += 1;
+            let Some(a) = solve_fixed(p, h, &positions)? else {
+                break;
+            };
+            positions = mid_positions(&a, h);
+            accelerations = Some(a);
+        }
+        let Some(accelerations) = accelerations else {
+            return Ok(Attempt {
+                feasible: false,
+                accelerations: Vec::new(),
+                h,
+                worst_rad: f64::INFINITY,
+                excess: f64::INFINITY,
+            });
+        };
+        let command = grid_command(&accelerations, h);
+        let samples = check_samples(&p.options, p.band);
+        let (worst, _) = worst_residual(p.band, samples, p.plant, &command);
+        Ok(Attempt {
+            feasible: meets(worst, self.tolerance_rad, p),
+            accelerations,
+            h,
+            worst_rad: worst,
+            excess: worst - self.allowed(),
+        })
+    }
+}
+
+/// Mid-interval positions of the grid profile `a` (m).
+fn mid_positions(a: &[f64], h: f64) -> Vec<f64> {
+    let (mut s, mut v) = (0.0, 0.0);
+    a.iter()
+        .map(|&ak| {
+            let mid = s + v * 0.5 * h + ak * h * h / 8.0;
+            s += v * h + 0.5 * ak * h * h;
+            v += ak * h;
+            mid
+        })
+        .collect()
+}
+
+/// Builds and solves the conic problem on N = `positions.len()` intervals of `h` seconds;
+/// `None` when the solver reports it infeasible (T below what the limits allow).
+fn solve_fixed(
+    problem: &PlanProblem<'_>,
+    h: f64,
+    positions: &[f64],
+) -> Result<Option<Vec<f64>>, Error> {
+    let l = problem.limits;
+    let n = positions.len();
+    let fractions = if problem.band.is_constant() && {
+        let (lo, hi) = problem.band.band_hz(0.0);
+        lo == hi
+    } {
+        vec![0.0]
+    } else {
+        sample_fractions(problem.options.band_samples.max(2))
+    };
+    let rows = response_rows(
+        problem.band,
+        &fractions,
+        problem.plant,
+        h,
+        positions,
+        l.distance,
+    );
+    // The residual rows of all samples are nearly dependent (smooth in frequency): factor
+    // them as R = L Q with Q orthonormal (r × N, r ≪ 2 × samples) and give the solver z = Q a
+    // as r extra variables, so each cone row is short (r entries of L) instead of N.
+    let scale = 1.0 / (problem.plant.gain_rad_per_m_s2 * l.max_acceleration);
+    let flat: Vec<Vec<f64>> = rows
+        .into_iter()
+        .flat_map(|[r0, r1]| [r0, r1])
+        .map(|r| r.into_iter().map(|m| m * scale).collect())
+        .collect();
+    let (basis, coefficients) = low_rank(&flat, RANK_TOLERANCE);
+    let r = basis.len();
+    // Variable layout: a_k at k, v_j (j = 1..N−1) at N + j − 1, t at 2N − 1, z at 2N + i.
+    let nv = 2 * n + r;
+    let a_col = |k: usize| k;
+    let v_col = |j: usize| n + j - 1;
+    let t_col = 2 * n - 1;
+    let z_col = |i: usize| 2 * n + i;
+    let mut tri = Triplets::default();
+    let mut b = Vec::new();
+    let mut cones = Vec::new();
+    // Zero cone.
+    let zero_start = b.len();
+    for j in 1..n {
+        // v_j − v_{j−1} − h a_{j−1} = 0.
+        tri.push(b.len(), v_col(j), 1.0);
+        if j > 1 {
+            tri.push(b.len(), v_col(j - 1), -1.0);
+        }
+        tri.push(b.len(), a_col(j - 1), -h);
+        b.push(0.0);
+    }
+    // v_N = v_{N−1} + h a_{N−1} = 0.
+    if n > 1 {
+        tri.push(b.len(), v_col(n - 1), 1.0);
+    }
+    tri.push(b.len(), a_col(n - 1), h);
+    b.push(0.0);
+    // Position: Σ_k h v_k + h²/2 a_k = d (v_0 = 0), scaled by 1/d.
+    for k in 0..n {
+        if k > 0 {
+            tri.push(b.len(), v_col(k), h / l.distance);
+        }
+        tri.push(b.len(), a_col(k), 0.5 * h * h / l.distance);
+    }
+    b.push(1.0);
+    // z_i − q_i · a = 0.
+    for (i, q) in basis.iter().enumerate() {
+        tri.push(b.len(), z_col(i), 1.0);
+        for (k, &qk) in q.iter().enumerate() {
+            if qk != 0.0 {
+                tri.push(b.len(), a_col(k), -qk * l.max_acceleration);
+            }
+        }
+        b.push(0.0);
+    }
+    cones.push(SupportedConeT::ZeroConeT(b.len() - zero_start));
+    // Non-negative cone: bounds, scaled to unit right-hand sides.
+    let nonneg_start = b.len();
+    for k in 0..n {
+        for sign in [1.0, -1.0] {
+            tri.push(b.len(), a_col(k), sign / l.max_acceleration);
+            b.push(1.0);
+        }
+    }
+    for j in 1..n {
+        for sign in [1.0, -1.0] {
+            tri.push(b.len(), v_col(j), sign / l.max_velocity);
+            b.push(1.0);
+        }
+    }
+    if let Some(jerk) = l.max_jerk {
+        let jump = jerk * h;
+        for k in 0..=n {
+            for sign in [1.0, -1.0] {
+                if k < n {
+                    tri.push(b.len(), a_col(k), sign / jump);
+                }
+                if k > 0 {
+                    tri.push(b.len(), a_col(k - 1), -sign / jump);
+                }
+                b.push(1.0);
+            }
+        }
+    }
+    cones.push(SupportedConeT::NonnegativeConeT(b.len() - nonneg_start));
+    // One second-order cone per band sample: (t, L_i z), z in units of a_max.
+    for pair in coefficients.chunks(2) {
+        tri.push(b.len(), t_col, -1.0);
+        b.push(0.0);
+        for row in pair {
+            for (i, &c) in row.iter().enumerate() {
+                if c != 0.0 {
+                    tri.push(b.len(), z_col(i), c);
+                }
+            }
+            b.push(0.0);
+        }
+        cones.push(SupportedConeT::SecondOrderConeT(3));
+    }
+    let a_matrix = CscMatrix::new_from_triplets(b.len(), nv, tri.rows, tri.cols, tri.values);
+    let p_matrix = CscMatrix::zeros((nv, nv));
+    let mut q = vec![0.0; nv];
+    q[t_col] = 1.0;
+    let settings = DefaultSettingsBuilder::default()
+        .verbose(false)
+        // Feasibility is decided by the independent check on 10× denser samples, so the
+        // solver needs only 1e-7 (its default 1e-8 costs two or three more iterations).
+        .tol_gap_abs(1e-7)
+        .tol_gap_rel(1e-7)
+        .tol_feas(1e-7)
+        .build()
+        .map_err(|_| Error::PlanSolver {
+            duration_s: h * n as f64,
+            status: "invalid settings",
+        })?;
+    let mut solver = DefaultSolver::new(&p_matrix, &q, &a_matrix, &b, &cones, settings).map_err(
+        |_| Error::PlanSolver {
+            duration_s: h * n as f64,
+            status: "invalid problem data",
+        },
+    )?;
+    solver.solve();
+    match solver.solution.status {
+        SolverStatus::Solved | SolverStatus::AlmostSolved => {
+            let mut a = solver.solution.x[..n].to_vec();
+            project_rest_to_rest(&mut a, h, l.distance);
+            Ok(Some(a))
+        }
+        SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => Ok(None),
+        // Short of a solution at the accuracy asked: treat this duration as not feasible
+        // rather than trust a half-converged command (the bisection then moves up).
+        SolverStatus::MaxIterations
+        | SolverStatus::InsufficientProgress
+        | SolverStatus::NumericalError => Ok(None),
+        other => Err(Error::PlanSolver {
+            duration_s: h * n as f64,
+            status: status_name(other),
+        }),
+    }
+}
+
+fn status_name(status: SolverStatus) -> &'static str {
+    match status {
+        SolverStatus::Unsolved => "unsolved",
+        SolverStatus::DualInfeasible | SolverStatus::AlmostDualInfeasible => "dual infeasible",
+        SolverStatus::MaxTime => "time limit",
+        SolverStatus::CallbackTerminated => "terminated",
+        _ => "failed",
+    }
+}
+
+/// Makes the solver's a (feasible to ~1e-9) exactly rest-to-rest with the exact distance:
+/// the least-norm correction in span{1, w}, w_k the position weight of a_k.
+fn project_rest_to_rest(a: &mut [f64], h: f64, distance: f64) {
+    let n = a.len();
+    let big_t = n as f64 * h;
+    // v_N = h Σ a_k; p_N = Σ a_k w_k with w_k = h (T − (k + 1/2) h).
+    let w: Vec<f64> = (0..n)
+        .map(|k| h * (big_t - (k as f64 + 0.5) * h))
+        .collect();
+    let (mut s11, mut s12, mut s22) = (0.0, 0.0, 0.0);
+    let (mut r1, mut r2) = (0.0, 0.0);
+    for k in 0..n {
+        s11 += h * h;
+        s12 += h * w[k];
+        s22 += w[k] * w[k];
+        r1 += h * a[k];
+        r2 += w[k] * a[k];
+    }
+    r2 -= distance;
+    // Correction c = α h 1 + β w with [s11 s12; s12 s22][α β] = −[r1 r2].
+    let det = s11 * s22 - s12 * s12;
+    if det.abs() < f64::MIN_POSITIVE {
+        return;
+    }
+    let alpha = -(s22 * r1 - s12 * r2) / det;
+    let beta = -(s11 * r2 - s12 * r1) / det;
+    for k in 0..n {
+        a[k] += alpha * h + beta * w[k];
+    }
+}
+
+/// Rows whose remainder after projection is below this fraction of the largest row norm are
+/// taken as dependent (the dropped part changes a residual by at most 1e-10 G a_max per unit
+/// a/a_max, far below [`super::RESIDUAL_SLACK_V`]).
+const RANK_TOLERANCE: f64 = 1e-10;
+
+/// Factors the rows R (m × N) as R ≈ L Q: Q (r × N) orthonormal rows found by modified
+/// Gram–Schmidt with re-orthogonalisation, pivoting on the largest remainder; L = R Qᵀ (m × r).
+/// Stops when every remainder is below `tolerance` × the largest row norm.
+fn low_rank(rows: &[Vec<f64>], tolerance: f64) -> (Vec<Vec<f64>>, Vec<Vec<f64>>) {
+    let norm = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let largest = rows.iter().map(|r| norm(r)).fold(0.0, f64::max);
+    let mut remainder: Vec<Vec<f64>> = rows.to_vec();
+    let mut basis: Vec<Vec<f64>> = Vec::new();
+    if largest == 0.0 {
+        return (basis, vec![Vec::new(); rows.len()]);
+    }
+    loop {
+        let (pivot, size) = remainder
+            .iter()
+            .map(|r| norm(r))
+            .enumerate()
+            .fold((0, 0.0), |best, x| if x.1 > best.1 { x } else { best });
+        if size <= tolerance * largest || basis.len() == rows[0].len() {
+            break;
+        }
+        let mut q: Vec<f64> = remainder[pivot].iter().map(|x| x / size).collect();
+        // Re-orthogonalise against the basis (twice is enough, Giraud et al. 2005).
+        for _ in 0..2 {
+            for e in &basis {
+                let dot: f64 = q.iter().zip(e).map(|(a, b)| a * b).sum();
+                for (qk, ek) in q.iter_mut().zip(e) {
+                    *qk -= dot * ek;
+                }
+            }
+            let nq = norm(&q);
+            for qk in &mut q {
+                *qk /= nq;
+            }
+        }
+        for r in &mut remainder {
+            let dot: f64 = r.iter().zip(&q).map(|(a, b)| a * b).sum();
+            for (rk, qk) in r.iter_mut().zip(&q) {
+                *rk -= dot * qk;
+            }
+        }
+        basis.push(q);
+    }
+    let coefficients = rows
+        .iter()
+        .map(|r| {
+            basis
+                .iter()
+                .map(|q| r.iter().zip(q).map(|(a, b)| a * b).sum())
+                .collect()
+        })
+        .collect();
+    (basis, coefficients)
+}
+
+#[derive(Default)]
+struct Triplets {
+    rows: Vec<usize>,
+    cols: Vec<usize>,
+    values: Vec<f64>,
+}
+
+impl Triplets {
+    fn push(&mut self, row: usize, col: usize, value: f64) {
+        self.rows.push(row);
+        self.cols.push(col);
+        self.values.push(value);
+    }
+}
+
+/// The grid's period-based interval count for duration `duration` (exposed for tests).
+#[cfg(test)]
+pub(crate) fn grid_step(problem: &PlanProblem<'_>, duration: f64) -> f64 {
+    let s = Search {
+        problem,
+        geometry: BandGeometry::of(problem),
+        tolerance_rad: 0.0,
+        solves: 0,
+    };
+    duration / s.intervals(duration) as f64
+}
+
+/// The candidates and optimum as one list, optimum first (for reports).
+pub fn all_moves(plan: &Plan) -> Vec<&PlannedMove> {
+    core::iter::once(&plan.optimum)
+        .chain(plan.candidates.iter())
+        .collect()
+}
