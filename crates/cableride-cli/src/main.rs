@@ -28,6 +28,8 @@ enum Command {
     Shaper(commands::shaper::Args),
     /// Sweep the rocking ride over a grid of scenario keys, in parallel, resumable.
     Sweep(commands::sweep::Args),
+    /// The fastest move whose residual rocking stays below a tolerance over an uncertain band.
+    Plan(commands::plan::Args),
     /// Regenerate the thesis's figures (CSV, PNG, SVG) with a report of claims vs our numbers.
     Reproduce(commands::reproduce::Args),
 }
@@ -56,6 +58,7 @@ fn main() -> ExitCode {
         Command::Simulate(a) => commands::simulate::run(a),
         Command::Shaper(a) => commands::shaper::run(a),
         Command::Sweep(a) => commands::sweep::run(a),
+        Command::Plan(a) => commands::plan::run(a),
         Command::Reproduce(a) => commands::reproduce::run(a),
     };
     match result {

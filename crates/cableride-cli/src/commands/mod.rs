@@ -4,6 +4,7 @@ pub mod cable;
 pub mod cable_args;
 pub mod cable_reference;
 pub mod catenary;
+pub mod plan;
 pub mod reproduce;
 pub mod shaper;
 pub mod simulate;

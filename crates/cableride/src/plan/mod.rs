@@ -33,7 +33,7 @@ pub mod verify;
 
 pub use band::{BandMap, BandTable, ConstantBand};
 pub use candidates::{CandidateKind, candidates};
-pub use model::LinearRocking;
+pub use model::{LinearRocking, residual_over_band};
 pub use optimum::{all_moves, plan};
 pub use study::{StudyRow, study};
 pub use verify::{

@@ -154,3 +154,22 @@ pub(crate) fn grid_command(accelerations: &[f64], h: f64) -> Command {
     });
     Command::from_steps(steps).unwrap_or_default()
 }
+
+/// The residual (rad) of `command` at `points` (≥ 2) evenly spaced relative positions across
+/// the band, as (frequency at the start of the move Hz, residual rad): the curve a plot of
+/// the residual over the band draws.
+pub fn residual_over_band(
+    band: &dyn BandMap,
+    plant: LinearRocking,
+    command: &Command,
+    points: usize,
+) -> (Vec<f64>, Vec<f64>) {
+    let points = points.max(2);
+    let (lo, hi) = band.band_hz(0.0);
+    (0..points)
+        .map(|j| {
+            let u = j as f64 / (points - 1) as f64;
+            (lo + u * (hi - lo), residual(band, u, plant, command))
+        })
+        .unzip()
+}

@@ -111,15 +111,20 @@ pub fn plan(problem: &PlanProblem<'_>) -> Result<Plan, Error> {
         let n = hi_at.accelerations.len();
         let mut hi_g = hi_at.excess;
         let mut side = 0i8;
+        let mut repeats = 0;
         while hi_t - lo_t > resolution && hi_g < -0.01 * search.allowed() {
             let width = hi_t - lo_t;
-            let mut t = if lo_g.is_finite() {
+            // Regula falsi stalls on one side when g jumps (a zero tolerance): bisect after
+            // two steps on the same side.
+            let mut t = if lo_g.is_finite() && repeats < 2 {
                 (lo_t * hi_g - hi_t * lo_g) / (hi_g - lo_g)
             } else {
                 0.5 * (lo_t + hi_t)
             };
             t = t.clamp(lo_t + 0.05 * width, hi_t - 0.05 * width);
             let at = search.attempt(t, n)?;
+            let new_side = if at.feasible { 1 } else { -1 };
+            repeats = if new_side == side { repeats + 1 } else { 0 };
             if at.feasible {
                 hi_t = t;
                 hi_g = at.excess;
@@ -127,15 +132,14 @@ pub fn plan(problem: &PlanProblem<'_>) -> Result<Plan, Error> {
                 if side == 1 {
                     lo_g *= 0.5;
                 }
-                side = 1;
             } else {
                 lo_t = t;
                 lo_g = at.excess;
                 if side == -1 {
                     hi_g *= 0.5;
                 }
-                side = -1;
             }
+            side = new_side;
         }
         feasible = Some((hi_t, hi_at));
     }
@@ -475,7 +479,8 @@ fn solve_fixed(
     match solver.solution.status {
         SolverStatus::Solved | SolverStatus::AlmostSolved => {
             let mut a = solver.solution.x[..n].to_vec();
-            project_rest_to_rest(&mut a, h, l.distance);
+            let free = snap(&mut a, l.max_acceleration);
+            project_rest_to_rest(&mut a, &free, h, l.distance);
             Ok(Some(a))
         }
         SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => Ok(None),
@@ -501,34 +506,57 @@ fn status_name(status: SolverStatus) -> &'static str {
     }
 }
 
-/// Makes the solver's a (feasible to ~1e-9) exactly rest-to-rest with the exact distance:
-/// the least-norm correction in span{1, w}, w_k the position weight of a_k.
-fn project_rest_to_rest(a: &mut [f64], h: f64, distance: f64) {
+/// Interior-point solutions sit a hair (~1e-8 a_max) inside their bounds: values within
+/// 1e-6 a_max of ±a_max or 0 are set to it, so bang and coast phases are exact and steps do
+/// not multiply. Returns which intervals were left free.
+fn snap(a: &mut [f64], a_max: f64) -> Vec<bool> {
+    const SNAP: f64 = 1e-6;
+    a.iter_mut()
+        .map(|ak| {
+            for target in [a_max, -a_max, 0.0] {
+                if (*ak - target).abs() <= SNAP * a_max {
+                    *ak = target;
+                    return false;
+                }
+            }
+            true
+        })
+        .collect()
+}
+
+/// Makes a exactly rest-to-rest with the exact distance: the least-norm correction of the
+/// free intervals in span{h, w}, w_k = h (T − (k + ½) h) the position weight of a_k. With
+/// fewer than two free intervals every interval takes part.
+fn project_rest_to_rest(a: &mut [f64], free: &[bool], h: f64, distance: f64) {
     let n = a.len();
     let big_t = n as f64 * h;
-    // v_N = h Σ a_k; p_N = Σ a_k w_k with w_k = h (T − (k + 1/2) h).
+    let all = free.iter().filter(|&&f| f).count() < 2;
     let w: Vec<f64> = (0..n)
         .map(|k| h * (big_t - (k as f64 + 0.5) * h))
         .collect();
     let (mut s11, mut s12, mut s22) = (0.0, 0.0, 0.0);
     let (mut r1, mut r2) = (0.0, 0.0);
     for k in 0..n {
-        s11 += h * h;
-        s12 += h * w[k];
-        s22 += w[k] * w[k];
         r1 += h * a[k];
         r2 += w[k] * a[k];
+        if all || free[k] {
+            s11 += h * h;
+            s12 += h * w[k];
+            s22 += w[k] * w[k];
+        }
     }
     r2 -= distance;
-    // Correction c = α h 1 + β w with [s11 s12; s12 s22][α β] = −[r1 r2].
+    // Correction c_k = α h + β w_k on the free intervals, [s11 s12; s12 s22][α β] = −[r1 r2].
     let det = s11 * s22 - s12 * s12;
-    if det.abs() < f64::MIN_POSITIVE {
+    if det.abs() <= 1e-14 * s11 * s22 {
         return;
     }
     let alpha = -(s22 * r1 - s12 * r2) / det;
     let beta = -(s11 * r2 - s12 * r1) / det;
     for k in 0..n {
-        a[k] += alpha * h + beta * w[k];
+        if all || free[k] {
+            a[k] += alpha * h + beta * w[k];
+        }
     }
 }
 

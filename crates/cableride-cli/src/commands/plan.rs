@@ -1,0 +1,473 @@
+//! `cableride plan`: the fastest move whose residual rocking stays below a tolerance over an
+//! uncertain band, beside the candidates (shapers, SI, tuned speed), each checked on the
+//! nonlinear ride. The planner is `cableride::plan`; this module parses, calls and formats.
+
+use crate::args::flag_name;
+use crate::output::plot::{Drawable, LinePlot, Series, render_to_file};
+use crate::output::table::{Table, json_number};
+use crate::output::{emit, emit_json};
+use anyhow::{Context, anyhow};
+use cableride::plan::{
+    BandMap, BandTable, ConstantBand, LinearRocking, MoveLimits, NonlinearCheck, OptimumSource,
+    PlanOptions, PlanRequest, PlannedMove, ResidualTolerance, ScenarioPlan, plan_for_scenario,
+    residual_over_band,
+};
+use cableride::scenario::Scenario;
+use cableride::{Error, ParameterError};
+use plotters::coord::Shift;
+use plotters::prelude::{DrawingArea, DrawingBackend};
+use serde_json::json;
+use std::path::{Path, PathBuf};
+
+/// Flags of `cableride plan`.
+#[derive(clap::Args, Debug)]
+#[command(group(clap::ArgGroup::new("band").required(true).args(["band_hz", "band_table"])))]
+#[command(group(clap::ArgGroup::new("tolerance").required(true).args(["residual_deg", "residual_v"])))]
+pub struct Args {
+    /// Scenario TOML file (robot, cable, placement, solver); without it, the thesis's Table 7
+    /// robot and cable, the ride ending at the far support's clamp.
+    #[arg(value_name = "SCENARIO.toml")]
+    scenario: Option<PathBuf>,
+    /// Override a scenario key (repeatable), e.g. `--set robot.m_act=20`.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    set: Vec<String>,
+    /// Rest-to-rest distance, m (default: the scenario's command.distance).
+    #[arg(long)]
+    distance: Option<f64>,
+    /// Largest speed, m/s (default: the scenario's command.max_velocity).
+    #[arg(long)]
+    max_velocity: Option<f64>,
+    /// Largest acceleration, m/s² (default: the scenario's command.max_acceleration).
+    #[arg(long)]
+    max_acceleration: Option<f64>,
+    /// Largest jerk, m/s³ (bounds each acceleration jump of the grid by max_jerk × h).
+    #[arg(long)]
+    max_jerk: Option<f64>,
+    /// The rocking band's edges, Hz (LO = HI: one known frequency).
+    #[arg(long, num_args = 2, value_names = ["LO", "HI"])]
+    band_hz: Option<Vec<f64>>,
+    /// A band that depends on position: CSV with columns position_m, band_low_hz,
+    /// band_high_hz (m travelled from the start; linear in between, held beyond the ends).
+    #[arg(long, value_name = "FILE.csv")]
+    band_table: Option<PathBuf>,
+    /// Damping ratio of the rocking mode, [0, 1) (default: the scenario's robot.damping_ratio).
+    #[arg(long)]
+    damping: Option<f64>,
+    /// Tolerance: rocking semi-amplitude after the stop, degrees, at every band frequency.
+    #[arg(long)]
+    residual_deg: Option<f64>,
+    /// Tolerance as the dimensionless V: residual relative to that of one acceleration step of
+    /// max_acceleration.
+    #[arg(long)]
+    residual_v: Option<f64>,
+    /// Band samples carrying a residual constraint (each result is checked on 10× as many).
+    #[arg(long, default_value_t = 64)]
+    band_samples: usize,
+    /// Skip the nonlinear check of each command (faster).
+    #[arg(long)]
+    linear_only: bool,
+    /// Print one JSON object instead of the table.
+    #[arg(long)]
+    json: bool,
+    /// Write the optimum's command as optimum_command.csv (time, acceleration, velocity,
+    /// position at each step) into this directory (created if missing).
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// Draw the commands and their residual over the band (.svg or .png).
+    #[arg(long, value_name = "FILE")]
+    plot: Option<PathBuf>,
+}
+
+/// The flag a planner parameter name comes from.
+fn plan_flag(name: &str) -> String {
+    match name {
+        "band_low_hz" => "--band-hz LO".into(),
+        "band_high_hz" => "--band-hz HI".into(),
+        "position_m" => "--band-table position_m".into(),
+        "band_table" => "--band-table".into(),
+        other => flag_name(other),
+    }
+}
+
+/// A planner error worded with the user's flags.
+fn plan_error(e: Error) -> anyhow::Error {
+    match e {
+        Error::Parameter(ParameterError {
+            name,
+            value,
+            unit,
+            allowed,
+        }) => {
+            let unit = if unit.is_empty() {
+                String::new()
+            } else {
+                format!(" {unit}")
+            };
+            anyhow!("{} = {value}{unit} is outside {allowed}", plan_flag(&name))
+        }
+        Error::PlanBandReversed {
+            low_hz,
+            high_hz,
+            position_m,
+        } => anyhow!(
+            "--band-hz: LO = {low_hz} Hz is above HI = {high_hz} Hz{} (a reversed band); \
+             allowed: LO ≤ HI",
+            if position_m == 0.0 {
+                String::new()
+            } else {
+                format!(" at position {position_m} m")
+            }
+        ),
+        Error::PlanInfeasible { .. } => anyhow!("--residual-deg/--residual-v: {e}"),
+        other => anyhow::Error::new(other),
+    }
+}
+
+fn read_band_table(path: &Path) -> anyhow::Result<BandTable> {
+    let mut reader = csv::Reader::from_path(path)
+        .with_context(|| format!("reading band table {}", path.display()))?;
+    let headers = reader.headers()?.clone();
+    let want = ["position_m", "band_low_hz", "band_high_hz"];
+    let columns: Vec<usize> = want
+        .iter()
+        .map(|w| {
+            headers.iter().position(|h| h.trim() == *w).ok_or_else(|| {
+                anyhow!(
+                    "--band-table {}: missing column {w} (expected {})",
+                    path.display(),
+                    want.join(", ")
+                )
+            })
+        })
+        .collect::<anyhow::Result<_>>()?;
+    let mut rows = Vec::new();
+    for (i, record) in reader.records().enumerate() {
+        let record = record?;
+        let value = |c: usize, name: &str| -> anyhow::Result<f64> {
+            let text = record.get(columns[c]).unwrap_or("").trim();
+            text.parse::<f64>().map_err(|_| {
+                anyhow!(
+                    "--band-table {} row {}: {name} = {text:?} is not a number",
+                    path.display(),
+                    i + 1
+                )
+            })
+        };
+        rows.push((
+            value(0, want[0])?,
+            value(1, want[1])?,
+            value(2, want[2])?,
+        ));
+    }
+    BandTable::new(&rows).map_err(plan_error)
+}
+
+/// Runs `cableride plan`.
+pub fn run(args: Args) -> anyhow::Result<()> {
+    let mut scenario = match &args.scenario {
+        Some(path) => {
+            let text = std::fs::read_to_string(path)
+                .with_context(|| format!("reading scenario {}", path.display()))?;
+            Scenario::from_toml_str(&text)
+                .with_context(|| format!("in scenario {}", path.display()))?
+        }
+        None => Scenario::default(),
+    };
+    scenario.apply_overrides(args.set.iter().map(String::as_str))?;
+    let limits = MoveLimits {
+        distance: args.distance.unwrap_or(scenario.command.distance),
+        max_velocity: args.max_velocity.unwrap_or(scenario.command.max_velocity),
+        max_acceleration: args
+            .max_acceleration
+            .unwrap_or(scenario.command.max_acceleration),
+        max_jerk: args.max_jerk,
+    };
+    limits.validate().map_err(plan_error)?;
+    let tolerance = match (args.residual_deg, args.residual_v) {
+        (Some(d), _) => ResidualTolerance::Degrees(d),
+        (None, Some(v)) => ResidualTolerance::Dimensionless(v),
+        (None, None) => unreachable!("clap requires one tolerance"),
+    };
+    // Checked before the scenario so the error names the flag (the gain does not matter).
+    tolerance.radians(1.0, 1.0).map_err(plan_error)?;
+    let band: Box<dyn BandMap> = match (&args.band_hz, &args.band_table) {
+        (Some(edges), _) => Box::new(ConstantBand::new(edges[0], edges[1]).map_err(plan_error)?),
+        (None, Some(path)) => Box::new(read_band_table(path)?),
+        (None, None) => unreachable!("clap requires one band"),
+    };
+    crate::args::check_count("--band-samples", args.band_samples, 1, 100_000)?;
+    scenario.set_number("command.distance", limits.distance)?;
+    scenario.set_number("command.max_velocity", limits.max_velocity)?;
+    scenario.set_number("command.max_acceleration", limits.max_acceleration)?;
+    let resolved = scenario.resolve()?;
+    let damping = args.damping.unwrap_or(resolved.robot.damping_ratio);
+    let request = PlanRequest {
+        limits,
+        band: band.as_ref(),
+        damping,
+        tolerance,
+        options: PlanOptions {
+            band_samples: args.band_samples,
+            ..PlanOptions::default()
+        },
+        verify: !args.linear_only,
+    };
+    let plan = plan_for_scenario(&resolved, &request).map_err(plan_error)?;
+    if args.json {
+        emit_json(&summary_json(&plan, band.as_ref()))?;
+    } else {
+        emit(&summary_text(&plan, &request))?;
+    }
+    if let Some(dir) = &args.out {
+        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+        command_table(&plan.plan.optimum).write_csv(&dir.join("optimum_command.csv"))?;
+    }
+    if let Some(path) = &args.plot {
+        let plant = LinearRocking {
+            gain_rad_per_m_s2: plan.gain_rad_per_m_s2,
+            damping,
+        };
+        render_to_file(&plots(&plan, band.as_ref(), plant), path)?;
+    }
+    Ok(())
+}
+
+fn rows(plan: &ScenarioPlan) -> Vec<(&PlannedMove, Option<&NonlinearCheck>)> {
+    std::iter::once((&plan.plan.optimum, plan.optimum_check.as_ref()))
+        .chain(
+            plan.plan
+                .candidates
+                .iter()
+                .zip(plan.candidate_checks.iter().map(Option::as_ref)),
+        )
+        .collect()
+}
+
+fn nonlinear_deg(check: Option<&NonlinearCheck>) -> f64 {
+    check.map_or(f64::NAN, |c| c.residual_rad.to_degrees())
+}
+
+fn source_text(source: &OptimumSource) -> String {
+    match source {
+        OptimumSource::Grid { intervals, solves } => {
+            format!("conic solution on {intervals} intervals ({solves} solves)")
+        }
+        OptimumSource::Candidate {
+            name,
+            grid_duration_s,
+            solves,
+        } => {
+            if grid_duration_s.is_nan() {
+                format!("candidate {name} (the grid found none as fast; {solves} solves)")
+            } else {
+                format!(
+                    "candidate {name} (faster than the grid's {grid_duration_s:.4} s; {solves} solves)"
+                )
+            }
+        }
+    }
+}
+
+fn summary_text(plan: &ScenarioPlan, request: &PlanRequest<'_>) -> String {
+    let l = &request.limits;
+    let (lo, hi) = request.band.band_hz(0.0);
+    let p = &plan.plan;
+    let mut s = format!(
+        "Move plan: {} m, |v| ≤ {} m/s, |a| ≤ {} m/s²{}; band {lo:.4}–{hi:.4} Hz at the start{}, ζ = {}\n",
+        l.distance,
+        l.max_velocity,
+        l.max_acceleration,
+        l.max_jerk
+            .map_or(String::new(), |j| format!(", |jerk| ≤ {j} m/s³")),
+        if request.band.is_constant() {
+            ""
+        } else {
+            " (varies along the move)"
+        },
+        request.damping
+    );
+    s += &format!(
+        "  tolerance {:.6}° residual at every band frequency ({} samples, checked on 10× more); \
+         rigid-body lower bound {:.4} s\n",
+        p.tolerance_rad.to_degrees(),
+        request.options.band_samples,
+        p.lower_bound_s
+    );
+    s += &format!("  optimum: {}\n", source_text(&p.source));
+    if let Some(c) = plan.optimum_check {
+        s += &format!(
+            "  nonlinear check: the scenario's robot scaled to rock at {:.4} Hz (the band centre at the end)\n",
+            c.frequency_hz
+        );
+    }
+    s += "\n  candidate     duration_s  worst_residual_deg  nonlinear_residual_deg  within_limits  meets_tolerance\n";
+    for (m, c) in rows(plan) {
+        s += &format!(
+            "  {:<12}  {:>10.4}  {:>18.6}  {:>22.6}  {:>13}  {:>15}\n",
+            m.name,
+            m.duration_s,
+            m.worst_residual_rad.to_degrees(),
+            nonlinear_deg(c),
+            yes_no(m.within_limits),
+            yes_no(m.meets_tolerance)
+        );
+    }
+    s += "\n  worst_residual: largest linear-model residual over the band; nonlinear: the ride at the band centre.\n";
+    s
+}
+
+fn yes_no(b: bool) -> &'static str {
+    if b { "yes" } else { "no" }
+}
+
+fn summary_json(plan: &ScenarioPlan, band: &dyn BandMap) -> serde_json::Value {
+    let p = &plan.plan;
+    let o = &p.optimum;
+    let mut acceleration = 0.0;
+    let steps: Vec<serde_json::Value> = o
+        .command
+        .steps()
+        .iter()
+        .map(|s| {
+            acceleration += s.delta_acceleration;
+            json!({
+                "time_s": json_number(s.time_s),
+                "acceleration_m_per_s2": json_number(acceleration),
+            })
+        })
+        .collect();
+    let (source, source_candidate) = match &p.source {
+        OptimumSource::Grid { .. } => ("grid", None),
+        OptimumSource::Candidate { name, .. } => ("candidate", Some(name.clone())),
+    };
+    let (lo, hi) = band.band_hz(0.0);
+    json!({
+        "optimum": {
+            "duration_s": json_number(o.duration_s),
+            "worst_residual_deg": json_number(o.worst_residual_rad.to_degrees()),
+            "nonlinear_residual_deg": json_number(nonlinear_deg(plan.optimum_check.as_ref())),
+            "source": source,
+            "source_candidate": source_candidate,
+            "steps": steps,
+        },
+        "candidates": p.candidates.iter().zip(&plan.candidate_checks).map(|(c, chk)| json!({
+            "name": c.name,
+            "duration_s": json_number(c.duration_s),
+            "worst_residual_deg": json_number(c.worst_residual_rad.to_degrees()),
+            "nonlinear_residual_deg": json_number(nonlinear_deg(chk.as_ref())),
+            "within_limits": c.within_limits,
+            "meets_tolerance": c.meets_tolerance,
+        })).collect::<Vec<_>>(),
+        "tolerance_deg": json_number(p.tolerance_rad.to_degrees()),
+        "lower_bound_s": json_number(p.lower_bound_s),
+        "band_hz_at_start": [json_number(lo), json_number(hi)],
+        "gain_deg_per_m_s2": json_number(plan.gain_rad_per_m_s2.to_degrees()),
+    })
+}
+
+/// The command at each step: the acceleration from then on, velocity and position there.
+fn command_table(m: &PlannedMove) -> Table {
+    let steps = m.command.steps();
+    let time: Vec<f64> = steps.iter().map(|s| s.time_s).collect();
+    let mut a = 0.0;
+    let acceleration: Vec<f64> = steps
+        .iter()
+        .map(|s| {
+            a += s.delta_acceleration;
+            a
+        })
+        .collect();
+    let velocity = time.iter().map(|&t| m.command.velocity(t)).collect();
+    let position = time.iter().map(|&t| m.command.position(t)).collect();
+    Table::new()
+        .with_f64("time_s", "s", time)
+        .with_f64("acceleration_m_per_s2", "m/s²", acceleration)
+        .with_f64("velocity_m_per_s", "m/s", velocity)
+        .with_f64("position_m", "m", position)
+}
+
+/// Two panels: the commands (optimum, best candidate, unshaped) and every move's residual
+/// over the band.
+struct PlanPlots {
+    commands: LinePlot,
+    residuals: LinePlot,
+}
+
+impl Drawable for PlanPlots {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> anyhow::Result<()> {
+        let panels = root.split_evenly((2, 1));
+        self.commands.draw(&panels[0])?;
+        self.residuals.draw(&panels[1])?;
+        Ok(())
+    }
+}
+
+fn plots(plan: &ScenarioPlan, band: &dyn BandMap, plant: LinearRocking) -> PlanPlots {
+    let p = &plan.plan;
+    let mut shown: Vec<&PlannedMove> = vec![&p.optimum];
+    if let Some(best) = p.best_candidate() {
+        shown.push(best);
+    }
+    shown.push(&p.candidates[0]);
+    let commands = shown
+        .iter()
+        .map(|m| {
+            let (mut x, mut y) = (vec![0.0], vec![0.0]);
+            let mut a = 0.0;
+            for s in m.command.steps() {
+                x.push(s.time_s);
+                y.push(a);
+                a += s.delta_acceleration;
+                x.push(s.time_s);
+                y.push(a);
+            }
+            Series {
+                label: m.name.clone(),
+                x,
+                y,
+            }
+        })
+        .collect();
+    // The optimum, the best candidate and the usual shapers (ZV, SI), with the tolerance.
+    let mut curves: Vec<&PlannedMove> = shown[..shown.len() - 1].to_vec();
+    for name in ["bcb+zv", "bcb+si"] {
+        let already = curves.iter().any(|m| m.name == name);
+        if let Some(c) = p.candidates.iter().find(|c| c.name == name).filter(|_| !already) {
+            curves.push(c);
+        }
+    }
+    let mut residuals: Vec<Series> = curves
+        .into_iter()
+        .map(|m| {
+            let (f, r) = residual_over_band(band, plant, &m.command, 200);
+            Series {
+                label: m.name.clone(),
+                x: f,
+                y: r.into_iter().map(f64::to_degrees).collect(),
+            }
+        })
+        .collect();
+    let (lo, hi) = band.band_hz(0.0);
+    residuals.push(Series {
+        label: "tolerance".into(),
+        x: vec![lo, hi],
+        y: vec![p.tolerance_rad.to_degrees(); 2],
+    });
+    PlanPlots {
+        commands: LinePlot {
+            title: "Acceleration commands".into(),
+            x_label: "time (s)".into(),
+            y_label: "acceleration (m/s²)".into(),
+            series: commands,
+        },
+        residuals: LinePlot {
+            title: format!(
+                "Residual over the band (tolerance {:.4}°)",
+                p.tolerance_rad.to_degrees()
+            ),
+            x_label: "frequency at the start of the move (Hz)".into(),
+            y_label: "residual (deg)".into(),
+            series: residuals,
+        },
+    }
+}
