@@ -634,18 +634,6 @@ impl Triplets {
     }
 }
 
-/// The grid's period-based interval count for duration `duration` (exposed for tests).
-#[cfg(test)]
-pub(crate) fn grid_step(problem: &PlanProblem<'_>, duration: f64) -> f64 {
-    let s = Search {
-        problem,
-        geometry: BandGeometry::of(problem),
-        tolerance_rad: 0.0,
-        solves: 0,
-    };
-    duration / s.intervals(duration) as f64
-}
-
 /// The candidates and optimum as one list, optimum first (for reports).
 pub fn all_moves(plan: &Plan) -> Vec<&PlannedMove> {
     core::iter::once(&plan.optimum)
