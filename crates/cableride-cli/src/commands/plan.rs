@@ -60,6 +60,10 @@ pub struct Args {
     /// max_acceleration.
     #[arg(long)]
     residual_v: Option<f64>,
+    /// Longest move tried before the tolerance is declared infeasible, s (default: the
+    /// rigid-body time plus 20 periods of the band's lowest frequency).
+    #[arg(long, value_name = "S")]
+    max_duration: Option<f64>,
     /// Band samples carrying a residual constraint (each result is checked on 10× as many).
     #[arg(long, default_value_t = 64)]
     band_samples: usize,
@@ -85,12 +89,18 @@ fn plan_flag(name: &str) -> String {
         "band_high_hz" => "--band-hz HI".into(),
         "position_m" => "--band-table position_m".into(),
         "band_table" => "--band-table".into(),
+        "max_duration_s" => "--max-duration".into(),
         other => flag_name(other),
     }
 }
 
-/// A planner error worded with the user's flags.
+/// A planner error worded with the user's flags (the band given by `--band-hz`).
 fn plan_error(e: Error) -> anyhow::Error {
+    plan_error_for(e, "--band-hz")
+}
+
+/// A planner error worded with the user's flags, the band given by `band_flag`.
+fn plan_error_for(e: Error, band_flag: &str) -> anyhow::Error {
     match e {
         Error::Parameter(ParameterError {
             name,
@@ -110,7 +120,7 @@ fn plan_error(e: Error) -> anyhow::Error {
             high_hz,
             position_m,
         } => anyhow!(
-            "--band-hz: LO = {low_hz} Hz is above HI = {high_hz} Hz{} (a reversed band); \
+            "{band_flag}: LO = {low_hz} Hz is above HI = {high_hz} Hz{} (a reversed band); \
              allowed: LO ≤ HI",
             if position_m == 0.0 {
                 String::new()
@@ -159,7 +169,7 @@ fn read_band_table(path: &Path) -> anyhow::Result<BandTable> {
             value(2, want[2])?,
         ));
     }
-    BandTable::new(&rows).map_err(plan_error)
+    BandTable::new(&rows).map_err(|e| plan_error_for(e, "--band-table"))
 }
 
 /// Runs `cableride plan`.
@@ -208,11 +218,18 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         tolerance,
         options: PlanOptions {
             band_samples: args.band_samples,
+            max_duration_s: args.max_duration,
             ..PlanOptions::default()
         },
         verify: !args.linear_only,
     };
-    let plan = plan_for_scenario(&resolved, &request).map_err(plan_error)?;
+    let band_flag = if args.band_table.is_some() {
+        "--band-table"
+    } else {
+        "--band-hz"
+    };
+    let plan =
+        plan_for_scenario(&resolved, &request).map_err(|e| plan_error_for(e, band_flag))?;
     if args.json {
         emit_json(&summary_json(&plan, band.as_ref()))?;
     } else {
