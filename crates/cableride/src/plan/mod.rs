@@ -126,6 +126,9 @@ pub struct PlanOptions {
     pub check_density: usize,
     /// Grid intervals per period of the band's highest frequency (≥ 1).
     pub intervals_per_period: f64,
+    /// Grid intervals per acceleration phase of the rigid move (v_max/a_max, or √(d/a_max)
+    /// for a triangle), > 0: the grid resolves the bangs as well as the band.
+    pub intervals_per_ramp: f64,
     /// Most grid intervals (the grid coarsens beyond, ≥ 8).
     pub max_intervals: usize,
     /// Bisection stops when the bracket is narrower than this, s (> 0); `None`: 1/64 of the
@@ -145,6 +148,7 @@ impl Default for PlanOptions {
             band_samples: 64,
             check_density: 10,
             intervals_per_period: 12.0,
+            intervals_per_ramp: 3.0,
             max_intervals: 400,
             duration_resolution_s: None,
             max_duration_s: None,
@@ -174,6 +178,7 @@ impl PlanOptions {
             .into());
         }
         require_positive("intervals_per_period", self.intervals_per_period, "")?;
+        require_positive("intervals_per_ramp", self.intervals_per_ramp, "")?;
         if !(8..=20_000).contains(&self.max_intervals) {
             return Err(ParameterError::new(
                 "max_intervals",

@@ -268,7 +268,13 @@ impl Search<'_, '_> {
 
     fn intervals(&self, duration: f64) -> usize {
         let o = &self.problem.options;
-        let n = (duration / self.geometry.min_period * o.intervals_per_period).ceil();
+        let l = &self.problem.limits;
+        // The rigid move's acceleration phase (v/a, or √(d/a) for a triangle) must be
+        // resolved too, or the grid alone adds up to an interval to each bang.
+        let ramp = (l.max_velocity / l.max_acceleration).min((l.distance / l.max_acceleration).sqrt());
+        let h = (self.geometry.min_period / o.intervals_per_period)
+            .min(ramp / o.intervals_per_ramp);
+        let n = (duration / h).ceil();
         (n as usize).clamp(8, o.max_intervals)
     }
 
