@@ -131,7 +131,7 @@ pub struct PlanOptions {
     pub intervals_per_ramp: f64,
     /// Most grid intervals (the grid coarsens beyond, ≥ 8).
     pub max_intervals: usize,
-    /// Bisection stops when the bracket is narrower than this, s (> 0); `None`: 1/64 of the
+    /// Bisection stops when the bracket is narrower than this, s (> 0); `None`: 1/48 of the
     /// shortest period.
     pub duration_resolution_s: Option<f64>,
     /// Longest duration tried before the tolerance is declared infeasible, s; `None`: the
@@ -148,7 +148,7 @@ impl Default for PlanOptions {
             band_samples: 64,
             check_density: 10,
             intervals_per_period: 12.0,
-            intervals_per_ramp: 3.0,
+            intervals_per_ramp: 2.0,
             max_intervals: 400,
             duration_resolution_s: None,
             max_duration_s: None,

@@ -59,7 +59,7 @@ pub fn plan(problem: &PlanProblem<'_>) -> Result<Plan, Error> {
     let resolution = problem
         .options
         .duration_resolution_s
-        .unwrap_or(geometry.min_period / 64.0);
+        .unwrap_or(geometry.min_period / 48.0);
     let max_duration = problem
         .options
         .max_duration_s
@@ -76,7 +76,8 @@ pub fn plan(problem: &PlanProblem<'_>) -> Result<Plan, Error> {
     let mut feasible: Option<(f64, Attempt)> = None;
     let mut best_infeasible: Option<Attempt> = None;
     let mut lo_t = lower;
-    let mut lo_g = f64::INFINITY;
+    // g(T_rigid) is known: the only command of that duration is the unshaped move.
+    let mut lo_g = candidates[0].worst_residual_rad - search.allowed();
     let unshaped_meets = candidates[0].within_limits && candidates[0].meets_tolerance;
     if !unshaped_meets {
         // Upper bound: the best candidate's duration if the grid reaches the tolerance there,
@@ -104,20 +105,24 @@ pub fn plan(problem: &PlanProblem<'_>) -> Result<Plan, Error> {
         }
     }
     if let Some((mut hi_t, mut hi_at)) = feasible {
-        // Illinois regula falsi on g(T) = worst residual − tolerance, on a fixed grid of N
-        // intervals (h = T/N, so the family is continuous in T); bisection while g(lo) is
-        // unknown (the solver found no command). Stops when the bracket is below the
-        // resolution or the feasible end is within 1 % of the tolerance.
+        // Illinois regula falsi on the logarithm of worst residual / allowed (the residual
+        // falls by orders of magnitude across the bracket), on a fixed grid of N intervals
+        // (h = T/N, so the family is continuous in T); bisection while g(lo) is unknown (the
+        // solver found no command) or after two steps on one side. Stops when the bracket is
+        // below the resolution or the feasible end is within 2 % of the tolerance.
         let n = hi_at.accelerations.len();
         let mut hi_g = hi_at.excess;
         let mut side = 0i8;
         let mut repeats = 0;
-        while hi_t - lo_t > resolution && hi_g < -0.01 * search.allowed() {
+        let allowed = search.allowed();
+        let log_ratio = |g: f64| ((g + allowed) / allowed).max(1e-300).ln();
+        while hi_t - lo_t > resolution && hi_g < -0.02 * allowed {
             let width = hi_t - lo_t;
             // Regula falsi stalls on one side when g jumps (a zero tolerance): bisect after
             // two steps on the same side.
             let mut t = if lo_g.is_finite() && repeats < 2 {
-                (lo_t * hi_g - hi_t * lo_g) / (hi_g - lo_g)
+                let (gl, gh) = (log_ratio(lo_g), log_ratio(hi_g));
+                (lo_t * gh - hi_t * gl) / (gh - gl)
             } else {
                 0.5 * (lo_t + hi_t)
             };
@@ -130,13 +135,13 @@ pub fn plan(problem: &PlanProblem<'_>) -> Result<Plan, Error> {
                 hi_g = at.excess;
                 hi_at = at;
                 if side == 1 {
-                    lo_g *= 0.5;
+                    lo_g = halve_log(lo_g, allowed);
                 }
             } else {
                 lo_t = t;
                 lo_g = at.excess;
                 if side == -1 {
-                    hi_g *= 0.5;
+                    hi_g = halve_log(hi_g, allowed);
                 }
             }
             side = new_side;
@@ -205,6 +210,13 @@ pub fn plan(problem: &PlanProblem<'_>) -> Result<Plan, Error> {
         tolerance_rad,
         lower_bound_s: lower,
     })
+}
+
+/// The excess g whose log ratio ln((g + allowed)/allowed) is half that of `g` (Illinois's
+/// halving, in the log space the regula falsi works in).
+fn halve_log(g: f64, allowed: f64) -> f64 {
+    let ratio = ((g + allowed) / allowed).max(1e-300);
+    allowed * ratio.sqrt() - allowed
 }
 
 fn require_plant(problem: &PlanProblem<'_>) -> Result<(), Error> {
