@@ -131,15 +131,30 @@ fn bad_input_names_the_flag_and_exits_2() {
     let cases: [(&[&str], &str); 8] = [
         (&["--distance", "0"], "--distance = 0 m is outside (0, ∞)"),
         (&["--distance", "-3"], "--distance = -3 m is outside (0, ∞)"),
-        (&["--max-velocity", "0"], "--max-velocity = 0 m/s is outside (0, ∞)"),
+        (
+            &["--max-velocity", "0"],
+            "--max-velocity = 0 m/s is outside (0, ∞)",
+        ),
         (
             &["--max-acceleration", "-1"],
             "--max-acceleration = -1 m/s² is outside (0, ∞)",
         ),
-        (&["--band-hz", "0.5", "0.4"], "--band-hz: LO = 0.5 Hz is above HI = 0.4 Hz"),
-        (&["--band-hz", "0", "0.4"], "--band-hz LO = 0 Hz is outside [1e-6, 1e6] Hz"),
-        (&["--band-hz", "0.4", "inf"], "--band-hz HI = inf Hz is outside [1e-6, 1e6] Hz"),
-        (&["--residual-deg", "-1"], "--residual-deg = -1 ° is outside [0, ∞)"),
+        (
+            &["--band-hz", "0.5", "0.4"],
+            "--band-hz: LO = 0.5 Hz is above HI = 0.4 Hz",
+        ),
+        (
+            &["--band-hz", "0", "0.4"],
+            "--band-hz LO = 0 Hz is outside [1e-6, 1e6] Hz",
+        ),
+        (
+            &["--band-hz", "0.4", "inf"],
+            "--band-hz HI = inf Hz is outside [1e-6, 1e6] Hz",
+        ),
+        (
+            &["--residual-deg", "-1"],
+            "--residual-deg = -1 ° is outside [0, ∞)",
+        ),
     ];
     for (extra, message) in cases {
         // Later flags win in clap only for single values, so build each case from scratch.

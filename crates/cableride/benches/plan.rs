@@ -5,8 +5,7 @@
 //! included) in ≤ 5 s.
 
 use cableride::plan::{
-    ConstantBand, MoveLimits, PlanOptions, PlanRequest, ResidualTolerance, plan_for_scenario,
-    study,
+    ConstantBand, MoveLimits, PlanOptions, PlanRequest, ResidualTolerance, plan_for_scenario, study,
 };
 use cableride::scenario::Scenario;
 use criterion::{Criterion, criterion_group, criterion_main};

@@ -44,13 +44,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         p.plan.source,
         p.plan.lower_bound_s
     );
-    let nl = |c: Option<&cableride::plan::NonlinearCheck>| c.map_or(f64::NAN, |c| c.residual_rad.to_degrees());
+    let nl = |c: Option<&cableride::plan::NonlinearCheck>| {
+        c.map_or(f64::NAN, |c| c.residual_rad.to_degrees())
+    };
     println!(
         "{:<12} {:>10} {:>14} {:>14} {:>6} {:>6}",
         "name", "duration", "worst_lin_deg", "nonlin_deg", "limits", "meets"
     );
-    let rows = std::iter::once((&p.plan.optimum, p.optimum_check.as_ref()))
-        .chain(p.plan.candidates.iter().zip(p.candidate_checks.iter().map(Option::as_ref)));
+    let rows = std::iter::once((&p.plan.optimum, p.optimum_check.as_ref())).chain(
+        p.plan
+            .candidates
+            .iter()
+            .zip(p.candidate_checks.iter().map(Option::as_ref)),
+    );
     for (m, c) in rows {
         println!(
             "{:<12} {:>10.4} {:>14.6} {:>14.6} {:>6} {:>6}",

@@ -31,10 +31,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     );
     println!("|---|---|---|---|---|---|---|---|---|---|---|");
     for r in &rows {
-        let (name, d, lin, nl) = r
-            .best_candidate
-            .clone()
-            .unwrap_or(("none".into(), f64::NAN, f64::NAN, f64::NAN));
+        let (name, d, lin, nl) =
+            r.best_candidate
+                .clone()
+                .unwrap_or(("none".into(), f64::NAN, f64::NAN, f64::NAN));
         let optimum = match &r.optimum_from_candidate {
             Some(c) => format!("{:.3} (= {c})", r.optimum_duration_s),
             None => format!("{:.3}", r.optimum_duration_s),

@@ -163,11 +163,7 @@ fn read_band_table(path: &Path) -> anyhow::Result<BandTable> {
                 )
             })
         };
-        rows.push((
-            value(0, want[0])?,
-            value(1, want[1])?,
-            value(2, want[2])?,
-        ));
+        rows.push((value(0, want[0])?, value(1, want[1])?, value(2, want[2])?));
     }
     BandTable::new(&rows).map_err(|e| plan_error_for(e, "--band-table"))
 }
@@ -228,8 +224,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     } else {
         "--band-hz"
     };
-    let plan =
-        plan_for_scenario(&resolved, &request).map_err(|e| plan_error_for(e, band_flag))?;
+    let plan = plan_for_scenario(&resolved, &request).map_err(|e| plan_error_for(e, band_flag))?;
     if args.json {
         emit_json(&summary_json(&plan, band.as_ref()))?;
     } else {
@@ -449,7 +444,12 @@ fn plots(plan: &ScenarioPlan, band: &dyn BandMap, plant: LinearRocking) -> PlanP
     let mut curves: Vec<&PlannedMove> = shown[..shown.len() - 1].to_vec();
     for name in ["bcb+zv", "bcb+si"] {
         let already = curves.iter().any(|m| m.name == name);
-        if let Some(c) = p.candidates.iter().find(|c| c.name == name).filter(|_| !already) {
+        if let Some(c) = p
+            .candidates
+            .iter()
+            .find(|c| c.name == name)
+            .filter(|_| !already)
+        {
             curves.push(c);
         }
     }

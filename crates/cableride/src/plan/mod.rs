@@ -10,7 +10,7 @@
 //! 10× denser band samples before it counts as feasible.
 //!
 //! Beside the optimum the planner always computes the candidates an engineer would try
-//! ([`candidates`]): bang-coast-bang with each standard shaper designed at the band centre,
+//! ([`candidates()`]): bang-coast-bang with each standard shaper designed at the band centre,
 //! the SI shaper for the band, the unshaped move, and the unshaped move with its speed tuned
 //! to a residual zero. The optimum is the faster of the grid optimum and any candidate within
 //! the limits that meets the tolerance, so it is never slower than the best candidate.
@@ -20,9 +20,9 @@
 //! | [`band`] | [`BandMap`] (band vs position), [`ConstantBand`], [`BandTable`] |
 //! | [`model`] | the linear model: transition matrices, residuals, the grid's response rows |
 //! | [`optimum`] | the conic formulation and the duration bisection ([`plan`]) |
-//! | [`candidates`] | the candidate moves |
+//! | [`candidates`](mod@candidates) | the candidate moves |
 //! | [`verify`] | a scenario's robot: gain, nonlinear verification ([`plan_for_scenario`]) |
-//! | [`study`] | the Table 7 study over distances and band widths |
+//! | [`study`](mod@study) | the Table 7 study over distances and band widths |
 
 pub mod band;
 pub mod candidates;
@@ -37,8 +37,7 @@ pub use model::{LinearRocking, residual_over_band};
 pub use optimum::{all_moves, plan};
 pub use study::{StudyRow, study};
 pub use verify::{
-    NonlinearCheck, PlanRequest, ScenarioPlan, nonlinear_residual, plan_for_scenario,
-    scenario_gain,
+    NonlinearCheck, PlanRequest, ScenarioPlan, nonlinear_residual, plan_for_scenario, scenario_gain,
 };
 
 use crate::error::{Error, ParameterError, require_positive};

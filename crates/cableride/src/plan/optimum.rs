@@ -32,7 +32,7 @@ use clarabel::solver::{
 ///
 /// # Errors
 /// [`Error::Parameter`] for invalid limits, tolerance or options (named), band errors from
-/// [`check_band`] at the start or end of the move, and [`Error::PlanInfeasible`] (with the
+/// ([`Error::PlanBandReversed`], out-of-range edges) at the start, middle or end of the move, and [`Error::PlanInfeasible`] (with the
 /// best residual achieved) when no command up to the longest duration tried meets the
 /// tolerance.
 pub fn plan(problem: &PlanProblem<'_>) -> Result<Plan, Error> {
@@ -283,9 +283,10 @@ impl Search<'_, '_> {
         let l = &self.problem.limits;
         // The rigid move's acceleration phase (v/a, or √(d/a) for a triangle) must be
         // resolved too, or the grid alone adds up to an interval to each bang.
-        let ramp = (l.max_velocity / l.max_acceleration).min((l.distance / l.max_acceleration).sqrt());
-        let h = (self.geometry.min_period / o.intervals_per_period)
-            .min(ramp / o.intervals_per_ramp);
+        let ramp =
+            (l.max_velocity / l.max_acceleration).min((l.distance / l.max_acceleration).sqrt());
+        let h =
+            (self.geometry.min_period / o.intervals_per_period).min(ramp / o.intervals_per_ramp);
         let n = (duration / h).ceil();
         (n as usize).clamp(8, o.max_intervals)
     }
@@ -378,7 +379,7 @@ fn solve_fixed(
     let scale = 1.0 / (problem.plant.gain_rad_per_m_s2 * l.max_acceleration);
     let flat: Vec<Vec<f64>> = rows
         .into_iter()
-        .flat_map(|[r0, r1]| [r0, r1])
+        .flatten()
         .map(|r| r.into_iter().map(|m| m * scale).collect())
         .collect();
     let (basis, coefficients) = low_rank(&flat, RANK_TOLERANCE);
@@ -487,12 +488,13 @@ fn solve_fixed(
             duration_s: h * n as f64,
             status: "invalid settings",
         })?;
-    let mut solver = DefaultSolver::new(&p_matrix, &q, &a_matrix, &b, &cones, settings).map_err(
-        |_| Error::PlanSolver {
-            duration_s: h * n as f64,
-            status: "invalid problem data",
-        },
-    )?;
+    let mut solver =
+        DefaultSolver::new(&p_matrix, &q, &a_matrix, &b, &cones, settings).map_err(|_| {
+            Error::PlanSolver {
+                duration_s: h * n as f64,
+                status: "invalid problem data",
+            }
+        })?;
     solver.solve();
     match solver.solution.status {
         SolverStatus::Solved | SolverStatus::AlmostSolved => {
@@ -501,10 +503,12 @@ fn solve_fixed(
             project_rest_to_rest(&mut a, &free, h, l.distance);
             Ok(Some(a))
         }
-        SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => Ok(None),
-        // Short of a solution at the accuracy asked: treat this duration as not feasible
-        // rather than trust a half-converged command (the bisection then moves up).
-        SolverStatus::MaxIterations
+        // Infeasible (T below what the limits allow), or short of a solution at the accuracy
+        // asked: this duration does not count as feasible rather than trust a half-converged
+        // command (the search then moves up).
+        SolverStatus::PrimalInfeasible
+        | SolverStatus::AlmostPrimalInfeasible
+        | SolverStatus::MaxIterations
         | SolverStatus::InsufficientProgress
         | SolverStatus::NumericalError => Ok(None),
         other => Err(Error::PlanSolver {
@@ -549,9 +553,7 @@ fn project_rest_to_rest(a: &mut [f64], free: &[bool], h: f64, distance: f64) {
     let n = a.len();
     let big_t = n as f64 * h;
     let all = free.iter().filter(|&&f| f).count() < 2;
-    let w: Vec<f64> = (0..n)
-        .map(|k| h * (big_t - (k as f64 + 0.5) * h))
-        .collect();
+    let w: Vec<f64> = (0..n).map(|k| h * (big_t - (k as f64 + 0.5) * h)).collect();
     let (mut s11, mut s12, mut s22) = (0.0, 0.0, 0.0);
     let (mut r1, mut r2) = (0.0, 0.0);
     for k in 0..n {

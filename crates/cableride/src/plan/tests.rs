@@ -10,12 +10,12 @@ const F7: f64 = 0.4747;
 /// Gain of a level path: G = 1/g (rad per m/s²).
 const GAIN: f64 = 1.0 / 9.81;
 
-fn problem<'a>(
-    band: &'a dyn BandMap,
+fn problem(
+    band: &dyn BandMap,
     limits: MoveLimits,
     damping: f64,
     tolerance: ResidualTolerance,
-) -> PlanProblem<'a> {
+) -> PlanProblem<'_> {
     PlanProblem {
         limits,
         band,
@@ -73,7 +73,9 @@ fn optimum_beats_candidates_and_meets_the_tolerance_densely() {
         );
         let plan = plan(&p).unwrap();
         let o = &plan.optimum;
-        let best = plan.best_candidate().expect("some shaper meets these tolerances");
+        let best = plan
+            .best_candidate()
+            .expect("some shaper meets these tolerances");
         assert!(
             o.duration_s <= best.duration_s,
             "{d} m ±{w}: optimum {} s slower than {} ({} s)",
@@ -87,11 +89,12 @@ fn optimum_beats_candidates_and_meets_the_tolerance_densely() {
         assert!(v_end.abs() < 1e-9, "ends at {v_end} m/s");
         assert!(peak_a <= 1.0 + 1e-6 && peak_v <= 0.3 * (1.0 + 1e-6));
         // 64 samples → 631 check frequencies; here 10× denser still (6301), independently.
-        let dense = 6301;
+        let dense: usize = 6301;
         let tol = tol_deg.to_radians();
         let slack = RESIDUAL_SLACK_V * GAIN;
         for j in 0..dense {
-            let f = band.low_hz() + (band.high_hz() - band.low_hz()) * j as f64 / (dense - 1) as f64;
+            let f =
+                band.low_hz() + (band.high_hz() - band.low_hz()) * j as f64 / (dense - 1) as f64;
             let r = linear_residual_amplitude(2.0 * PI * f, zeta, 9.81, o.command.steps());
             assert!(
                 r <= tol * (1.0 + 1e-9) + slack,
@@ -115,9 +118,18 @@ fn uncertain_band_optimum_comes_from_the_grid() {
         ResidualTolerance::Degrees(0.5),
     );
     let plan = plan(&p).unwrap();
-    assert!(matches!(plan.source, OptimumSource::Grid { .. }), "{:?}", plan.source);
+    assert!(
+        matches!(plan.source, OptimumSource::Grid { .. }),
+        "{:?}",
+        plan.source
+    );
     let best = plan.best_candidate().unwrap();
-    assert!(plan.optimum.duration_s < best.duration_s - 0.5, "{} vs {}", plan.optimum.duration_s, best.duration_s);
+    assert!(
+        plan.optimum.duration_s < best.duration_s - 0.5,
+        "{} vs {}",
+        plan.optimum.duration_s,
+        best.duration_s
+    );
 }
 
 /// The time-optimal rest-to-rest command for one undamped mode under |a| ≤ a_max alone
@@ -170,8 +182,14 @@ fn zero_width_band_reproduces_the_three_switch_time_optimum() {
         };
         let t = plan.optimum.duration_s;
         let h = t / intervals as f64;
-        assert!(t >= t_star - 1e-6, "grid {t} s beats the time optimum {t_star} s");
-        assert!(t - t_star <= h, "grid {t} s more than h = {h} s above {t_star} s");
+        assert!(
+            t >= t_star - 1e-6,
+            "grid {t} s beats the time optimum {t_star} s"
+        );
+        assert!(
+            t - t_star <= h,
+            "grid {t} s more than h = {h} s above {t_star} s"
+        );
         errors.push(t - t_star);
     }
     assert!(errors[2] < errors[0], "no convergence: {errors:?}");
@@ -183,7 +201,12 @@ fn zero_width_band_reproduces_the_three_switch_time_optimum() {
 fn valley_distance_gives_the_rigid_body_optimum() {
     let d = 5.0 * 0.3 / F7;
     let band = ConstantBand::new(F7, F7).unwrap();
-    let p = problem(&band, limits(d, 0.3, 1.0), 0.0, ResidualTolerance::Degrees(0.0));
+    let p = problem(
+        &band,
+        limits(d, 0.3, 1.0),
+        0.0,
+        ResidualTolerance::Degrees(0.0),
+    );
     let plan = plan(&p).unwrap();
     assert!((plan.optimum.duration_s - (d / 0.3 + 0.3)).abs() < 1e-12);
     assert!(matches!(&plan.source, OptimumSource::Candidate { name, .. } if name == "bcb"));
@@ -227,7 +250,10 @@ fn bad_inputs_are_named_errors() {
     assert_eq!(name(limits(0.0, 0.3, 1.0), ok), "distance");
     assert_eq!(name(limits(3.0, -0.3, 1.0), ok), "max_velocity");
     assert_eq!(name(limits(3.0, 0.3, f64::NAN), ok), "max_acceleration");
-    assert_eq!(name(limits(3.0, 0.3, 1.0), ResidualTolerance::Degrees(-1.0)), "residual_deg");
+    assert_eq!(
+        name(limits(3.0, 0.3, 1.0), ResidualTolerance::Degrees(-1.0)),
+        "residual_deg"
+    );
     assert_eq!(
         name(
             MoveLimits {
@@ -249,7 +275,9 @@ fn bad_inputs_are_named_errors() {
 /// is 0.05 G a_max rad.
 #[test]
 fn dimensionless_tolerance_scales_with_the_step() {
-    let r = ResidualTolerance::Dimensionless(0.05).radians(GAIN, 2.0).unwrap();
+    let r = ResidualTolerance::Dimensionless(0.05)
+        .radians(GAIN, 2.0)
+        .unwrap();
     assert!((r - 0.05 * GAIN * 2.0).abs() < 1e-18);
 }
 
@@ -273,7 +301,10 @@ fn jerk_limit_bounds_every_jump() {
     };
     let h = plan.optimum.duration_s / intervals as f64;
     for s in plan.optimum.command.steps() {
-        assert!(s.delta_acceleration.abs() <= jerk * h * (1.0 + 1e-6), "{s:?} (h = {h})");
+        assert!(
+            s.delta_acceleration.abs() <= jerk * h * (1.0 + 1e-6),
+            "{s:?} (h = {h})"
+        );
     }
 }
 
@@ -284,13 +315,15 @@ fn jerk_limit_bounds_every_jump() {
 #[test]
 fn position_dependent_band_is_met_along_the_move() {
     // The band drifts from 0.4747 ± 5 % at the start to 0.55 ± 5 % at the end.
-    let table = BandTable::new(&[
-        (0.0, F7 * 0.95, F7 * 1.05),
-        (3.0, 0.55 * 0.95, 0.55 * 1.05),
-    ])
-    .unwrap();
+    let table =
+        BandTable::new(&[(0.0, F7 * 0.95, F7 * 1.05), (3.0, 0.55 * 0.95, 0.55 * 1.05)]).unwrap();
     let tol_deg = 0.5;
-    let p = problem(&table, limits(3.0, 0.3, 1.0), 0.0, ResidualTolerance::Degrees(tol_deg));
+    let p = problem(
+        &table,
+        limits(3.0, 0.3, 1.0),
+        0.0,
+        ResidualTolerance::Degrees(tol_deg),
+    );
     let plan = plan(&p).unwrap();
     let c = &plan.optimum.command;
     for u in [0.0, 0.25, 0.5, 0.75, 1.0] {
@@ -311,8 +344,14 @@ fn position_dependent_band_is_met_along_the_move() {
                 let t = t0 + k as f64 * h;
                 let eps = 1e-12;
                 let k1 = rhs(t + eps, x);
-                let k2 = rhs(t + h / 2.0, [x[0] + h / 2.0 * k1[0], x[1] + h / 2.0 * k1[1]]);
-                let k3 = rhs(t + h / 2.0, [x[0] + h / 2.0 * k2[0], x[1] + h / 2.0 * k2[1]]);
+                let k2 = rhs(
+                    t + h / 2.0,
+                    [x[0] + h / 2.0 * k1[0], x[1] + h / 2.0 * k1[1]],
+                );
+                let k3 = rhs(
+                    t + h / 2.0,
+                    [x[0] + h / 2.0 * k2[0], x[1] + h / 2.0 * k2[1]],
+                );
                 let k4 = rhs(t + h - eps, [x[0] + h * k3[0], x[1] + h * k3[1]]);
                 for i in 0..2 {
                     x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
@@ -325,7 +364,12 @@ fn position_dependent_band_is_met_along_the_move() {
     }
     // The map matters: the optimum for the band at the start only misses it somewhere.
     let start_only = ConstantBand::new(F7 * 0.95, F7 * 1.05).unwrap();
-    let p0 = problem(&start_only, limits(3.0, 0.3, 1.0), 0.0, ResidualTolerance::Degrees(tol_deg));
+    let p0 = problem(
+        &start_only,
+        limits(3.0, 0.3, 1.0),
+        0.0,
+        ResidualTolerance::Degrees(tol_deg),
+    );
     let naive = super::plan(&p0).unwrap().optimum.command;
     let (worst, _) = model::worst_residual(&table, 11, p.plant, &naive);
     assert!(worst.to_degrees() > tol_deg, "{}", worst.to_degrees());
@@ -348,7 +392,9 @@ fn nonlinear_check_is_the_scenario_ride() {
     let resolved = Scenario::default().resolve().unwrap();
     let f = resolved.robot.natural_frequency_hz(resolved.robot.l_act);
     let check = nonlinear_residual(&resolved, &resolved.command, f, 0.0).unwrap();
-    let reference = resolved.simulate().unwrap().runs[0].metrics.residual_amplitude;
+    let reference = resolved.simulate().unwrap().runs[0]
+        .metrics
+        .residual_amplitude;
     assert!(
         (check.residual_rad - reference).abs() <= 1e-9 * reference,
         "{} vs {reference}",

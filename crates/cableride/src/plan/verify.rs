@@ -8,7 +8,9 @@
 //! rocks), with the planner's damping; the residual is the energy-based semi-amplitude at
 //! the quiet time ([`crate::robot::RunMetrics::residual_amplitude`]).
 
-use super::{BandMap, LinearRocking, MoveLimits, Plan, PlanOptions, PlanProblem, ResidualTolerance};
+use super::{
+    BandMap, LinearRocking, MoveLimits, Plan, PlanOptions, PlanProblem, ResidualTolerance,
+};
 use crate::error::{Error, ParameterError};
 use crate::robot::simulate_ride;
 use crate::scenario::ResolvedScenario;
