@@ -128,7 +128,11 @@ fn default_run_checks_every_command_on_the_nonlinear_ride() {
 fn bad_input_names_the_flag_and_exits_2() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("out");
-    let cases: [(&[&str], &str); 8] = [
+    let cases: [(&[&str], &str); 9] = [
+        (
+            &["--distance", "400"],
+            "--distance = 400 m is outside (0, 274] m (the cable's arc length)",
+        ),
         (&["--distance", "0"], "--distance = 0 m is outside (0, ∞)"),
         (&["--distance", "-3"], "--distance = -3 m is outside (0, ∞)"),
         (

@@ -205,7 +205,14 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     scenario.set_number("command.distance", limits.distance)?;
     scenario.set_number("command.max_velocity", limits.max_velocity)?;
     scenario.set_number("command.max_acceleration", limits.max_acceleration)?;
-    let resolved = scenario.resolve()?;
+    let resolved = scenario.resolve().map_err(|e| match e {
+        // The flags set these keys: name the flag (e.g. a distance longer than the cable).
+        Error::Parameter(mut p) if p.name.starts_with("command.") => {
+            p.name = p.name.trim_start_matches("command.").to_string();
+            plan_error(Error::Parameter(p))
+        }
+        other => anyhow::Error::new(other),
+    })?;
     let damping = args.damping.unwrap_or(resolved.robot.damping_ratio);
     let request = PlanRequest {
         limits,
