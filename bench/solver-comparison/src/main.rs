@@ -64,7 +64,11 @@ mod conic {
 
     pub fn solve(rows: &[Vec<f64>], low_rank: bool) -> f64 {
         // Variables: a (N), t, [z (r)].
-        let (basis, coeffs) = if low_rank { factor(rows) } else { (Vec::new(), Vec::new()) };
+        let (basis, coeffs) = if low_rank {
+            factor(rows)
+        } else {
+            (Vec::new(), Vec::new())
+        };
         let r = basis.len();
         let nv = N + 1 + r;
         let (mut ii, mut jj, mut vv) = (Vec::new(), Vec::new(), Vec::new());
@@ -113,7 +117,10 @@ mod conic {
             }
         }
         let nonneg = b.len() - zeros;
-        let mut cones = vec![SupportedConeT::ZeroConeT(zeros), SupportedConeT::NonnegativeConeT(nonneg)];
+        let mut cones = vec![
+            SupportedConeT::ZeroConeT(zeros),
+            SupportedConeT::NonnegativeConeT(nonneg),
+        ];
         for pair in 0..SAMPLES {
             let row = b.len();
             push(row, N, -1.0);
@@ -146,7 +153,10 @@ mod conic {
             .unwrap();
         let mut solver = DefaultSolver::new(&pm, &q, &a, &b, &cones, settings).unwrap();
         solver.solve();
-        assert!(matches!(solver.solution.status, SolverStatus::Solved | SolverStatus::AlmostSolved));
+        assert!(matches!(
+            solver.solution.status,
+            SolverStatus::Solved | SolverStatus::AlmostSolved
+        ));
         solver.solution.x[N]
     }
 
@@ -156,7 +166,11 @@ mod conic {
         let mut rem = rows.to_vec();
         let mut basis: Vec<Vec<f64>> = Vec::new();
         loop {
-            let (piv, size) = rem.iter().map(|r| norm(r)).enumerate().fold((0, 0.0), |b, x| if x.1 > b.1 { x } else { b });
+            let (piv, size) = rem
+                .iter()
+                .map(|r| norm(r))
+                .enumerate()
+                .fold((0, 0.0), |b, x| if x.1 > b.1 { x } else { b });
             if size <= 1e-10 * largest {
                 break;
             }
@@ -175,7 +189,15 @@ mod conic {
             }
             basis.push(q);
         }
-        let coeffs = rows.iter().map(|r| basis.iter().map(|q| r.iter().zip(q).map(|(a, b)| a * b).sum()).collect()).collect();
+        let coeffs = rows
+            .iter()
+            .map(|r| {
+                basis
+                    .iter()
+                    .map(|q| r.iter().zip(q).map(|(a, b)| a * b).sum())
+                    .collect()
+            })
+            .collect();
         (basis, coeffs)
     }
 }
@@ -189,9 +211,17 @@ mod lp {
         let a: Vec<_> = (0..N).map(|_| p.add_var(0.0, (-A, A))).collect();
         let t = p.add_var(1.0, (0.0, f64::INFINITY));
         let vn = velocity_row(N);
-        p.add_constraint(a.iter().zip(&vn).map(|(&x, &c)| (x, c)).collect::<Vec<_>>(), ComparisonOp::Eq, 0.0);
+        p.add_constraint(
+            a.iter().zip(&vn).map(|(&x, &c)| (x, c)).collect::<Vec<_>>(),
+            ComparisonOp::Eq,
+            0.0,
+        );
         let pr = position_row();
-        p.add_constraint(a.iter().zip(&pr).map(|(&x, &c)| (x, c)).collect::<Vec<_>>(), ComparisonOp::Eq, D);
+        p.add_constraint(
+            a.iter().zip(&pr).map(|(&x, &c)| (x, c)).collect::<Vec<_>>(),
+            ComparisonOp::Eq,
+            D,
+        );
         for j in 1..N {
             let vr = velocity_row(j);
             let terms: Vec<_> = (0..j).map(|k| (a[k], vr[k])).collect();
@@ -204,7 +234,9 @@ mod lp {
             for m in 0..sides {
                 let th = 2.0 * PI * m as f64 / sides as f64;
                 let (sn, cs) = th.sin_cos();
-                let mut terms: Vec<_> = (0..N).map(|k| (a[k], cs * rows[2 * s][k] + sn * rows[2 * s + 1][k])).collect();
+                let mut terms: Vec<_> = (0..N)
+                    .map(|k| (a[k], cs * rows[2 * s][k] + sn * rows[2 * s + 1][k]))
+                    .collect();
                 terms.push((t, -c));
                 p.add_constraint(terms, ComparisonOp::Le, 0.0);
             }
@@ -224,10 +256,19 @@ fn main() {
             value = f();
             times.push(t0.elapsed().as_secs_f64());
         }
-        println!("{name:<44} t* = {value:.6} (G a_max)   median {:.1} ms", 1e3 * median(times));
+        println!(
+            "{name:<44} t* = {value:.6} (G a_max)   median {:.1} ms",
+            1e3 * median(times)
+        );
     };
     report("clarabel, dense cone rows", &|| conic::solve(&rows, false));
-    report("clarabel, factored rows (planner)", &|| conic::solve(&rows, true));
-    report("microlp, inscribed 8-gon per sample", &|| lp::solve(&rows, 8));
-    report("microlp, inscribed 16-gon per sample", &|| lp::solve(&rows, 16));
+    report("clarabel, factored rows (planner)", &|| {
+        conic::solve(&rows, true)
+    });
+    report("microlp, inscribed 8-gon per sample", &|| {
+        lp::solve(&rows, 8)
+    });
+    report("microlp, inscribed 16-gon per sample", &|| {
+        lp::solve(&rows, 16)
+    });
 }

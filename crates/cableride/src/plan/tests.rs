@@ -401,3 +401,24 @@ fn nonlinear_check_is_the_scenario_ride() {
         check.residual_rad
     );
 }
+
+/// The study behind the docs table: one point, the optimum not slower than its best
+/// candidate and both checked on the nonlinear ride (finite residuals).
+#[test]
+fn study_row_compares_optimum_and_best_candidate() {
+    let rows = study(
+        &Scenario::default(),
+        &[2.0],
+        &[0.1],
+        ResidualTolerance::Degrees(0.5),
+        PlanOptions::default(),
+    )
+    .unwrap();
+    assert_eq!(rows.len(), 1);
+    let r = &rows[0];
+    let (_, best_duration, _, best_nonlinear) = r.best_candidate.clone().unwrap();
+    assert!(r.optimum_duration_s <= best_duration);
+    assert!(r.optimum_duration_s >= r.lower_bound_s);
+    assert!(r.optimum_nonlinear_rad.is_finite() && best_nonlinear.is_finite());
+    assert!(r.optimum_linear_rad <= 0.5_f64.to_radians() * (1.0 + 1e-9) + RESIDUAL_SLACK_V * GAIN);
+}
