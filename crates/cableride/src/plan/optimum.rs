@@ -115,13 +115,18 @@ pub fn plan(problem: &PlanProblem<'_>) -> Result<Plan, Error> {
         let mut side = 0i8;
         let mut repeats = 0;
         let allowed = search.allowed();
-        let log_ratio = |g: f64| ((g + allowed) / allowed).max(1e-300).ln();
+        // A residual far below the tolerance (zero for one frequency, whenever reachable)
+        // says little about where the boundary is: floor the ratio at 1e-3.
+        let log_ratio = |g: f64| ((g + allowed) / allowed).max(1e-3).ln();
         while hi_t - lo_t > resolution && hi_g < -0.02 * allowed {
             let width = hi_t - lo_t;
             // Regula falsi stalls on one side when g jumps (a zero tolerance): bisect after
             // two steps on the same side.
             let mut t = if lo_g.is_finite() && repeats < 2 {
-                let (gl, gh) = (log_ratio(lo_g), log_ratio(hi_g));
+                // Aim 1 % inside the tolerance, so a step that lands close lands feasible
+                // (within the 2 % stop) rather than just outside.
+                let aim = 0.99_f64.ln();
+                let (gl, gh) = (log_ratio(lo_g) - aim, log_ratio(hi_g) - aim);
                 (lo_t * gh - hi_t * gl) / (gh - gl)
             } else {
                 0.5 * (lo_t + hi_t)
@@ -322,9 +327,12 @@ impl Search<'_, '_> {
                 excess: f64::INFINITY,
             });
         };
-        let command = grid_command(&accelerations, h);
         let samples = check_samples(&p.options, p.band);
-        let (worst, _) = worst_residual(p.band, samples, p.plant, &command);
+        let worst = if p.band.is_constant() {
+            grid_worst_residual(p, samples, &accelerations, h)
+        } else {
+            worst_residual(p.band, samples, p.plant, &grid_command(&accelerations, h)).0
+        };
         Ok(Attempt {
             feasible: meets(worst, self.tolerance_rad, p),
             accelerations,
@@ -333,6 +341,31 @@ impl Search<'_, '_> {
             excess: worst - self.allowed(),
         })
     }
+}
+
+/// Worst residual (rad) of the grid command `a` (intervals of `h` s) over `samples` band
+/// samples of a constant band: the state propagated interval by interval with the exact
+/// transition matrix (no trigonometry per interval; the same numbers as the closed form of
+/// [`crate::robot::linear`] to rounding).
+fn grid_worst_residual(problem: &PlanProblem<'_>, samples: usize, a: &[f64], h: f64) -> f64 {
+    let (lo, hi) = problem.band.band_hz(0.0);
+    let g = problem.plant.gain_rad_per_m_s2;
+    sample_fractions(samples)
+        .into_iter()
+        .map(|u| {
+            let omega = 2.0 * core::f64::consts::PI * (lo + u * (hi - lo));
+            let phi = super::model::transition(omega, problem.plant.damping, h);
+            let (mut x0, mut x1) = (0.0, 0.0);
+            for &ak in a {
+                let xe = -g * ak;
+                let d0 = x0 - xe;
+                let next0 = xe + phi[0] * d0 + phi[1] * x1;
+                x1 = phi[2] * d0 + phi[3] * x1;
+                x0 = next0;
+            }
+            x0.hypot(x1 / omega)
+        })
+        .fold(0.0, f64::max)
 }
 
 /// Mid-interval positions of the grid profile `a` (m).
@@ -472,7 +505,7 @@ fn solve_fixed(
         }
         cones.push(SupportedConeT::SecondOrderConeT(3));
     }
-    let a_matrix = CscMatrix::new_from_triplets(b.len(), nv, tri.rows, tri.cols, tri.values);
+    let a_matrix = tri.into_csc(b.len(), nv);
     let p_matrix = CscMatrix::zeros((nv, nv));
     let mut q = vec![0.0; nv];
     q[t_col] = 1.0;
@@ -651,6 +684,28 @@ impl Triplets {
         self.rows.push(row);
         self.cols.push(col);
         self.values.push(value);
+    }
+
+    /// The m × n CSC matrix. Entries are pushed row by row with distinct columns in a row, so
+    /// bucketing them by column in push order leaves every column's rows sorted: a counting
+    /// sort, O(nnz), instead of the comparison sort of `new_from_triplets`.
+    fn into_csc(self, m: usize, n: usize) -> CscMatrix<f64> {
+        let mut colptr = vec![0usize; n + 1];
+        for &c in &self.cols {
+            colptr[c + 1] += 1;
+        }
+        for j in 0..n {
+            colptr[j + 1] += colptr[j];
+        }
+        let mut next = colptr.clone();
+        let nnz = self.values.len();
+        let (mut rowval, mut nzval) = (vec![0usize; nnz], vec![0.0; nnz]);
+        for ((&r, &c), &v) in self.rows.iter().zip(&self.cols).zip(&self.values) {
+            rowval[next[c]] = r;
+            nzval[next[c]] = v;
+            next[c] += 1;
+        }
+        CscMatrix::new(m, n, colptr, rowval, nzval)
     }
 }
 
