@@ -19,6 +19,7 @@
 //! | a whole scenario (TOML or defaults + dotted keys), unshaped vs shaped | [`scenario::Scenario`], [`scenario::simulate`] |
 //! | a grid of scenario keys, in parallel, typed records | [`sweep::Sweep`], [`scenario::RideSweep`], [`scenario::SweepFile`] |
 //! | check a stored sweep point against its model (its scenario, its row count) | [`sweep::Sweep::scenario_at`], [`sweep::SweepModel::expected_records`] |
+//! | the fastest move whose residual rocking stays below a tolerance over an uncertain band, with the candidates (shapers, SI, tuned speed) and their nonlinear check | [`plan::plan`], [`plan::plan_for_scenario`] with a [`plan::BandMap`] ([`plan::ConstantBand`], [`plan::BandTable`], a closure) |
 //! | integrators (DOP853, DP5(4), RK4; fixed- and slice-sized states) | [`ode::integrate`], [`ode::rk4`] |
 //! | root finding, quadrature, damped single-degree closed forms | [`numerics`] |
 //! | rocking frequency and damping with 95 % intervals from a measured record (matrix pencil + Levenberg–Marquardt, CRB, warnings) | [`identify::identify`], [`identify::select_window`], [`identify::IdentifyOptions`] |
@@ -39,6 +40,7 @@ pub mod error;
 pub mod identify;
 pub mod numerics;
 pub mod ode;
+pub mod plan;
 pub mod reference;
 pub mod robot;
 pub mod scenario;
