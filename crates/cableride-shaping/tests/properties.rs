@@ -1,7 +1,9 @@
 //! Property tests over random valid modes and commands: Σ A = 1, no negative times, shaped
 //! commands end at the same position and at rest, streaming equals batch.
 
-use cableride_shaping::{Command, Mode, Shaper, ShaperKind, StreamingShaper, shape_samples};
+use cableride_shaping::{
+    Command, Mode, Shaper, ShaperKind, ShapingError, StreamingShaper, shape_samples,
+};
 use proptest::prelude::*;
 
 fn kind() -> impl Strategy<Value = ShaperKind> {
@@ -14,7 +16,16 @@ proptest! {
     #[test]
     fn shapers_are_valid(f in 0.05f64..20.0, z in 0.0f64..0.15, v in 0.01f64..0.2, k in kind()) {
         let mode = Mode::new(f, z).unwrap();
-        let s = Shaper::design(k, mode, v).unwrap();
+        let s = match Shaper::design(k, mode, v) {
+            Ok(s) => s,
+            // The exact multi-hump EI designs end where two impulses merge (at V_tol = 5 % near
+            // ζ = 0.45 for EI2 and 0.28 for EI3, lower for a larger V_tol): there the contract
+            // is a named DesignFailed, which `ei3_outside_its_domain_is_a_named_error` pins.
+            Err(ShapingError::DesignFailed { .. }) if matches!(k, ShaperKind::Ei2 | ShaperKind::Ei3) => {
+                return Ok(());
+            }
+            Err(e) => return Err(TestCaseError::fail(format!("{k:?} at f = {f}, ζ = {z}, V = {v}: {e}"))),
+        };
         let sum: f64 = s.impulses().iter().map(|i| i.amplitude).sum();
         prop_assert!((sum - 1.0).abs() < 1e-12);
         prop_assert!(s.impulses()[0].time_s == 0.0);
@@ -130,4 +141,18 @@ proptest! {
         }
         prop_assert_eq!(out, batch);
     }
+}
+
+/// Found by the property test above (f = 0.05 Hz, ζ = 0.149, V_tol = 0.178): the exact EI3
+/// design does not exist there, and the answer is a named error, not a panic or a bad shaper.
+#[test]
+fn ei3_outside_its_domain_is_a_named_error() {
+    let mode = Mode::new(0.05, 0.149).unwrap();
+    let err = Shaper::design(ShaperKind::Ei3, mode, 0.178).unwrap_err();
+    assert!(
+        matches!(err, ShapingError::DesignFailed { shaper: "ei3", .. }),
+        "{err:?}"
+    );
+    // Inside the domain (smaller damping) the same design exists.
+    assert!(Shaper::design(ShaperKind::Ei3, Mode::new(0.05, 0.1).unwrap(), 0.178).is_ok());
 }
