@@ -18,9 +18,26 @@ pub fn flag_error(e: ParameterError) -> anyhow::Error {
     anyhow::anyhow!(
         "{} = {}{unit} is outside {}",
         flag_name(&e.name),
-        e.value,
+        cableride::error::format_value(e.value),
         e.allowed
     )
+}
+
+/// A library error with the parameter names it carries turned into flags: a
+/// [`ParameterError`] through [`flag_error`], a catenary that f64 cannot represent as
+/// `no catenary found for --length = 1e308 m, --sag = 1 m: …`.
+pub fn library_flag_error(e: cableride::Error) -> anyhow::Error {
+    match e {
+        cableride::Error::Parameter(p) => flag_error(p),
+        cableride::Error::CatenaryNoSolution { inputs } => cableride::Error::CatenaryNoSolution {
+            inputs: inputs
+                .into_iter()
+                .map(|(name, value)| (flag_name(&name), value))
+                .collect(),
+        }
+        .into(),
+        other => other.into(),
+    }
 }
 
 /// Checks a count flag (e.g. `--points`) against an inclusive range.

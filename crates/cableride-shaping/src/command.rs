@@ -29,6 +29,20 @@ pub struct Command {
 /// Steps closer in time than this (s) are merged when a command is built or shaped.
 pub const MERGE_TIME_TOLERANCE_S: f64 = 1e-12;
 
+/// Shortest acceleration phase of a [`Command::bang_coast_bang`] move, s: a million times
+/// [`MERGE_TIME_TOLERANCE_S`], so the phase's two steps never merge (a 1e12 m/s² limit gave a
+/// 0.3 ps phase whose steps merged into nothing: a "move" that never moved, issue 13).
+pub const MIN_PHASE_S: f64 = 1e-6;
+/// Longest [`Command::bang_coast_bang`] move, s (about 31.7 years): beyond it the step times
+/// lose the resolution of [`MIN_PHASE_S`] in f64 and no simulation could cover them anyway.
+pub const MAX_MOVE_DURATION_S: f64 = 1e9;
+
+/// Longest [`Command::bang_coast_bang`] move as a multiple of its acceleration phase. The
+/// position Σ Δa (t − t_k)²/2 sums terms of size a T² that cancel to the distance d; their
+/// ratio a T²/2d is about this multiple, and at 1e7 the round-off stays below 1e-8 of d (a
+/// 3 m move at 3.3e-9 m/s came out 2.75 m long, issue 13).
+pub const MAX_DURATION_TO_RAMP: f64 = 1e7;
+
 impl Command {
     /// A command from arbitrary steps: sorts them by time, merges coincident ones and drops
     /// zero jumps. Errors if any value is not finite or a time is negative.
@@ -70,7 +84,57 @@ impl Command {
         require_positive("max_velocity", max_velocity, "m/s")?;
         require_positive("max_acceleration", max_acceleration, "m/s²")?;
         let a = max_acceleration;
-        let steps = if distance < max_velocity * max_velocity / a {
+        let triangular = distance < max_velocity * max_velocity / a;
+        let (ramp, total) = if triangular {
+            let ta = math::sqrt(distance / a);
+            (ta, 2.0 * ta)
+        } else {
+            let ta = max_velocity / a;
+            (ta, ta + distance / max_velocity)
+        };
+        let timing = |name, value, unit, phase, duration_s| ShapingError::MoveTiming {
+            name,
+            value,
+            unit,
+            phase,
+            duration_s,
+            min_s: MIN_PHASE_S,
+            max_s: MAX_MOVE_DURATION_S,
+        };
+        if !(total <= MAX_MOVE_DURATION_S) {
+            // The longer of the two contributions names the input to change.
+            return Err(if triangular || ramp >= distance / max_velocity {
+                timing(
+                    "max_acceleration",
+                    a,
+                    "m/s²",
+                    "a move",
+                    total,
+                )
+            } else {
+                timing("max_velocity", max_velocity, "m/s", "a move", total)
+            });
+        }
+        if !(ramp >= MIN_PHASE_S) {
+            return Err(timing(
+                "max_acceleration",
+                a,
+                "m/s²",
+                "an acceleration phase",
+                ramp,
+            ));
+        }
+        if !(total <= MAX_DURATION_TO_RAMP * ramp) {
+            return Err(ShapingError::MoveRatio {
+                name: "max_velocity",
+                value: max_velocity,
+                unit: "m/s",
+                duration_s: total,
+                ramp_s: ramp,
+                max_ratio: MAX_DURATION_TO_RAMP,
+            });
+        }
+        let steps = if triangular {
             let ta = math::sqrt(distance / a);
             alloc::vec![
                 AccelerationStep {
@@ -271,5 +335,30 @@ mod tests {
         assert!(Command::bang_coast_bang(0.0, 0.3, 1.0).is_err());
         assert!(Command::bang_coast_bang(1.0, f64::NAN, 1.0).is_err());
         assert!(Command::bang_coast_bang(1.0, 0.3, -1.0).is_err());
+        // Regression (issue 13, item 6): limits whose phases merge or overflow are refused by
+        // name instead of giving an empty (0 s) or endless move.
+        for (v, a, name) in [
+            (0.3, 1e12, "max_acceleration"),
+            (0.3, 1e-18, "max_acceleration"),
+            (1e-9, 1.0, "max_velocity"),
+            (3.0 / 9e8, 3.0 / 9e8 / MIN_PHASE_S, "max_velocity"),
+        ] {
+            match Command::bang_coast_bang(3.0, v, a) {
+                Err(
+                    ShapingError::MoveTiming { name: n, .. } | ShapingError::MoveRatio { name: n, .. },
+                ) => assert_eq!(n, name, "{v} {a}"),
+                other => panic!("{v} {a}: {other:?}"),
+            }
+        }
+        // At the edges of the allowed ranges the move still reaches its distance.
+        for (d, v, a) in [
+            (3.0, 0.3, 0.3 / 1e-5),
+            (3.0, 3.0 / 9e8, 3.0 / 9e8 / 1e2),
+            (3.0, 0.3 / 1e3, 0.3 / 1e3 / (3.0 / (0.3 / 1e3) / 0.99e7)),
+        ] {
+            let c = Command::bang_coast_bang(d, v, a).unwrap();
+            let reached = c.position(c.end_time());
+            assert!((reached - d).abs() <= 1e-6 * d, "{d} {v} {a}: {reached}");
+        }
     }
 }

@@ -23,6 +23,47 @@ pub enum ShapingError {
         /// What is wrong with the list.
         reason: &'static str,
     },
+    /// A move whose phase would be too short to keep its steps apart or too long to
+    /// represent (see [`crate::command::MIN_PHASE_S`] and [`crate::command::MAX_MOVE_DURATION_S`]).
+    #[error(
+        "{name} = {value:e} {unit} gives {phase} of {duration_s:e} s, outside [{min_s:e}, {max_s:e}] s"
+    )]
+    MoveTiming {
+        /// The input that sets the phase's length (e.g. `max_acceleration`).
+        name: &'static str,
+        /// Its value.
+        value: f64,
+        /// Its unit.
+        unit: &'static str,
+        /// Which phase, e.g. `an acceleration phase`.
+        phase: &'static str,
+        /// The phase's duration, s.
+        duration_s: f64,
+        /// Shortest allowed duration, s.
+        min_s: f64,
+        /// Longest allowed duration, s.
+        max_s: f64,
+    },
+    /// A move much longer than its acceleration phase: its position, a sum of terms of size
+    /// a T², would lose its digits to cancellation (see [`crate::command::MAX_DURATION_TO_RAMP`]).
+    #[error(
+        "{name} = {value:e} {unit} gives a {duration_s:e} s move with a {ramp_s:e} s acceleration \
+         phase; a move may last at most {max_ratio:e} times its acceleration phase"
+    )]
+    MoveRatio {
+        /// The input to change (`max_velocity`).
+        name: &'static str,
+        /// Its value.
+        value: f64,
+        /// Its unit.
+        unit: &'static str,
+        /// The move's duration, s.
+        duration_s: f64,
+        /// The acceleration phase, s.
+        ramp_s: f64,
+        /// [`crate::command::MAX_DURATION_TO_RAMP`].
+        max_ratio: f64,
+    },
     /// A frequency band whose lower edge is not below its upper edge.
     #[error(
         "frequency band [{low_hz}, {high_hz}] Hz is empty: the lower edge must be below the upper edge"

@@ -24,10 +24,14 @@ pub enum Error {
     Shaping(#[from] ShapingError),
     // ---- cable statics and moving-load models ----------------------------------------------
     /// No catenary satisfies the inputs within the range of f64.
-    #[error("no catenary found for {what}: the inputs are outside the range f64 can represent")]
+    #[error(
+        "no catenary found for {}: the inputs are outside the range f64 can represent",
+        input_list(.inputs)
+    )]
     CatenaryNoSolution {
-        /// Which construction failed, e.g. `span and sag`.
-        what: &'static str,
+        /// The inputs of the failed construction as (name, value in m), e.g.
+        /// `[("length", 1e308), ("sag", 1.0)]`; the scenario layer prefixes the names.
+        inputs: Vec<(String, f64)>,
     },
     /// The elastic catenary's Newton iteration did not converge.
     #[error(
@@ -249,7 +253,7 @@ pub enum Error {
 /// A named input outside its allowed domain. `name` is the parameter's name as the library
 /// spells it (the scenario layer prefixes it with the key path).
 #[derive(Debug, Clone, PartialEq, Error)]
-#[error("{name} = {value}{} is outside {allowed}", unit_suffix(.unit))]
+#[error("{name} = {}{} is outside {allowed}", format_value(*.value), unit_suffix(.unit))]
 pub struct ParameterError {
     /// Parameter name, e.g. `span` or `command.max_velocity`.
     pub name: String,
@@ -276,6 +280,52 @@ fn sweep_file_message(at: &str, line: &Option<usize>, reason: &str) -> String {
     match line {
         Some(line) => format!("{at} (line {line}): {reason}"),
         None => format!("{at}: {reason}"),
+    }
+}
+
+fn input_list(inputs: &[(String, f64)]) -> String {
+    inputs
+        .iter()
+        .map(|(name, value)| format!("{name} = {} m", format_value(*value)))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// A number as an error message shows it: plain decimals between 1e-4 and 1e9, the shortest
+/// round-trip exponent form outside (`1e300`, not a 301-digit integer; `1e-300`, not 300
+/// zeros), and `NaN`, `inf`, `-inf` as Rust spells them. Both forms read back to the same f64.
+pub fn format_value(value: f64) -> String {
+    let magnitude = value.abs();
+    if value == 0.0 || !value.is_finite() || (1e-4..1e9).contains(&magnitude) {
+        format!("{value}")
+    } else {
+        format!("{value:e}")
+    }
+}
+
+/// A derived number (a period, a limit, a duration) as a message shows it: four significant
+/// digits (`2.107`, `2.107e5`), since it is computed, not typed, and need not read back exactly.
+pub fn format_approx(value: f64) -> String {
+    let magnitude = value.abs();
+    if value == 0.0 || !value.is_finite() {
+        format!("{value}")
+    } else if (1e-3..1e6).contains(&magnitude) {
+        let decimals = (3 - magnitude.log10().floor() as i32).max(0) as usize;
+        let text = format!("{value:.decimals$}");
+        if text.contains('.') {
+            text.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            text
+        }
+    } else {
+        let text = format!("{value:.3e}");
+        match text.split_once('e') {
+            Some((mantissa, exponent)) if mantissa.contains('.') => format!(
+                "{}e{exponent}",
+                mantissa.trim_end_matches('0').trim_end_matches('.')
+            ),
+            _ => text,
+        }
     }
 }
 

@@ -1,11 +1,10 @@
 //! `cableride catenary`: statics of one span.
 
-use crate::args::{check_count, flag_error};
+use crate::args::{check_count, flag_error, library_flag_error};
 use crate::output::plot::{Format, LinePlot, Series};
 use crate::output::table::Table;
 use crate::output::{emit, emit_json};
 use anyhow::bail;
-use cableride::Error;
 use cableride::cable::Catenary;
 use cableride::error::require_positive;
 use cableride::reference;
@@ -103,10 +102,7 @@ fn solve(args: &Args) -> anyhow::Result<Catenary> {
             "give exactly two of --span, --sag, --length (or none of them for the thesis's Table 1 span)"
         ),
     };
-    result.map_err(|e| match e {
-        Error::Parameter(p) => flag_error(p),
-        other => other.into(),
-    })
+    result.map_err(library_flag_error)
 }
 
 fn summary_json(c: &Catenary, mass: f64, w: f64) -> serde_json::Value {

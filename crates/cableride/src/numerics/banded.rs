@@ -152,6 +152,12 @@ pub(crate) enum EigenFailure {
     NonFinite,
 }
 
+/// How many times [`count_below`] nudges a shift that lands exactly on an eigenvalue before it
+/// gives up: one nudge is enough for a genuine coincidence; a factorisation that keeps failing
+/// (a matrix whose entries underflow, e.g. a cable with a sag of 1e-200 m) must end in an error,
+/// not in an unbounded retry (it used to recurse until the stack overflowed).
+const MAX_SHIFT_NUDGES: usize = 8;
+
 /// Number of eigenvalues of K φ = λ M φ below `sigma` (Sturm count on K − σM).
 fn count_below(
     k: &BandedMatrix,
@@ -160,20 +166,31 @@ fn count_below(
     sigma: f64,
 ) -> Result<usize, EigenFailure> {
     let n = k.order();
-    let mut a = BandedMatrix::zeros(n, bandwidth);
-    for i in 0..n {
-        for j in i.saturating_sub(bandwidth)..=(i + bandwidth).min(n - 1) {
-            let v = k.get(i, j) - sigma * m.get(i, j);
-            if v != 0.0 {
-                a.add(i, j, v);
+    let mut shift = sigma;
+    let mut last_row = 0;
+    for _ in 0..=MAX_SHIFT_NUDGES {
+        if !shift.is_finite() {
+            break;
+        }
+        let mut a = BandedMatrix::zeros(n, bandwidth);
+        for i in 0..n {
+            for j in i.saturating_sub(bandwidth)..=(i + bandwidth).min(n - 1) {
+                let v = k.get(i, j) - shift * m.get(i, j);
+                if v != 0.0 {
+                    a.add(i, j, v);
+                }
+            }
+        }
+        match a.factorize() {
+            Ok(()) => return Ok(a.negative_pivots()),
+            // σ exactly on an eigenvalue: nudge it.
+            Err(row) => {
+                last_row = row;
+                shift = shift * (1.0 + 1e-12) + 1e-300;
             }
         }
     }
-    match a.factorize() {
-        Ok(()) => Ok(a.negative_pivots()),
-        // σ exactly on an eigenvalue: nudge it.
-        Err(_) => count_below(k, m, bandwidth, sigma * (1.0 + 1e-12) + 1e-300),
-    }
+    Err(EigenFailure::Singular { row: last_row })
 }
 
 /// Lowest `count` eigenvalues λ = ω² of K φ = λ M φ (K, M symmetric, M positive definite), by
@@ -193,6 +210,9 @@ pub(crate) fn lowest_eigenvalues(
         .map(|i| k.get(i, i).abs() / m.get(i, i))
         .fold(0.0, f64::max)
         .max(1e-12);
+    if !diag_ratio.is_finite() {
+        return Err(EigenFailure::NonFinite);
+    }
     let mut hi = diag_ratio * 1e-6;
     let mut guard = 0;
     while count_below(k, m, bandwidth, hi)? < count {
@@ -323,5 +343,25 @@ mod tests {
         assert_eq!(a.factorize(), Err(1));
         assert_eq!(a.order(), 3);
         assert_eq!(a.get(0, 2), 0.0);
+    }
+
+    /// Regression (issue 13, item 4): a pencil whose shifted matrix never factorises (here
+    /// K = M = 0, so K − σM is singular for every σ) used to recurse until the stack overflowed
+    /// (exit 134 for `cable modes --sag 1e-200`); it must end in a named failure.
+    #[test]
+    fn a_factorisation_that_keeps_failing_is_an_error_not_a_stack_overflow() {
+        let k = BandedMatrix::zeros(4, 1);
+        let mut m = BandedMatrix::zeros(4, 1);
+        for i in 0..4 {
+            m.add(i, i, 1.0);
+        }
+        assert!(matches!(
+            count_below(&k, &k, 1, 1.0),
+            Err(EigenFailure::Singular { .. })
+        ));
+        // K = 0, M = I: σ = 0 is singular, the nudged shifts are not; the count is exact.
+        assert_eq!(count_below(&k, &m, 1, 0.0), Ok(4));
+        assert!(lowest_eigenvalues(&k, &k, 1, 2, 0.0).is_err());
+        assert!(count_below(&k, &m, 1, f64::NAN).is_err());
     }
 }

@@ -46,6 +46,10 @@ pub enum Method {
     Dop853,
 }
 
+/// Largest step budget [`Settings::max_steps`] may hold: 1e8 steps take minutes even in a
+/// release build; a budget of 1e12 was an endless run in practice (issue 13, item 5).
+pub const MAX_STEPS_LIMIT: u64 = 100_000_000;
+
 /// Integrator settings.
 ///
 /// | field | unit | domain | meaning |
@@ -54,7 +58,7 @@ pub enum Method {
 /// | `absolute_tolerance` | state units | (0, ∞) | per-step absolute error tolerance (adaptive) |
 /// | `fixed_step` | s | (0, ∞) | step of the fixed-step methods (shortened to hit interval ends) |
 /// | `max_step` | s | (0, ∞] | upper bound on the adaptive step |
-/// | `max_steps` | – | ≥ 1 | budget of accepted + rejected steps over a whole integration |
+/// | `max_steps` | – | [1, 1e8] | budget of accepted + rejected steps over a whole integration |
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Settings {
     /// The integrator.
@@ -93,8 +97,13 @@ impl Settings {
                 "(0, ∞]",
             ));
         }
-        if self.max_steps == 0 {
-            return Err(ParameterError::new("max_steps", 0.0, "", "[1, ∞)"));
+        if self.max_steps == 0 || self.max_steps > MAX_STEPS_LIMIT {
+            return Err(ParameterError::new(
+                "max_steps",
+                self.max_steps as f64,
+                "",
+                format!("[1, {MAX_STEPS_LIMIT}]"),
+            ));
         }
         Ok(())
     }

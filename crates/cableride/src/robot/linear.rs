@@ -47,10 +47,20 @@ pub fn linear_residual_amplitude(
     d.hypot(d_dot / omega)
 }
 
+/// Samples per period of the damped transient-peak search.
+const SAMPLES_PER_PERIOD: f64 = 64.0;
+/// Periods of each constant piece the damped transient-peak search samples (see there).
+const SAMPLED_PERIODS: f64 = 2.0;
+
+fn wd_of(omega: f64, zeta: f64) -> f64 {
+    omega * (1.0 - zeta * zeta).sqrt()
+}
+
 /// Closed-form linearised transient peak (rad): the largest |δ| between the first and last
 /// step of the forcing. For ζ = 0 it is exact (on each constant piece δ = c + R cos(ωt − ψ),
 /// whose extrema are checked analytically); with damping each piece is sampled at 64 points
-/// per period.
+/// per period over its first two damped periods (where its peak lies). Work: O(steps²), 
+/// independent of the durations.
 pub fn linear_transient_peak(
     omega: f64,
     zeta: f64,
@@ -83,9 +93,24 @@ pub fn linear_transient_peak(
                 check((psi + m as f64 * PI) / omega);
             }
         } else {
-            let n = (((tb - ta) * omega / (2.0 * PI)) * 64.0).ceil().max(1.0) as usize;
-            for j in 1..n {
-                check(ta + (tb - ta) * j as f64 / n as f64);
+            // On a constant piece δ = c + e^{−ζωτ} R cos(ω_d τ − ψ): |δ| ≤ |c| + e^{−ζωτ} R
+            // decreases with τ and is reached within the first damped period, so the first
+            // two periods hold the piece's peak. Sampling only them bounds the work by the
+            // number of steps, not by the command's length (a 3e11 s acceleration phase used
+            // to mean 1e13 samples: issue 13, item 5). Pieces shorter than that are sampled
+            // over their whole length exactly as before.
+            let periods = (tb - ta) * omega / (2.0 * PI);
+            if periods <= SAMPLED_PERIODS {
+                let n = (periods * SAMPLES_PER_PERIOD).ceil().max(1.0) as usize;
+                for j in 1..n {
+                    check(ta + (tb - ta) * j as f64 / n as f64);
+                }
+            } else {
+                let n = (SAMPLED_PERIODS * SAMPLES_PER_PERIOD) as usize;
+                let dt = 2.0 * PI / (wd_of(omega, zeta) * SAMPLES_PER_PERIOD);
+                for j in 1..=n {
+                    check(ta + dt * j as f64);
+                }
             }
         }
     }

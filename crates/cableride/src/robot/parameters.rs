@@ -27,7 +27,7 @@
 //! | `l_act` | m | [0, ∞) | 0.75 (riding phase) |
 //! | `pulley_inertia` J_p | kg m² | [0, ∞) | 0 (not in the thesis) |
 //! | `damping_ratio` ζ | – | [0, 1) | 0 (not in the thesis) |
-//! | `gravity` g | m/s² | (0, ∞) | 9.81 |
+//! | `gravity` g | m/s² | (0, 1000] | 9.81 |
 //!
 //! The damping is given as a ratio at the riding configuration and applied as the constant
 //! rotational damping c_θ = 2 ζ √(g D I_P) (N m s/rad), so it stays the same physical damper
@@ -37,6 +37,10 @@ use crate::STANDARD_GRAVITY;
 use crate::error::{ParameterError, require_non_negative, require_positive};
 use core::f64::consts::PI;
 use serde::{Deserialize, Serialize};
+
+/// Largest gravitational acceleration a robot may be given, m/s² (about 100 g): the real range
+/// (the Moon's 1.6, Jupiter's 25) with room to spare; 1e308 made every derived number infinite.
+pub const MAX_GRAVITY: f64 = 1000.0;
 
 /// Parameters of the rocking robot (see the module table for units and domains). In a
 /// scenario they are the `[robot]` section, key for key (missing keys from Table 7).
@@ -96,7 +100,14 @@ impl RobotParameters {
         if !(z.is_finite() && (0.0..1.0).contains(&z)) {
             return Err(ParameterError::new("damping_ratio", z, "", "[0, 1)"));
         }
-        require_positive("gravity", self.gravity, "m/s²")?;
+        if !(self.gravity.is_finite() && self.gravity > 0.0 && self.gravity <= MAX_GRAVITY) {
+            return Err(ParameterError::new(
+                "gravity",
+                self.gravity,
+                "m/s²",
+                format!("(0, {MAX_GRAVITY}]"),
+            ));
+        }
         if self.restoring_moment(self.l_act) <= 1e-12 * self.m_act * self.l_low.max(self.l_up) {
             return Err(ParameterError::new(
                 "l_act",

@@ -188,6 +188,28 @@ pub fn simulate_ride(ride: &Ride, options: &SimulationOptions) -> Result<RunOutp
     let w = options.residual_window_periods;
     let period_final = 2.0 * PI / omega_final;
     let end = quiet + w * period_final;
+    // Work budget, checked before the first step: a fixed-step method takes end / fixed_step
+    // steps whatever happens, so a budget it cannot meet is refused now, not after minutes.
+    if matches!(
+        options.ode.method,
+        ode::Method::Rk4 | ode::Method::DormandPrince54Fixed
+    ) {
+        let steps = end / options.ode.fixed_step;
+        if !(steps <= options.ode.max_steps as f64) {
+            return Err(ParameterError::new(
+                "ode.fixed_step",
+                options.ode.fixed_step,
+                "s",
+                format!(
+                    "steps of at least {} s for this {} s ride within max_steps = {}",
+                    crate::error::format_approx(end / options.ode.max_steps as f64),
+                    crate::error::format_approx(end),
+                    options.ode.max_steps
+                ),
+            )
+            .into());
+        }
+    }
     let mut sampler = options
         .sample_interval
         .map(|dt| Sampler::new(dt, end))

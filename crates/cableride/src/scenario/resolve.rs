@@ -9,7 +9,9 @@ use super::{
     TABLE7_CABLE_SAG,
 };
 use crate::cable::Catenary;
-use crate::error::{Error, ParameterError, require_finite, require_non_negative, require_positive};
+use crate::error::{
+    Error, ParameterError, format_approx, format_value, require_finite, require_non_negative, require_positive,
+};
 use crate::ode;
 use crate::robot::{
     PathModel, Placement, RobotParameters, SimulationOptions, StraightPath, TravelPath,
@@ -26,6 +28,46 @@ pub(crate) fn shaping_error(e: ShapingError, prefix: &str) -> Error {
             unit,
             allowed,
         } => ParameterError::new(format!("{prefix}{name}"), value, unit, allowed).into(),
+        ShapingError::MoveTiming {
+            name,
+            value,
+            unit,
+            phase,
+            duration_s,
+            min_s,
+            max_s,
+        } => ParameterError::new(
+            format!("{prefix}{name}"),
+            value,
+            unit,
+            format!(
+                "the values giving {phase} within [{}, {}] s (this one gives {} s)",
+                format_value(min_s),
+                format_value(max_s),
+                format_approx(duration_s)
+            ),
+        )
+        .into(),
+        ShapingError::MoveRatio {
+            name,
+            value,
+            unit,
+            duration_s,
+            ramp_s,
+            max_ratio,
+        } => ParameterError::new(
+            format!("{prefix}{name}"),
+            value,
+            unit,
+            format!(
+                "the values giving a move at most {} times its acceleration phase (this one: a {} s \
+                 move, a {} s acceleration phase)",
+                format_value(max_ratio),
+                format_approx(duration_s),
+                format_approx(ramp_s)
+            ),
+        )
+        .into(),
         other => Error::ShaperDesign(other),
     }
 }
@@ -35,6 +77,14 @@ pub(crate) fn shaping_error(e: ShapingError, prefix: &str) -> Error {
 pub(super) fn cable_error(e: Error) -> Error {
     match e {
         Error::Parameter(p) => p.prefixed("cable.").into(),
+        Error::CatenaryNoSolution { inputs } => {
+            Error::Cable(Box::new(Error::CatenaryNoSolution {
+                inputs: inputs
+                    .into_iter()
+                    .map(|(name, value)| (format!("cable.{name}"), value))
+                    .collect(),
+            }))
+        }
         other => Error::Cable(Box::new(other)),
     }
 }
@@ -277,7 +327,15 @@ fn resolve_shaper(
         .frequency_hz
         .unwrap_or_else(|| robot.natural_frequency_hz(robot.l_act));
     let damping = sh.damping.unwrap_or(robot.damping_ratio);
-    let mode = Mode::new(frequency_hz, damping).map_err(|e| shaping_error(e, "shaper."))?;
+    let mode = Mode::new(frequency_hz, damping).map_err(|e| match e {
+        // A frequency the user did not give is the robot's: name the robot value that moved it.
+        ShapingError::OutOfRange {
+            name: "frequency_hz",
+            allowed,
+            ..
+        } if sh.frequency_hz.is_none() => derived_frequency_error(robot, frequency_hz, allowed),
+        other => shaping_error(other, "shaper."),
+    })?;
     if !(sh.v_tol.is_finite() && sh.v_tol > 0.0 && sh.v_tol < 1.0) {
         return Err(ParameterError::new("shaper.v_tol", sh.v_tol, "", "(0, 1)").into());
     }
@@ -288,6 +346,45 @@ fn resolve_shaper(
         ShaperChoice::Shaper(kind) => Some((kind, design_shaper(kind, mode, sh.v_tol)?)),
     };
     Ok(ShaperPlan { mode, shaper })
+}
+
+/// The error for a natural frequency (derived from `[robot]`, `shaper.frequency_hz` not given)
+/// outside the shapers' range: it names the robot key farthest from Table 7 (in ratio), the
+/// likeliest cause, e.g. `robot.gravity = 1e300 m/s² is outside the values giving a natural
+/// frequency in [1e-6, 1e6] Hz (these robot values give 1.5e149 Hz; or set shaper.frequency_hz)`.
+fn derived_frequency_error(robot: &RobotParameters, frequency_hz: f64, allowed: &str) -> Error {
+    let t7 = RobotParameters::table7();
+    let fields = [
+        ("m_t", robot.m_t, t7.m_t, "kg"),
+        ("m_act", robot.m_act, t7.m_act, "kg"),
+        ("l_up", robot.l_up, t7.l_up, "m"),
+        ("l_low", robot.l_low, t7.l_low, "m"),
+        ("l_act", robot.l_act, t7.l_act, "m"),
+        ("gravity", robot.gravity, t7.gravity, "m/s²"),
+    ];
+    let deviation = |value: f64, reference: f64| {
+        if value > 0.0 {
+            (value / reference).ln().abs()
+        } else {
+            f64::INFINITY
+        }
+    };
+    let (name, value, _, unit) = fields
+        .iter()
+        .copied()
+        .max_by(|a, b| deviation(a.1, a.2).total_cmp(&deviation(b.1, b.2)))
+        .unwrap_or(fields[5]);
+    ParameterError::new(
+        format!("robot.{name}"),
+        value,
+        unit,
+        format!(
+            "the values giving a natural frequency in {allowed} Hz (these robot values give {} Hz; \
+             or set shaper.frequency_hz)",
+            format_approx(frequency_hz)
+        ),
+    )
+    .into()
 }
 
 /// With `counterweight.shaped`: the transition and lowering moves shaped, each with a shaper
@@ -367,6 +464,118 @@ fn resolve_solver(
     })
 }
 
+/// Consistency of `[command]`: the command as built (after merging near-coincident steps and
+/// delaying it) must reach its distance and stop there.
+fn check_reaches_distance(cmd: &CommandSection, command: &Command) -> Result<(), Error> {
+    // A result that does not is refused, never
+    // simulated (issue 13, item 6: limits once gave 0 s "moves" that never moved).
+    let end = command.end_time();
+    let reached = command.position(end);
+    let rest_speed = command.velocity(end);
+    if !((reached - cmd.distance).abs() <= 1e-6 * cmd.distance
+        && rest_speed.abs() <= 1e-6 * cmd.max_velocity)
+    {
+        return Err(ParameterError::new(
+            "command.distance",
+            cmd.distance,
+            "m",
+            format!(
+                "distances the move with command.max_velocity = {} m/s, \
+                 command.max_acceleration = {} m/s², command.start_time = {} s reaches within \
+                 1e-6 (it reaches {} m at {} m/s)",
+                format_value(cmd.max_velocity),
+                format_value(cmd.max_acceleration),
+                format_value(cmd.start_time),
+                format_approx(reached),
+                format_approx(rest_speed)
+            ),
+        )
+        .into());
+    }
+    Ok(())
+}
+
+/// Longest simulated time of a scenario, in periods of the robot's rocking at its riding
+/// l_act. The time-scale bound behind every duration key: a ride that long needs about
+/// 1e7 integrator steps, and times beyond it (a start time of 1e16 s) lose the resolution of
+/// the command's steps in f64, silently merging or dropping phases (issue 13, item 6).
+pub const MAX_RIDE_PERIODS: f64 = 1e5;
+
+/// The time-scale bound ([`MAX_RIDE_PERIODS`]): the ride's simulated time — command start and
+/// duration, the shaper's delay, the counterweight's phases and the residual window — must fit
+/// in that many periods. The error names the key contributing the most time.
+fn check_time_scale(
+    raw: &Scenario,
+    robot: &RobotParameters,
+    command: &Command,
+    counterweight: &CounterweightPlan,
+    shaper: &ShaperPlan,
+) -> Result<(), Error> {
+    let period = 1.0 / robot.natural_frequency_hz(robot.l_act);
+    let limit = MAX_RIDE_PERIODS * period;
+    let cmd = &raw.command;
+    let cw = &raw.counterweight;
+    let move_duration = command.end_time() - cmd.start_time;
+    let shaper_duration = shaper
+        .shaper
+        .as_ref()
+        .map_or(0.0, |(_, s)| s.duration());
+    let lowering = counterweight
+        .lowering
+        .as_ref()
+        .map_or(0.0, |(delay, c)| delay + c.end_time());
+    let window = raw.solver.residual_window_periods * period;
+    // (key, value, unit, seconds it contributes)
+    let move_key = if cmd.distance / cmd.max_velocity >= cmd.max_velocity / cmd.max_acceleration {
+        ("command.max_velocity", cmd.max_velocity, "m/s")
+    } else {
+        ("command.max_acceleration", cmd.max_acceleration, "m/s²")
+    };
+    let parts = [
+        ("command.start_time", cmd.start_time, "s", cmd.start_time),
+        (move_key.0, move_key.1, move_key.2, move_duration),
+        (
+            "counterweight.transition_start_time",
+            cw.transition_start_time,
+            "s",
+            counterweight.transition.end_time(),
+        ),
+        ("counterweight.lowering_delay", cw.lowering_delay, "s", lowering),
+        (
+            "solver.residual_window_periods",
+            raw.solver.residual_window_periods,
+            "",
+            window,
+        ),
+    ];
+    let total = command.end_time().max(counterweight.transition.end_time())
+        + shaper_duration
+        + lowering
+        + window;
+    if total <= limit {
+        return Ok(());
+    }
+    let (key, value, unit, _) = parts
+        .iter()
+        .copied()
+        .max_by(|a, b| a.3.total_cmp(&b.3))
+        .unwrap_or(parts[0]);
+    Err(ParameterError::new(
+        key,
+        value,
+        unit,
+        format!(
+            "the values keeping the simulated time within {} periods of the robot's {} s rocking \
+             ({} s; this ride needs {} s)",
+            format_value(MAX_RIDE_PERIODS),
+            format_approx(period),
+            format_approx(limit),
+            format_approx(total)
+        ),
+    )
+    .into())
+}
+
 /// Checks every section and builds the validated scenario (see [`Scenario::resolve`]).
 pub(super) fn resolve(raw: &Scenario) -> Result<ResolvedScenario, Error> {
     let mut filled = raw.clone();
@@ -384,6 +593,8 @@ pub(super) fn resolve(raw: &Scenario) -> Result<ResolvedScenario, Error> {
         raw.shaper.v_tol,
     )?;
     let options = resolve_solver(&raw.solver, &raw.counterweight)?;
+    check_time_scale(raw, &robot, &command, &counterweight, &shaper)?;
+    check_reaches_distance(&raw.command, &command)?;
     Ok(ResolvedScenario {
         filled,
         robot,

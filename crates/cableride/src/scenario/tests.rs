@@ -462,7 +462,7 @@ fn malformed_set_values_are_errors_not_strings() {
 #[test]
 fn an_unsolvable_cable_is_a_cable_error() {
     let e = resolve::cable_error(Error::CatenaryNoSolution {
-        what: "length and sag",
+        inputs: vec![("length".into(), 1e308), ("sag".into(), 1.0)],
     });
     assert!(matches!(e, Error::Cable(_)), "{e:?}");
     assert!(e.to_string().starts_with("cable: no catenary found"), "{e}");

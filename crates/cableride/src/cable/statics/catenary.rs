@@ -105,7 +105,8 @@ impl Catenary {
         let half = 0.5 * length;
         let a = (half - sag) * (half + sag) / (2.0 * sag);
         let span = 2.0 * a * (half / a).asinh();
-        Ok(Self::from_parameters(span, 0.0, a, span / (2.0 * a)))
+        Self::from_parameters(span, 0.0, a, span / (2.0 * a))
+            .checked(|| vec![("length".to_string(), length), ("sag".to_string(), sag)])
     }
 
     /// Inclined span: right support `height_difference` metres above the left one (negative
@@ -131,12 +132,17 @@ impl Catenary {
         // r − 1 with r = √(S² − h²)/L, written without cancellation.
         let d = ((length - height_difference.abs()) * (length + height_difference.abs())).sqrt();
         let excess = (length - chord) * (length + chord) / (span * (d + span));
-        let u = solve_increasing(sinhc_minus_one, excess, (6.0 * excess).sqrt()).ok_or(
-            Error::CatenaryNoSolution {
-                what: "span and length",
-            },
-        )?;
-        Ok(Self::from_span_u(span, height_difference, u))
+        let inputs = || {
+            let mut inputs = vec![("span".to_string(), span), ("length".to_string(), length)];
+            if height_difference != 0.0 {
+                inputs.push(("height_difference".to_string(), height_difference));
+            }
+            inputs
+        };
+        let Some(u) = solve_increasing(sinhc_minus_one, excess, (6.0 * excess).sqrt()) else {
+            return Err(Error::CatenaryNoSolution { inputs: inputs() });
+        };
+        Self::from_span_u(span, height_difference, u).checked(inputs)
     }
 
     /// Inclined span: right support `height_difference` metres above the left one, with sag
@@ -151,15 +157,36 @@ impl Catenary {
         require_finite("height_difference", height_difference, "m")?;
         require_positive("sag", sag, "m")?;
         let relative = sag / span;
-        let u = solve_increasing(
+        let inputs = || {
+            let mut inputs = vec![("span".to_string(), span), ("sag".to_string(), sag)];
+            if height_difference != 0.0 {
+                inputs.push(("height_difference".to_string(), height_difference));
+            }
+            inputs
+        };
+        let Some(u) = solve_increasing(
             |u| Self::from_span_u(span, height_difference, u).sag() / span,
             relative,
             4.0 * relative,
-        )
-        .ok_or(Error::CatenaryNoSolution {
-            what: "span and sag",
-        })?;
-        Ok(Self::from_span_u(span, height_difference, u))
+        ) else {
+            return Err(Error::CatenaryNoSolution { inputs: inputs() });
+        };
+        Self::from_span_u(span, height_difference, u).checked(inputs)
+    }
+
+    /// The shape if everything derived from it is finite (span, a, b, their sinh/cosh and the
+    /// arc length), else [`Error::CatenaryNoSolution`]: inputs near the ends of f64's range
+    /// (a length of 1e308, a sag of 1e-301) overflow or underflow on the way and would
+    /// otherwise hand NaN spans to every later computation.
+    fn checked(self, inputs: impl FnOnce() -> Vec<(String, f64)>) -> Result<Self, Error> {
+        let finite = [self.span, self.a, self.b, self.sinh_b, self.cosh_b, self.length()]
+            .iter()
+            .all(|v| v.is_finite());
+        if finite && self.span > 0.0 && self.a > 0.0 {
+            Ok(self)
+        } else {
+            Err(Error::CatenaryNoSolution { inputs: inputs() })
+        }
     }
 
     /// The catenary through both supports with u = L/(2a).
