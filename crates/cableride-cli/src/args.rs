@@ -48,3 +48,34 @@ pub fn check_count(flag: &str, value: usize, min: usize, max: usize) -> anyhow::
         anyhow::bail!("{flag} = {value} is outside [{min}, {max}]")
     }
 }
+
+/// Largest scenario or sweep file the CLI reads, bytes (16 MiB: the largest sweep file in
+/// `scenarios/` is under 2 KiB). Reading stops one byte past it, so `/dev/zero` or a FIFO fed
+/// without end is an error after 16 MiB, not an endless read that fills memory.
+pub const MAX_INPUT_BYTES: u64 = 16 << 20;
+
+/// The text of the input file `path` (a scenario or sweep file), read through a size cap of
+/// [`MAX_INPUT_BYTES`]; `what` names it in errors (`scenario`, `sweep file`).
+pub fn read_input_text(path: &std::path::Path, what: &str) -> anyhow::Result<String> {
+    use std::io::Read;
+    let file = std::fs::File::open(path)
+        .map_err(|e| anyhow::anyhow!("cannot read {what} {}: {e}", path.display()))?;
+    let mut bytes = Vec::new();
+    file.take(MAX_INPUT_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| anyhow::anyhow!("cannot read {what} {}: {e}", path.display()))?;
+    if bytes.len() as u64 > MAX_INPUT_BYTES {
+        anyhow::bail!(
+            "{what} {} is larger than {} MiB: not a scenario (is it a device or a pipe?)",
+            path.display(),
+            MAX_INPUT_BYTES >> 20
+        );
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        anyhow::anyhow!(
+            "{what} {}: not UTF-8 text (byte {} is invalid)",
+            path.display(),
+            e.utf8_error().valid_up_to()
+        )
+    })
+}

@@ -150,10 +150,13 @@ pub enum Error {
     #[error("integration failed: {0}")]
     Integration(IntegrationFailure),
     /// A scenario's TOML text is malformed, has an unknown key or a value of the wrong type.
-    #[error("invalid scenario: {}", toml_message(.key, .line, .message))]
+    #[error("invalid scenario: {}", toml_message(.key, .value, .line, .message))]
     Toml {
         /// The dotted key of the offending line, if it is a `key = value` or `[section]` line.
         key: Option<String>,
+        /// The value as written on that line (cut to 60 characters), if it is a `key = value`
+        /// line.
+        value: Option<String>,
         /// The 1-based line of the error in the text as given, if the parser located it.
         line: Option<usize>,
         /// The TOML parser's message.
@@ -267,9 +270,17 @@ pub struct ParameterError {
 
 // thiserror hands the fields to the formatter by reference.
 #[allow(clippy::ref_option)]
-fn toml_message(key: &Option<String>, line: &Option<usize>, message: &str) -> String {
+fn toml_message(
+    key: &Option<String>,
+    value: &Option<String>,
+    line: &Option<usize>,
+    message: &str,
+) -> String {
     match (key, line) {
-        (Some(key), Some(line)) => format!("{key} (line {line}): {message}"),
+        (Some(key), Some(line)) => match value {
+            Some(value) => format!("{key} = {value} (line {line}): {message}"),
+            None => format!("{key} (line {line}): {message}"),
+        },
         (None, Some(line)) => format!("line {line}: {message}"),
         _ => message.to_string(),
     }
@@ -370,6 +381,30 @@ pub fn require_positive(name: &str, value: f64, unit: &'static str) -> Result<f6
         Ok(value)
     } else {
         Err(ParameterError::new(name, value, unit, "(0, ∞)"))
+    }
+}
+
+/// `value` if it is finite and inside the closed physical range [`range.0`, `range.1`], else an
+/// error naming it with the range. Ranges are what the models are built and tested for (a span
+/// of 1e-300 m or a mass of 1e308 kg/m is no cable, and gave inf or NaN results).
+///
+/// # Errors
+/// [`ParameterError`] naming `name` when `value` is not finite or outside `range`.
+pub fn require_in_range(
+    name: &str,
+    value: f64,
+    unit: &'static str,
+    range: (f64, f64),
+) -> Result<f64, ParameterError> {
+    if value.is_finite() && value >= range.0 && value <= range.1 {
+        Ok(value)
+    } else {
+        Err(ParameterError::new(
+            name,
+            value,
+            unit,
+            format!("[{}, {}]", format_value(range.0), format_value(range.1)),
+        ))
     }
 }
 

@@ -80,8 +80,11 @@ pub struct CaseArgs {
 
 /// A library parameter error, with the library's field names mapped to this command's flags.
 pub fn case_flag_error(mut e: ParameterError) -> anyhow::Error {
-    if e.name == "mass_density" {
-        e.name = "density".into();
+    // Library names that are not this command's flags.
+    match e.name.as_str() {
+        "mass_density" => e.name = "density".into(),
+        "snapshot_interval" => e.name = "shape_interval".into(),
+        _ => {}
     }
     flag_error(e)
 }

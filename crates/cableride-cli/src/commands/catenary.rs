@@ -6,7 +6,7 @@ use crate::output::table::Table;
 use crate::output::{emit, emit_json};
 use anyhow::bail;
 use cableride::cable::Catenary;
-use cableride::error::require_positive;
+use cableride::cable::conductor::require_physical;
 use cableride::reference;
 use serde_json::json;
 use std::path::PathBuf;
@@ -63,9 +63,10 @@ pub struct Args {
 /// Runs `cableride catenary`.
 pub fn run(args: Args) -> anyhow::Result<()> {
     let catenary = solve(&args)?;
-    let mass =
-        require_positive("mass_per_length", args.mass_per_length, "kg/m").map_err(flag_error)?;
-    let g = require_positive("gravity", args.gravity, "m/s²").map_err(flag_error)?;
+    // The cable ranges of the moving-load models (cable::conductor::RANGES): a mass of
+    // 1e308 kg/m once printed `inf N` tensions.
+    let mass = require_physical("mass_per_length", args.mass_per_length).map_err(flag_error)?;
+    let g = require_physical("gravity", args.gravity).map_err(flag_error)?;
     let points = check_count("--points", args.points, 2, 10_000_000)?;
     if let Some(path) = &args.plot {
         Format::of(path)?;

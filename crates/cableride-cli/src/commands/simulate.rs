@@ -39,10 +39,10 @@ pub struct Args {
 pub fn run(args: Args) -> anyhow::Result<()> {
     let mut scenario = match &args.scenario {
         Some(path) => {
-            let text = std::fs::read_to_string(path)
-                .with_context(|| format!("reading scenario {}", path.display()))?;
+            let text = crate::args::read_input_text(path, "scenario")?;
+            // One line: the file, then the key, value, line and reason (issue 13, item 10).
             Scenario::from_toml_str(&text)
-                .with_context(|| format!("in scenario {}", path.display()))?
+                .map_err(|e| anyhow::anyhow!("in scenario {}: {e}", path.display()))?
         }
         None => Scenario::default(),
     };

@@ -182,10 +182,10 @@ fn fingerprint(scenario: &Scenario, sweep: &Sweep<Scenario>) -> anyhow::Result<S
 
 /// Reads a sweep file ([`SweepFile`]: the scenario sections plus `[sweep] axes = [...]`).
 pub fn read_sweep_file(path: &Path) -> anyhow::Result<(Scenario, Vec<Axis>)> {
-    let text =
-        std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+    let text = crate::args::read_input_text(path, "sweep file")?;
+    // One line: the file, then the key, value, line and reason (issue 13, item 10).
     let file = SweepFile::from_toml_str(&text)
-        .with_context(|| format!("in sweep file {}", path.display()))?;
+        .map_err(|e| anyhow::anyhow!("in sweep file {}: {e}", path.display()))?;
     Ok((file.scenario, file.axes))
 }
 

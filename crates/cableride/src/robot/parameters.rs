@@ -20,12 +20,12 @@
 //!
 //! | parameter | unit | domain | Table 7 |
 //! |---|---|---|---|
-//! | `m_t` | kg | (0, ∞) | 10 |
-//! | `m_act` | kg | (0, ∞) | 25 |
-//! | `l_up` | m | [0, ∞) | 0.125 |
-//! | `l_low` | m | [0, ∞) | 0.75 |
-//! | `l_act` | m | [0, ∞) | 0.75 (riding phase) |
-//! | `pulley_inertia` J_p | kg m² | [0, ∞) | 0 (not in the thesis) |
+//! | `m_t` | kg | (0, 1e6] | 10 |
+//! | `m_act` | kg | (0, 1e6] | 25 |
+//! | `l_up` | m | [0, 1000] | 0.125 |
+//! | `l_low` | m | [0, 1000] | 0.75 |
+//! | `l_act` | m | [0, 1000] | 0.75 (riding phase) |
+//! | `pulley_inertia` J_p | kg m² | [0, 1e9] | 0 (not in the thesis) |
 //! | `damping_ratio` ζ | – | [0, 1) | 0 (not in the thesis) |
 //! | `gravity` g | m/s² | (0, 1000] | 9.81 |
 //!
@@ -41,6 +41,25 @@ use serde::{Deserialize, Serialize};
 /// Largest gravitational acceleration a robot may be given, m/s² (about 100 g): the real range
 /// (the Moon's 1.6, Jupiter's 25) with room to spare; 1e308 made every derived number infinite.
 pub const MAX_GRAVITY: f64 = 1000.0;
+
+/// Largest mass m_t or m_act, kg (a thousand tonnes: far beyond any cable robot or cabin).
+pub const MAX_MASS: f64 = 1e6;
+/// Largest link length or counterweight offset (l_up, l_low, l_act), m.
+pub const MAX_LENGTH: f64 = 1e3;
+/// Largest pulley inertia J_p, kg m².
+pub const MAX_INERTIA: f64 = 1e9;
+
+/// `length` if it is in [0, [`MAX_LENGTH`]] m, else an error naming `name`.
+///
+/// # Errors
+/// [`ParameterError`] naming `name`.
+pub fn require_length(name: &str, length: f64) -> Result<f64, ParameterError> {
+    require_non_negative(name, length, "m")?;
+    if length > MAX_LENGTH {
+        return Err(ParameterError::new(name, length, "m", format!("[0, {MAX_LENGTH}]")));
+    }
+    Ok(length)
+}
 
 /// Parameters of the rocking robot (see the module table for units and domains). In a
 /// scenario they are the `[robot]` section, key for key (missing keys from Table 7).
@@ -92,10 +111,23 @@ impl RobotParameters {
     pub fn validate(&self) -> Result<(), ParameterError> {
         require_positive("m_t", self.m_t, "kg")?;
         require_positive("m_act", self.m_act, "kg")?;
-        require_non_negative("l_up", self.l_up, "m")?;
-        require_non_negative("l_low", self.l_low, "m")?;
-        require_non_negative("l_act", self.l_act, "m")?;
+        for (name, mass) in [("m_t", self.m_t), ("m_act", self.m_act)] {
+            if mass > MAX_MASS {
+                return Err(ParameterError::new(name, mass, "kg", format!("(0, {MAX_MASS:e}]")));
+            }
+        }
+        for (name, length) in [("l_up", self.l_up), ("l_low", self.l_low), ("l_act", self.l_act)] {
+            require_length(name, length)?;
+        }
         require_non_negative("pulley_inertia", self.pulley_inertia, "kg m²")?;
+        if self.pulley_inertia > MAX_INERTIA {
+            return Err(ParameterError::new(
+                "pulley_inertia",
+                self.pulley_inertia,
+                "kg m²",
+                format!("[0, {MAX_INERTIA:e}]"),
+            ));
+        }
         let z = self.damping_ratio;
         if !(z.is_finite() && (0.0..1.0).contains(&z)) {
             return Err(ParameterError::new("damping_ratio", z, "", "[0, 1)"));

@@ -24,6 +24,7 @@ impl NumberSlot<'_> {
 /// line) and the 1-based line number.
 struct Location {
     key: Option<String>,
+    value: Option<String>,
     line: usize,
 }
 
@@ -40,6 +41,11 @@ fn locate(text: &str, offset: usize) -> Location {
         }
     }
     let trimmed = line_text.trim();
+    let value = if trimmed.starts_with('[') {
+        None
+    } else {
+        trimmed.split_once('=').map(|(_, v)| shorten(v.trim()))
+    };
     let key = if trimmed.starts_with('[') {
         Some(
             trimmed
@@ -56,7 +62,25 @@ fn locate(text: &str, offset: usize) -> Location {
             }
         })
     };
-    Location { key, line }
+    Location { key, value, line }
+}
+
+/// `text` cut to at most 60 characters (an error line quotes the value, not a whole array).
+fn shorten(text: &str) -> String {
+    if text.chars().count() <= 60 {
+        text.to_string()
+    } else {
+        format!("{}…", text.chars().take(59).collect::<String>())
+    }
+}
+
+/// The TOML parser's message with serde's Rust type names said in the scenario's terms.
+fn plain_message(message: &str) -> String {
+    message
+        .replace("expected f64", "expected a number")
+        .replace("expected u64", "expected a whole number in [0, 2^64)")
+        .replace("expected usize", "expected a whole number ≥ 0")
+        .replace("expected a boolean", "expected true or false")
 }
 
 impl Scenario {
@@ -74,6 +98,7 @@ impl Scenario {
     pub fn to_toml_string(&self) -> Result<String, Error> {
         toml::to_string_pretty(self).map_err(|e| Error::Toml {
             key: None,
+            value: None,
             line: None,
             message: e.to_string(),
         })
@@ -159,6 +184,7 @@ impl Scenario {
         };
         let mut root = toml::Table::try_from(&*self).map_err(|e| Error::Toml {
             key: None,
+            value: None,
             line: None,
             message: e.to_string(),
         })?;
@@ -217,15 +243,17 @@ impl Scenario {
 /// numbers are the user's).
 pub(crate) fn toml_error(text: &str, e: &toml::de::Error) -> Error {
     match e.span().map(|span| locate(text, span.start)) {
-        Some(Location { key, line }) => Error::Toml {
+        Some(Location { key, value, line }) => Error::Toml {
             key,
+            value,
             line: Some(line),
-            message: e.message().to_string(),
+            message: plain_message(e.message()),
         },
         None => Error::Toml {
             key: None,
+            value: None,
             line: None,
-            message: e.to_string(),
+            message: plain_message(&e.to_string()),
         },
     }
 }

@@ -267,7 +267,10 @@ fn resolve_counterweight(
         )?;
     }
     if cw.transition {
-        initial_l_act = require_non_negative("counterweight.initial_l_act", cw.initial_l_act, "m")?;
+        initial_l_act = crate::robot::parameters::require_length(
+            "counterweight.initial_l_act",
+            cw.initial_l_act,
+        )?;
         let t0 = require_non_negative(
             "counterweight.transition_start_time",
             cw.transition_start_time,
@@ -283,7 +286,7 @@ fn resolve_counterweight(
     }
     let lowering = if cw.lowering {
         let delay = require_non_negative("counterweight.lowering_delay", cw.lowering_delay, "s")?;
-        let fin = require_non_negative("counterweight.final_l_act", cw.final_l_act, "m")?;
+        let fin = crate::robot::parameters::require_length("counterweight.final_l_act", cw.final_l_act)?;
         check_restoring(robot, "counterweight.final_l_act", fin)?;
         Some((
             delay,

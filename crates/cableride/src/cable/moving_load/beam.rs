@@ -172,7 +172,7 @@ pub fn beam_as_published_eq17(
         points,
         ..ModalOptions::default()
     }
-    .validate()?;
+    .validate_work()?;
     let l = conductor.span;
     let m_b = conductor.mass_per_length();
     let ei = conductor.bending_stiffness();

@@ -17,6 +17,7 @@
 
 use crate::cable::conductor::{Conductor, MovingLoad, Preset, preset};
 use crate::cable::elastic::{CableProperties, ElasticCatenary};
+use crate::cable::conductor::require_physical;
 use crate::error::{Error, Result, require_positive};
 use std::f64::consts::PI;
 
@@ -116,7 +117,7 @@ impl Case {
         let mut load = base.load;
         let o = overrides;
         if let Some(g) = o.gravity {
-            load.gravity = require_positive("gravity", g, "m/s²")?;
+            load.gravity = require_physical("gravity", g)?;
         }
         if let Some(span) = o.span {
             c.span = span;
@@ -125,12 +126,12 @@ impl Case {
             c.sag = sag;
         }
         if let Some(r) = o.radius {
-            let r = require_positive("radius", r, "m")?;
+            let r = require_physical("radius", r)?;
             c.area = PI * r * r;
             c.second_moment_of_area = 0.25 * PI * r.powi(4);
         }
         if let Some(a) = o.area {
-            let a = require_positive("area", a, "m²")?;
+            let a = require_physical("area", a)?;
             c.area = a;
             c.second_moment_of_area = a * a / (4.0 * PI);
         }
@@ -144,13 +145,13 @@ impl Case {
             c.mass_density = rho;
         }
         if let Some(gamma) = o.weight_density {
-            c.mass_density = require_positive("weight_density", gamma, "N/m³")? / load.gravity;
+            c.mass_density = require_physical("weight_density", gamma)? / load.gravity;
         }
         if let Some(mu) = o.mass_per_length {
-            c.mass_density = require_positive("mass_per_length", mu, "kg/m")? / c.area;
+            c.mass_density = require_physical("mass_per_length", mu)? / c.area;
         }
         if let Some(ea) = o.axial_stiffness {
-            c.youngs_modulus = require_positive("axial_stiffness", ea, "N")? / c.area;
+            c.youngs_modulus = require_physical("axial_stiffness", ea)? / c.area;
         }
         if let Some(z) = o.damping_ratio {
             c.damping_ratio = z;

@@ -9,18 +9,23 @@
 //!
 //! | field | unit | domain |
 //! |---|---|---|
-//! | `span` L | m | (0, ∞) |
-//! | `sag` s (mid-span, level supports) | m | (0, ∞) |
-//! | `area` A | m² | (0, ∞) |
-//! | `second_moment_of_area` I (beam bending) | m⁴ | (0, ∞) |
-//! | `youngs_modulus` E | Pa | (0, ∞) |
-//! | `mass_density` ρ (kg/m³, not a weight density) | kg/m³ | (0, ∞) |
+//! | `span` L | m | [0.1, 1e5] |
+//! | `sag` s (mid-span, level supports) | m | [1e-6 L, L] |
+//! | `area` A | m² | [1e-8, 1] |
+//! | `second_moment_of_area` I (beam bending) | m⁴ | [1e-20, 1] |
+//! | `youngs_modulus` E | Pa | [1e3, 1e13] |
+//! | `mass_density` ρ (kg/m³, not a weight density) | kg/m³ | [1, 1e5] |
 //! | `damping_ratio` ζ (viscous, of the model's fundamental mode) | – | [0, 1) |
-//! | `mass` m of the load | kg | (0, ∞) |
-//! | `speed` v (horizontal) | m/s | (0, ∞) |
+//! | `mass` m of the load | kg | [1e-3, 1e6] |
+//! | `speed` v (horizontal) | m/s | [1e-6, 1e4] |
 //! | `start_x` x₀ (from the left support) | m | [0, L) |
 //! | `distance` (horizontal, toward the right support) | m | (0, L − x₀] |
-//! | `gravity` g | m/s² | (0, ∞) |
+//! | `gravity` g | m/s² | [0.01, 1000] |
+//!
+//! The ranges are physical (a 10 cm to 100 km span, a sag from a micro-strain-taut wire to one
+//! span, areas from a 0.1 mm wire to a 1 m² bar, moduli from rubber to diamond and beyond) and
+//! wide; outside them the models' numbers overflow or underflow (a sag of 1e-200 m, a mass of
+//! 1e308 kg/m gave inf, NaN and aborted eigen solves, issue 13). They are [`RANGES`].
 //!
 //! The thesis gives weight densities (Table 4: 76980 N/m³ for steel); convert them with
 //! [`mass_density_from_weight_density`] (76980 / 9.81 = 7847 kg/m³).
@@ -50,6 +55,38 @@ pub fn mass_density_from_weight_density(
     require_positive("weight_density", weight_density, "N/m³")?;
     require_positive("gravity", gravity, "m/s²")?;
     Ok(weight_density / gravity)
+}
+
+/// The physical ranges of the moving-load inputs (module table), as (name, unit, [lo, hi]).
+/// The sag's range is relative to the span (see [`SAG_TO_SPAN`]).
+pub const RANGES: &[(&str, &str, (f64, f64))] = &[
+    ("span", "m", (0.1, 1e5)),
+    ("area", "m²", (1e-8, 1.0)),
+    ("second_moment_of_area", "m⁴", (1e-20, 1.0)),
+    ("youngs_modulus", "Pa", (1e3, 1e13)),
+    ("mass_density", "kg/m³", (1.0, 1e5)),
+    ("load_mass", "kg", (1e-3, 1e6)),
+    ("speed", "m/s", (1e-6, 1e4)),
+    ("gravity", "m/s²", (0.01, 1000.0)),
+    ("radius", "m", (1e-4, 1.0)),
+    ("weight_density", "N/m³", (10.0, 1e7)),
+    ("mass_per_length", "kg/m", (1e-5, 1e5)),
+    ("axial_stiffness", "N", (1.0, 1e13)),
+];
+
+/// Range of sag / span of a moving-load conductor (module table).
+pub const SAG_TO_SPAN: (f64, f64) = (1e-6, 1.0);
+
+/// `value` checked against its entry of [`RANGES`] (a name without an entry only against
+/// finiteness and positivity).
+///
+/// # Errors
+/// [`ParameterError`] naming `name`, with its range.
+pub fn require_physical(name: &str, value: f64) -> Result<f64, ParameterError> {
+    match RANGES.iter().find(|(n, _, _)| *n == name) {
+        Some((_, unit, range)) => crate::error::require_in_range(name, value, unit, *range),
+        None => require_positive(name, value, ""),
+    }
 }
 
 /// A cable on a level span, seen by the moving-load models (module docs give the table of
@@ -99,12 +136,25 @@ impl Conductor {
 
     /// Checks every field against its domain (module docs), naming the first offender.
     pub fn validate(&self) -> Result<(), ParameterError> {
-        require_positive("span", self.span, "m")?;
+        require_physical("span", self.span)?;
         require_positive("sag", self.sag, "m")?;
-        require_positive("area", self.area, "m²")?;
-        require_positive("second_moment_of_area", self.second_moment_of_area, "m⁴")?;
-        require_positive("youngs_modulus", self.youngs_modulus, "Pa")?;
-        require_positive("mass_density", self.mass_density, "kg/m³")?;
+        let (lo, hi) = (SAG_TO_SPAN.0 * self.span, SAG_TO_SPAN.1 * self.span);
+        if !(self.sag >= lo && self.sag <= hi) {
+            return Err(ParameterError::new(
+                "sag",
+                self.sag,
+                "m",
+                format!(
+                    "[1e-6 × span, span] = [{}, {}] m",
+                    crate::error::format_approx(lo),
+                    crate::error::format_approx(hi)
+                ),
+            ));
+        }
+        require_physical("area", self.area)?;
+        require_physical("second_moment_of_area", self.second_moment_of_area)?;
+        require_physical("youngs_modulus", self.youngs_modulus)?;
+        require_physical("mass_density", self.mass_density)?;
         require_non_negative("damping_ratio", self.damping_ratio, "")?;
         if self.damping_ratio >= 1.0 {
             return Err(ParameterError::new(
@@ -219,9 +269,9 @@ impl MovingLoad {
     /// Checks the load on a span of `span` metres: positive mass, speed and g, a start point
     /// on the span, and a distance that does not run past the right support.
     pub fn validate(&self, span: f64) -> Result<(), ParameterError> {
-        require_positive("load_mass", self.mass, "kg")?;
-        require_positive("speed", self.speed, "m/s")?;
-        require_positive("gravity", self.gravity, "m/s²")?;
+        require_physical("load_mass", self.mass)?;
+        require_physical("speed", self.speed)?;
+        require_physical("gravity", self.gravity)?;
         if !(self.start_x.is_finite() && self.start_x >= 0.0 && self.start_x < span) {
             return Err(ParameterError::new(
                 "start_x",

@@ -35,7 +35,8 @@ use crate::ode::rk4::{self, DynSystem, Rk4Workspace};
 use core::cell::RefCell;
 use std::f64::consts::PI;
 
-/// Largest moving-mass work (RK4 steps × modes) per ride.
+/// Largest modal work per ride: RK4 steps × modes (moving mass), output points × modes (moving
+/// force).
 const MAX_MODE_STEPS: f64 = 2e8;
 
 /// Options of a modal moving-load response.
@@ -82,6 +83,30 @@ impl ModalOptions {
             ));
         }
         crate::error::require_positive("steps_per_radian", self.steps_per_radian, "")?;
+        Ok(())
+    }
+}
+
+impl ModalOptions {
+    /// [`ModalOptions::validate`] and the work budget of a response with these options.
+    pub fn validate_work(&self) -> Result<(), ParameterError> {
+        self.validate()?;
+        // Work budget, checked before the sums start: the moving force costs modes × points
+        // (1e5 modes × 1e7 points ran for hours, issue 13, item 5).
+        let work = self.modes as f64 * self.points as f64;
+        if work > MAX_MODE_STEPS {
+            let most = (MAX_MODE_STEPS / self.modes as f64).floor().max(2.0);
+            return Err(ParameterError::new(
+                "points",
+                self.points as f64,
+                "",
+                format!(
+                    "[2, {}] with {} modes (modes × points ≤ {MAX_MODE_STEPS:e})",
+                    crate::error::format_value(most),
+                    self.modes
+                ),
+            ));
+        }
         Ok(())
     }
 }
@@ -246,7 +271,7 @@ impl SimplySupported {
         options: ModalOptions,
     ) -> Result<ModalResponse, ParameterError> {
         load.validate(self.span)?;
-        options.validate()?;
+        options.validate_work()?;
         let modes = self.omegas.len();
         if options.modes != modes {
             return Err(ParameterError::new(
@@ -346,8 +371,9 @@ impl SimplySupported {
                 load.speed,
                 "m/s",
                 format!(
-                    "[{slowest}, ∞) m/s for the moving-mass model with {n} modes (≈ {work:.3e} \
-                     mode-steps; at most {MAX_MODE_STEPS:e}); use fewer modes or the moving force"
+                    "[{}, ∞) m/s for the moving-mass model with {n} modes (≈ {work:.3e} \
+                     mode-steps; at most {MAX_MODE_STEPS:e}); use fewer modes or the moving force",
+                    crate::error::format_approx(slowest)
                 ),
             ));
         }
