@@ -239,7 +239,7 @@ fn bad_axes_are_rejected_with_the_key_path() {
     .unwrap();
     assert_rejected(
         &["sweep", file.to_str().unwrap(), "--out", out],
-        "command.bogus (line 5)",
+        "command.bogus = 1.0 (line 5)",
     );
 }
 

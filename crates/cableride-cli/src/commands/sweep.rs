@@ -114,6 +114,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     // Fail on a bad base scenario before any point runs.
     scenario.resolve().map_err(|e| anyhow::anyhow!("{e}"))?;
     let sweep = Sweep::new(&RideSweep, scenario.clone(), axes)?;
+    if args.plot.is_some() {
+        check_metric(&sweep, &args.metric)?;
+    }
     let fingerprint = fingerprint(&scenario, &sweep)?;
     let options = RunOptions {
         out_dir: args.out.clone(),
@@ -226,6 +229,32 @@ fn metric_label(metric: &str) -> String {
     metric.to_owned()
 }
 
+/// `--metric` must name a numeric column of the table (a metric or a numeric axis), checked
+/// before any point runs: `--metric shaper` drew an empty plot (issue 13, item 11).
+fn check_metric(sweep: &Sweep<Scenario>, metric: &str) -> anyhow::Result<()> {
+    use cableride::sweep::SweepModel;
+    let numeric: Vec<String> = RideSweep
+        .columns()
+        .into_iter()
+        .map(|(name, _)| name)
+        .filter(|name| name != "shaper")
+        .collect();
+    let numeric_axis = sweep.axes().iter().any(|a| {
+        a.key == metric
+            && a.values
+                .iter()
+                .all(|v| matches!(v, cableride::sweep::AxisValue::Number(_)))
+    });
+    if numeric.iter().any(|n| n == metric) || numeric_axis {
+        Ok(())
+    } else {
+        bail!(
+            "--metric = {metric:?} is not a numeric column of the sweep table; expected one of: {}",
+            numeric.join(", ")
+        )
+    }
+}
+
 /// Plots `metric` from the finished table: lines for one axis, heatmaps for two.
 fn plot_table(
     table: &Path,
@@ -248,6 +277,13 @@ fn plot_table(
             .and_then(|s| s.parse::<f64>().ok())
             .unwrap_or(f64::NAN)
     };
+    // An empty plot is not a plot: refuse one whose metric has no finite value at all.
+    if !records.iter().any(|r| num(r, m).is_finite()) {
+        bail!(
+            "--metric = {metric:?} has no finite value in the {} rows of the sweep table: nothing to plot",
+            records.len()
+        );
+    }
     let mut shapers: Vec<String> = Vec::new();
     for r in &records {
         let s = r.get(shaper).unwrap_or("").to_owned();

@@ -21,7 +21,61 @@ pub fn emit(text: &str) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Writes `value` as pretty JSON to stdout (one object, then a newline).
+/// Writes `value` as pretty JSON to stdout (one object, then a newline), after
+/// [`check_json_finite`]: JSON has no inf or NaN, so serde writes them as `null`, and a null
+/// where a number belongs is a wrong answer printed with exit 0 (issue 13, item 7).
 pub fn emit_json(value: &serde_json::Value) -> anyhow::Result<()> {
+    check_json_finite(value)?;
     emit(&serde_json::to_string_pretty(value)?)
+}
+
+/// Keys whose value may be `null` in JSON output, each documented where it is produced:
+/// `distance_to_support_m` (a comparison that rides to the support has no distance),
+/// the residual-window cross-checks of the closed-form (`solver.method = "linear"`) runs, and
+/// the cable models' optional details (a model without that quantity).
+pub const NULLABLE_JSON_KEYS: &[&str] = &[
+    "distance_to_support_m",
+    "residual_window_max_deg",
+    "residual_window_peak_to_peak_deg",
+    "truncation_change_m",
+    "residual_reference_x_m",
+    "residual_mode1_amplitude_m",
+    "residual_amplitude_m",
+];
+
+/// Refuses a JSON document with a `null` under a key that is not in [`NULLABLE_JSON_KEYS`]:
+/// the null came from an inf or NaN the models should have refused (the error names the path,
+/// e.g. `support_tension_left_n`).
+pub fn check_json_finite(value: &serde_json::Value) -> anyhow::Result<()> {
+    fn walk(value: &serde_json::Value, path: &mut Vec<String>) -> anyhow::Result<()> {
+        match value {
+            serde_json::Value::Null => {
+                let key = path.last().map_or("", String::as_str);
+                if !NULLABLE_JSON_KEYS.contains(&key) {
+                    anyhow::bail!(
+                        "output {} is not a finite number (inf or NaN): the inputs are outside \
+                         the model's range; nothing was printed",
+                        path.join(".")
+                    );
+                }
+            }
+            serde_json::Value::Array(items) => {
+                for (i, item) in items.iter().enumerate() {
+                    path.push(format!("[{i}]"));
+                    walk(item, path)?;
+                    path.pop();
+                }
+            }
+            serde_json::Value::Object(map) => {
+                for (k, v) in map {
+                    path.push(k.clone());
+                    walk(v, path)?;
+                    path.pop();
+                }
+            }
+            _ => {}
+        }
+        Ok(())
+    }
+    walk(value, &mut Vec::new())
 }

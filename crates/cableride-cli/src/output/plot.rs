@@ -131,6 +131,28 @@ pub fn drawing_error<E: std::error::Error + Send + Sync>(
 impl LinePlot {
     /// Renders the plot to `path` (`.svg` or `.png`), atomically.
     pub fn render(&self, path: &Path) -> anyhow::Result<()> {
+        // No plot of infinite values, and no empty plot: NaN points are gaps (a series
+        // shorter than the others), but a plot needs at least one finite point (issue 13).
+        for s in &self.series {
+            if let Some(v) = s.x.iter().chain(&s.y).find(|v| v.is_infinite()) {
+                anyhow::bail!(
+                    "plot {}: series {:?} has the value {v}; the plot was not drawn",
+                    path.display(),
+                    s.label
+                );
+            }
+        }
+        let finite_point = self.series.iter().any(|s| {
+            s.x.iter()
+                .zip(&s.y)
+                .any(|(x, y)| x.is_finite() && y.is_finite())
+        });
+        if !finite_point {
+            anyhow::bail!(
+                "plot {}: no finite point to draw; the plot was not drawn",
+                path.display()
+            );
+        }
         render_to_file(self, path)
     }
 

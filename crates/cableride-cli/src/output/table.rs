@@ -125,12 +125,32 @@ impl Table {
             !self.columns.is_empty(),
             "a table needs at least one column"
         );
+        self.check_no_infinity()?;
         let mut w = csv::Writer::from_writer(out);
         w.write_record(self.header())?;
         for i in 0..self.len() {
             w.write_record(self.row_cells(i))?;
         }
         w.flush()?;
+        Ok(())
+    }
+
+    /// Refuses a table with an infinite cell: an empty cell (NaN) means "no value", which
+    /// a column may have; `inf` is a number no model should produce (issue 13, item 7).
+    pub fn check_no_infinity(&self) -> anyhow::Result<()> {
+        for c in &self.columns {
+            if let ColumnData::F64(v) = &c.data
+                && let Some(row) = v.iter().position(|x| x.is_infinite())
+            {
+                anyhow::bail!(
+                    "table column {} has {} in row {}: the inputs are outside the model's range; \
+                     the table was not written",
+                    c.name,
+                    v[row],
+                    row + 1
+                );
+            }
+        }
         Ok(())
     }
 
@@ -168,7 +188,8 @@ impl Table {
     }
 }
 
-/// Shortest round-trip decimal form of `x`; NaN as an empty cell, infinities as `inf`/`-inf`.
+/// Shortest round-trip decimal form of `x`; NaN as an empty cell, infinities as `inf`/`-inf`
+/// (tables refuse infinite cells before writing, [`Table::check_no_infinity`]).
 pub fn format_float(x: f64) -> String {
     if x.is_nan() {
         String::new()

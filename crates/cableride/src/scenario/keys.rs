@@ -198,7 +198,17 @@ impl Scenario {
         if trimmed.is_empty() {
             table.remove(field);
         } else {
-            let parsed = parse_value(key, trimmed)?;
+            let parsed = match (parse_value(key, trimmed)?, table.get(field)) {
+                // A whole number written as a float (a sweep axis's `1000.0`) into an integer
+                // key (`solver.max_steps`): the integer, so integer keys can be swept
+                // (issue 13, item 11).
+                (toml::Value::Float(x), Some(toml::Value::Integer(_)))
+                    if x.fract() == 0.0 && x.abs() < 9.0e15 =>
+                {
+                    toml::Value::Integer(x as i64)
+                }
+                (parsed, _) => parsed,
+            };
             table.insert(field.into(), parsed);
         }
         let updated: Scenario = root.try_into().map_err(|e: toml::de::Error| {

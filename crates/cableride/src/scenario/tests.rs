@@ -58,9 +58,9 @@ fn toml_round_trip_and_dump_of_filled_scenario() {
 #[test]
 fn unknown_keys_and_wrong_types_are_errors() {
     let e = Scenario::from_toml_str("[robot]\nmass = 3.0\n").unwrap_err();
-    assert!(e.to_string().contains("robot.mass (line 2)"), "{e}");
+    assert!(e.to_string().contains("robot.mass = 3.0 (line 2)"), "{e}");
     let e = Scenario::from_toml_str("# ride\n[command]\ndistance = \"far\"\n").unwrap_err();
-    assert!(e.to_string().contains("command.distance (line 3)"), "{e}");
+    assert!(e.to_string().contains("command.distance = \"far\" (line 3)"), "{e}");
     let e = Scenario::from_toml_str("[rocket]\nx = 1\n").unwrap_err();
     assert!(e.to_string().contains("rocket"), "{e}");
 
@@ -396,7 +396,7 @@ fn sweep_file_errors_give_the_line_of_the_text_as_written() {
         matches!(&e, Error::Toml { key: Some(k), line: Some(6), .. } if k == "command.bogus"),
         "{e:?}"
     );
-    assert!(e.to_string().contains("command.bogus (line 6)"), "{e}");
+    assert!(e.to_string().contains("command.bogus = 2 (line 6)"), "{e}");
 
     // Unknown key inside [sweep] and inside an axis: the line of that key's table.
     let text = "[sweep]\n\naxes = [{ key = \"command.distance\", values = [2.0] }]\nstep = 1\n";

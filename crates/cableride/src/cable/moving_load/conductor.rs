@@ -10,13 +10,13 @@
 //! | field | unit | domain |
 //! |---|---|---|
 //! | `span` L | m | [0.1, 1e5] |
-//! | `sag` s (mid-span, level supports) | m | [1e-6 L, L] |
+//! | `sag` s (mid-span, level supports) | m | [1e-7 L, L] |
 //! | `area` A | m² | [1e-8, 1] |
 //! | `second_moment_of_area` I (beam bending) | m⁴ | [1e-20, 1] |
 //! | `youngs_modulus` E | Pa | [1e3, 1e13] |
 //! | `mass_density` ρ (kg/m³, not a weight density) | kg/m³ | [1, 1e5] |
 //! | `damping_ratio` ζ (viscous, of the model's fundamental mode) | – | [0, 1) |
-//! | `mass` m of the load | kg | [1e-3, 1e6] |
+//! | `mass` m of the load | kg | [1e-9, 1e6] |
 //! | `speed` v (horizontal) | m/s | [1e-6, 1e4] |
 //! | `start_x` x₀ (from the left support) | m | [0, L) |
 //! | `distance` (horizontal, toward the right support) | m | (0, L − x₀] |
@@ -65,7 +65,7 @@ pub const RANGES: &[(&str, &str, (f64, f64))] = &[
     ("second_moment_of_area", "m⁴", (1e-20, 1.0)),
     ("youngs_modulus", "Pa", (1e3, 1e13)),
     ("mass_density", "kg/m³", (1.0, 1e5)),
-    ("load_mass", "kg", (1e-3, 1e6)),
+    ("load_mass", "kg", (1e-9, 1e6)),
     ("speed", "m/s", (1e-6, 1e4)),
     ("gravity", "m/s²", (0.01, 1000.0)),
     ("radius", "m", (1e-4, 1.0)),
@@ -75,7 +75,7 @@ pub const RANGES: &[(&str, &str, (f64, f64))] = &[
 ];
 
 /// Range of sag / span of a moving-load conductor (module table).
-pub const SAG_TO_SPAN: (f64, f64) = (1e-6, 1.0);
+pub const SAG_TO_SPAN: (f64, f64) = (1e-7, 1.0);
 
 /// `value` checked against its entry of [`RANGES`] (a name without an entry only against
 /// finiteness and positivity).
@@ -145,7 +145,7 @@ impl Conductor {
                 self.sag,
                 "m",
                 format!(
-                    "[1e-6 × span, span] = [{}, {}] m",
+                    "[1e-7 × span, span] = [{}, {}] m",
                     crate::error::format_approx(lo),
                     crate::error::format_approx(hi)
                 ),
