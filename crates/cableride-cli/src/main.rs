@@ -34,7 +34,7 @@ enum Command {
 
 fn main() -> ExitCode {
     let parsed = allow_negative_numbers(Cli::command())
-        .try_get_matches()
+        .try_get_matches_from(join_negative_specials(std::env::args_os()))
         .and_then(|m| Cli::from_arg_matches(&m));
     let cli = match parsed {
         Ok(cli) => cli,
@@ -69,6 +69,36 @@ fn main() -> ExitCode {
             ExitCode::from(2)
         }
     }
+}
+
+/// `--span -inf` and `--span -nan` as `--span=-inf`: clap takes `-inf` for the short flags
+/// `-i -n -f` (its negative-number test knows only digits), so the value never reached our range
+/// check (issue 13). Only a `--flag` followed by one of these words is joined.
+fn join_negative_specials(
+    args: impl Iterator<Item = std::ffi::OsString>,
+) -> Vec<std::ffi::OsString> {
+    let mut out: Vec<std::ffi::OsString> = Vec::new();
+    for arg in args {
+        let special = arg.to_str().is_some_and(|a| {
+            matches!(
+                a.to_ascii_lowercase().as_str(),
+                "-inf" | "-infinity" | "-nan"
+            )
+        });
+        match out.last_mut() {
+            Some(last)
+                if special
+                    && last
+                        .to_str()
+                        .is_some_and(|l| l.starts_with("--") && l.len() > 2 && !l.contains('=')) =>
+            {
+                last.push("=");
+                last.push(&arg);
+            }
+            _ => out.push(arg),
+        }
+    }
+    out
 }
 
 /// `--span -1` must reach our range check (and its clear message), not be taken for a flag:

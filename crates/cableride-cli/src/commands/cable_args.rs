@@ -98,7 +98,10 @@ pub fn cable_error(e: cableride::Error) -> anyhow::Error {
             span,
             step,
         } => anyhow::anyhow!(
-            "--start-x = {start_x} m leaves no room before the right support at {span} m for a step of {step} m"
+            "--start-x = {} m leaves no room before the right support at {} m for a step of {} m",
+            cableride::error::format_value(start_x),
+            cableride::error::format_value(span),
+            cableride::error::format_value(step)
         ),
         cableride::Error::StudyPoint {
             span,

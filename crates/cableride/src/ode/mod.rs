@@ -50,12 +50,15 @@ pub enum Method {
 /// release build; a budget of 1e12 was an endless run in practice (issue 13, item 5).
 pub const MAX_STEPS_LIMIT: u64 = 100_000_000;
 
+/// Smallest [`Settings::absolute_tolerance`].
+pub const MIN_ABSOLUTE_TOLERANCE: f64 = 1e-20;
+
 /// Integrator settings.
 ///
 /// | field | unit | domain | meaning |
 /// |---|---|---|---|
 /// | `relative_tolerance` | – | (0, 1) | per-step error tolerance relative to \|y\| (adaptive) |
-/// | `absolute_tolerance` | state units | (0, ∞) | per-step absolute error tolerance (adaptive) |
+/// | `absolute_tolerance` | state units | [1e-20, 1] | per-step absolute error tolerance (adaptive) |
 /// | `fixed_step` | s | (0, ∞) | step of the fixed-step methods (shortened to hit interval ends) |
 /// | `max_step` | s | (0, ∞] | upper bound on the adaptive step |
 /// | `max_steps` | – | [1, 1e8] | budget of accepted + rejected steps over a whole integration |
@@ -87,7 +90,15 @@ impl Settings {
                 "(0, 1)",
             ));
         }
-        require_positive("absolute_tolerance", self.absolute_tolerance, "")?;
+        // Below 1e-20 the error estimate of a state of size 1 is pure round-off and the step
+        // controller shrinks the step to zero (1e-300 ended in "step size 0 s", issue 13);
+        // above 1 (rad) every error passes and the result is not a solution.
+        crate::error::require_in_range(
+            "absolute_tolerance",
+            self.absolute_tolerance,
+            "",
+            (MIN_ABSOLUTE_TOLERANCE, 1.0),
+        )?;
         require_positive("fixed_step", self.fixed_step, "s")?;
         if self.max_step.is_nan() || self.max_step <= 0.0 {
             return Err(ParameterError::new(

@@ -194,6 +194,25 @@ pub fn simulate_ride(ride: &Ride, options: &SimulationOptions) -> Result<RunOutp
         options.ode.method,
         ode::Method::Rk4 | ode::Method::DormandPrince54Fixed
     ) {
+        // A fixed step must resolve the rocking: at most a tenth of the shortest period
+        // (a step of 1e308 s was cut to the command's pieces and gave a wrong answer, exit 0).
+        let omega_max = robot
+            .natural_angular_frequency(ride.initial_l_act)
+            .max(robot.natural_angular_frequency(robot.l_act))
+            .max(omega_final);
+        let longest = 0.1 * 2.0 * PI / omega_max;
+        if !(options.ode.fixed_step <= longest) {
+            return Err(ParameterError::new(
+                "ode.fixed_step",
+                options.ode.fixed_step,
+                "s",
+                format!(
+                    "(0, {}] s (a tenth of the rocking period)",
+                    crate::error::format_approx(longest)
+                ),
+            )
+            .into());
+        }
         let steps = end / options.ode.fixed_step;
         if !(steps <= options.ode.max_steps as f64) {
             return Err(ParameterError::new(

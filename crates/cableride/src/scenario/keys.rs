@@ -222,7 +222,7 @@ impl Scenario {
                 Error::InvalidValue {
                     key: key.into(),
                     value: value.into(),
-                    reason: message,
+                    reason: plain_message(&message),
                 }
             }
         })?;

@@ -131,6 +131,11 @@ fn resolve_robot(robot: &RobotParameters) -> Result<RobotParameters, Error> {
 
 /// `[cable]`: the path's shape. Fills the keys actually used into `filled`.
 fn resolve_cable(c: &CableSection, filled: &mut CableSection) -> Result<PathModel, Error> {
+    // Checked whatever the kind: a value given is a value used or refused, never ignored.
+    let slope = require_finite("cable.slope_deg", c.slope_deg, "deg")?;
+    if slope.abs() >= 90.0 {
+        return Err(ParameterError::new("cable.slope_deg", slope, "deg", "(−90, 90)").into());
+    }
     match c.kind {
         CableKind::Catenary => {
             let given = [c.span, c.length, c.sag]
@@ -197,7 +202,8 @@ fn resolve_cable(c: &CableSection, filled: &mut CableSection) -> Result<PathMode
 
 /// `[command]`: the ride's start on `path` (travel coordinates, m) and its unshaped command.
 fn resolve_command(cmd: &CommandSection, path: &TravelPath) -> Result<(f64, Command), Error> {
-    require_positive("command.distance", cmd.distance, "m")?;
+    // A move shorter than a micrometre is no move (1e-300 m gave a 1e-150 s phase).
+    crate::error::require_in_range("command.distance", cmd.distance, "m", (1e-6, 1e6))?;
     require_positive("command.max_velocity", cmd.max_velocity, "m/s")?;
     require_positive("command.max_acceleration", cmd.max_acceleration, "m/s²")?;
     require_non_negative("command.start_time", cmd.start_time, "s")?;

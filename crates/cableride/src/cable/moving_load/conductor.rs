@@ -74,6 +74,9 @@ pub const RANGES: &[(&str, &str, (f64, f64))] = &[
     ("axial_stiffness", "N", (1.0, 1e13)),
 ];
 
+/// Largest load weight m g, N (1e6 kg under 1000 m/s²).
+pub const MAX_LOAD_WEIGHT_N: f64 = 1e9;
+
 /// Range of sag / span of a moving-load conductor (module table).
 pub const SAG_TO_SPAN: (f64, f64) = (1e-7, 1.0);
 
@@ -271,7 +274,21 @@ impl MovingLoad {
     pub fn validate(&self, span: f64) -> Result<(), ParameterError> {
         require_physical("load_mass", self.mass)?;
         require_physical("speed", self.speed)?;
-        require_physical("gravity", self.gravity)?;
+        // g itself only positive here (limit tests scale it up while the mass vanishes); the
+        // weight must stay a real force. Case::from_preset checks g against RANGES.
+        require_positive("gravity", self.gravity, "m/s²")?;
+        let weight = self.mass * self.gravity;
+        if !(weight <= MAX_LOAD_WEIGHT_N) {
+            return Err(ParameterError::new(
+                "gravity",
+                self.gravity,
+                "m/s²",
+                format!(
+                    "values giving a weight m g ≤ {MAX_LOAD_WEIGHT_N:e} N with load_mass = {} kg",
+                    crate::error::format_value(self.mass)
+                ),
+            ));
+        }
         if !(self.start_x.is_finite() && self.start_x >= 0.0 && self.start_x < span) {
             return Err(ParameterError::new(
                 "start_x",

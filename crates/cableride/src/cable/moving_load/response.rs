@@ -30,7 +30,7 @@ use crate::cable::lumped::crossing::{CrossingSettings, simulate_crossing};
 use crate::cable::modal::{ModalOptions, ModalResponse};
 use crate::cable::taut_string::StringModel;
 use crate::cable::two_spring::{SegmentRule, SteppingOptions, StiffnessModel, TwoSpringModel};
-use crate::error::{Result, require_positive};
+use crate::error::Result;
 use std::f64::consts::PI;
 
 /// The moving-load response models.
@@ -241,7 +241,10 @@ pub fn respond(
     case: &Case,
     options: &ResponseOptions,
 ) -> Result<ModelResponse> {
-    let step = require_positive("step", options.step, "m")?;
+    // The two spring-mass step: from a micrometre to a tenth of the span (the thesis's
+    // 1 mm); 1e-300 m and 1e308 m gave errors naming --distance and --start-x.
+    let span = case.conductor.span;
+    let step = crate::error::require_in_range("step", options.step, "m", (1e-6, 0.1 * span))?;
     let load = if model.is_two_spring() {
         case.two_spring_load(step)?
     } else {

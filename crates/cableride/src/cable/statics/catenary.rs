@@ -94,12 +94,29 @@ impl Catenary {
         require_positive("length", length, "m")?;
         require_positive("sag", sag, "m")?;
         if length <= 2.0 * sag {
-            return Err(ParameterError::new(
-                "length",
-                length,
-                "m",
-                format!("(2 × sag, ∞) = ({}, ∞) m", 2.0 * sag),
-            )
+            // Name the value that is out of scale: a huge sag for an ordinary length (1e308 m
+            // gave "length is outside (inf, ∞)"), else the length.
+            return Err(if 2.0 * sag > 1e3 * length || !(2.0 * sag).is_finite() {
+                ParameterError::new(
+                    "sag",
+                    sag,
+                    "m",
+                    format!(
+                        "(0, length / 2) = (0, {}) m",
+                        crate::error::format_value(0.5 * length)
+                    ),
+                )
+            } else {
+                ParameterError::new(
+                    "length",
+                    length,
+                    "m",
+                    format!(
+                        "(2 × sag, ∞) = ({}, ∞) m",
+                        crate::error::format_value(2.0 * sag)
+                    ),
+                )
+            }
             .into());
         }
         let half = 0.5 * length;
@@ -383,8 +400,14 @@ fn solve_increasing(f: impl Fn(f64) -> f64, target: f64, guess: f64) -> Option<f
         hi *= 4.0;
     }
     // u beyond ~700 overflows cosh; clamp the bracket to where f is finite.
-    while !g(hi).is_finite() && hi > lo {
-        hi = 0.5 * (lo + hi);
+    // Bounded: once lo and hi are adjacent floats the midpoint can round to hi, and the loop
+    // never ended (a height difference of -1e308 m hung `catenary`, issue 13).
+    for _ in 0..2200 {
+        let mid = 0.5 * (lo + hi);
+        if g(hi).is_finite() || !(hi > lo) || mid == hi {
+            break;
+        }
+        hi = mid;
     }
     brent(g, lo, hi, 0.0, 200)
 }

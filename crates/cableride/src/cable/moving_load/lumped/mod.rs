@@ -305,17 +305,44 @@ impl Default for SimulationSettings {
     }
 }
 
+/// Largest lumped-mass time step, s.
+pub const MAX_TIME_STEP_S: f64 = 1.0;
+/// Longest lumped-mass settle time after the ride, s (a day).
+pub const MAX_SETTLE_TIME_S: f64 = 86_400.0;
+
 impl SimulationSettings {
     /// Check every field, naming the first one out of its domain.
     pub fn validate(&self) -> Result<(), ParameterError> {
+        // Real ranges (issue 13): a step above 1 s does not resolve the cable's modes (its
+        // Newton iteration fails to converge), a settle time above a day is no settling, and
+        // shapes are recorded at most once per step.
         require_positive("max_step", self.max_step, "s")?;
+        if self.max_step > MAX_TIME_STEP_S {
+            return Err(ParameterError::new(
+                "max_step",
+                self.max_step,
+                "s",
+                format!("(0, {MAX_TIME_STEP_S}]"),
+            ));
+        }
         require_non_negative("settle_time", self.settle_time, "s")?;
-        if self.snapshot_interval.is_nan() || self.snapshot_interval <= 0.0 {
+        if self.settle_time > MAX_SETTLE_TIME_S {
+            return Err(ParameterError::new(
+                "settle_time",
+                self.settle_time,
+                "s",
+                format!("[0, {MAX_SETTLE_TIME_S:e}]"),
+            ));
+        }
+        if self.snapshot_interval.is_nan() || self.snapshot_interval < self.max_step {
             return Err(ParameterError::new(
                 "snapshot_interval",
                 self.snapshot_interval,
                 "s",
-                "(0, ∞]",
+                format!(
+                    "[max_step, ∞] = [{}, ∞] s",
+                    crate::error::format_value(self.max_step)
+                ),
             ));
         }
         Ok(())
