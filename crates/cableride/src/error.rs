@@ -88,8 +88,8 @@ pub enum Error {
     },
     /// A lumped-mass run would need more steps than allowed.
     #[error(
-        "the run needs about {steps} steps, more than the limit {limit}; raise the largest time \
-         step (max_step) or shorten the run"
+        "the run needs about {steps:.3e} steps, more than the limit {limit}; raise the largest \
+         time step (max_step) or shorten the run"
     )]
     LumpedTooManySteps {
         /// Steps the run would take.

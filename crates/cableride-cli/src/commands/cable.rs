@@ -502,7 +502,15 @@ fn compare_command(args: CompareArgs) -> anyhow::Result<()> {
         args.grid_points,
         &grid,
     )
-    .map_err(cable_error)?
+    .map_err(|e| match e {
+        // A value of a list flag is named by that flag (--speeds), not by the single-value
+        // flag of the same parameter (--speed).
+        cableride::Error::Parameter(mut p) if list_flag_names(&p.name, &grid) => {
+            p.name = format!("{}s", p.name);
+            cable_error(p.into())
+        }
+        other => cable_error(other),
+    })?
     .into_iter()
     .map(|r| (r.row, r.distance_to_support))
     .collect();
@@ -579,4 +587,10 @@ fn compare_command(args: CompareArgs) -> anyhow::Result<()> {
         table.write_csv(path)?;
     }
     Ok(())
+}
+
+/// Whether the parameter `name` was swept by a list flag of `grid` (`speed` by `--speeds`,
+/// `span` by `--spans`).
+fn list_flag_names(name: &str, grid: &SweepGrid) -> bool {
+    (name == "speed" && !grid.speeds.is_empty()) || (name == "span" && !grid.spans.is_empty())
 }

@@ -87,7 +87,7 @@ impl Format {
         {
             Some("svg") => Ok(Self::Svg),
             Some("png") => Ok(Self::Png),
-            _ => bail!("plot file {} must end in .svg or .png", path.display()),
+            _ => bail!("--plot = {}: the plot file must end in .svg or .png", path.display()),
         }
     }
 }

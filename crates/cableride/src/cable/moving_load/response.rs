@@ -244,7 +244,7 @@ pub fn respond(
     // The two spring-mass step: from a micrometre to a tenth of the span (the thesis's
     // 1 mm); 1e-300 m and 1e308 m gave errors naming --distance and --start-x.
     let span = case.conductor.span;
-    let step = crate::error::require_in_range("step", options.step, "m", (1e-6, 0.1 * span))?;
+    let step = crate::error::require_in_range("step", options.step, "m", (1e-6, span / 10.0))?;
     let load = if model.is_two_spring() {
         case.two_spring_load(step)?
     } else {

@@ -95,8 +95,10 @@ impl Catenary {
         require_positive("sag", sag, "m")?;
         if length <= 2.0 * sag {
             // Name the value that is out of scale: a huge sag for an ordinary length (1e308 m
-            // gave "length is outside (inf, ∞)"), else the length.
-            return Err(if 2.0 * sag > 1e3 * length || !(2.0 * sag).is_finite() {
+            // gave "length is outside (inf, ∞)"), or a tiny length for an ordinary sag.
+            // The value farther from metre scale (in decades) is the one out of scale.
+            let decades = |v: f64| v.log10().abs();
+            return Err(if decades(sag) > decades(length) {
                 ParameterError::new(
                     "sag",
                     sag,

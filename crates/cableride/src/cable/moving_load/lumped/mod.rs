@@ -305,6 +305,8 @@ impl Default for SimulationSettings {
     }
 }
 
+/// Smallest lumped-mass time step, s.
+pub const MIN_TIME_STEP_S: f64 = 1e-6;
 /// Largest lumped-mass time step, s.
 pub const MAX_TIME_STEP_S: f64 = 1.0;
 /// Longest lumped-mass settle time after the ride, s (a day).
@@ -317,12 +319,12 @@ impl SimulationSettings {
         // Newton iteration fails to converge), a settle time above a day is no settling, and
         // shapes are recorded at most once per step.
         require_positive("max_step", self.max_step, "s")?;
-        if self.max_step > MAX_TIME_STEP_S {
+        if !(MIN_TIME_STEP_S..=MAX_TIME_STEP_S).contains(&self.max_step) {
             return Err(ParameterError::new(
                 "max_step",
                 self.max_step,
                 "s",
-                format!("(0, {MAX_TIME_STEP_S}]"),
+                format!("[{MIN_TIME_STEP_S:e}, {MAX_TIME_STEP_S}]"),
             ));
         }
         require_non_negative("settle_time", self.settle_time, "s")?;
