@@ -4,6 +4,7 @@
 //!   - [`catenary`]: inextensible catenary statics (level and inclined spans).
 //!   - [`elastic`]: elastic catenary (Irvine), exact static deflection under a point load.
 //!   - [`irvine`]: Irvine's linear theory: λ², natural frequencies, point-load deflection.
+//! - [`ranges`]: the physical ranges of cable and load inputs.
 //! - [`moving_load`]: the cable under the moving robot.
 //!   - [`conductor`]: conductor and moving-load inputs and the thesis's presets.
 //!   - [`case`]: a validated conductor-and-load case built from a preset and overrides.
@@ -20,6 +21,7 @@
 //! `cableride::cable::Catenary` keep working.
 
 pub mod moving_load;
+pub mod ranges;
 pub mod statics;
 
 pub use moving_load::{

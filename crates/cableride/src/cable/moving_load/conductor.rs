@@ -18,7 +18,7 @@
 //! | `damping_ratio` ζ (viscous, of the model's fundamental mode) | – | [0, 1) |
 //! | `mass` m of the load | kg | [1e-9, 1e6] |
 //! | `speed` v (horizontal) | m/s | [1e-6, 1e4] |
-//! | `start_x` x₀ (from the left support) | m | [0, L) |
+//! | `start_x` x₀ (from the left support) | m | 0 or [1e-9 L, L) |
 //! | `distance` (horizontal, toward the right support) | m | (0, L − x₀] |
 //! | `gravity` g | m/s² | [0.01, 1000] |
 //!
@@ -57,40 +57,9 @@ pub fn mass_density_from_weight_density(
     Ok(weight_density / gravity)
 }
 
-/// The physical ranges of the moving-load inputs (module table), as (name, unit, [lo, hi]).
-/// The sag's range is relative to the span (see [`SAG_TO_SPAN`]).
-pub const RANGES: &[(&str, &str, (f64, f64))] = &[
-    ("span", "m", (0.1, 1e5)),
-    ("area", "m²", (1e-8, 1.0)),
-    ("second_moment_of_area", "m⁴", (1e-20, 1.0)),
-    ("youngs_modulus", "Pa", (1e3, 1e13)),
-    ("mass_density", "kg/m³", (1.0, 1e5)),
-    ("load_mass", "kg", (1e-9, 1e6)),
-    ("speed", "m/s", (1e-6, 1e4)),
-    ("gravity", "m/s²", (0.01, 1000.0)),
-    ("radius", "m", (1e-4, 1.0)),
-    ("weight_density", "N/m³", (10.0, 1e7)),
-    ("mass_per_length", "kg/m", (1e-5, 1e5)),
-    ("axial_stiffness", "N", (1.0, 1e13)),
-];
-
-/// Largest load weight m g, N (1e6 kg under 1000 m/s²).
-pub const MAX_LOAD_WEIGHT_N: f64 = 1e9;
-
-/// Range of sag / span of a moving-load conductor (module table).
-pub const SAG_TO_SPAN: (f64, f64) = (1e-7, 1.0);
-
-/// `value` checked against its entry of [`RANGES`] (a name without an entry only against
-/// finiteness and positivity).
-///
-/// # Errors
-/// [`ParameterError`] naming `name`, with its range.
-pub fn require_physical(name: &str, value: f64) -> Result<f64, ParameterError> {
-    match RANGES.iter().find(|(n, _, _)| *n == name) {
-        Some((_, unit, range)) => crate::error::require_in_range(name, value, unit, *range),
-        None => require_positive(name, value, ""),
-    }
-}
+pub use crate::cable::ranges::{
+    MAX_LOAD_WEIGHT_N, MIN_START_FRACTION, RANGES, SAG_TO_SPAN, require_physical,
+};
 
 /// A cable on a level span, seen by the moving-load models (module docs give the table of
 /// fields, units and domains).
@@ -289,12 +258,21 @@ impl MovingLoad {
                 ),
             ));
         }
-        if !(self.start_x.is_finite() && self.start_x >= 0.0 && self.start_x < span) {
+        // A start within a nanometre per metre of span of the support, but not on it, puts
+        // the two spring-mass springs at a stiffness of ~1e300 N/m and the deflection at NaN
+        // (issue 13): the start is the support itself (0) or at least 1e-9 span from it.
+        let too_close = self.start_x > 0.0 && self.start_x < MIN_START_FRACTION * span;
+        if !(self.start_x.is_finite() && self.start_x >= 0.0 && self.start_x < span) || too_close
+        {
             return Err(ParameterError::new(
                 "start_x",
                 self.start_x,
                 "m",
-                format!("[0, span) = [0, {span}) m"),
+                format!(
+                    "0 or [1e-9 × span, span) = [{}, {}) m",
+                    crate::error::format_approx(MIN_START_FRACTION * span),
+                    crate::error::format_value(span)
+                ),
             ));
         }
         let room = span - self.start_x;

@@ -193,14 +193,33 @@ impl Catenary {
         Self::from_span_u(span, height_difference, u).checked(inputs)
     }
 
-    /// The shape if everything derived from it is finite (span, a, b, their sinh/cosh and the
-    /// arc length), else [`Error::CatenaryNoSolution`]: inputs near the ends of f64's range
+    /// The shape if everything derived from it is finite (span, a, b, c, their sinh/cosh, the
+    /// arc length, the sag, the curvature and the mid-length point), else [`Error::CatenaryNoSolution`]: inputs near the ends of f64's range
     /// (a length of 1e308, a sag of 1e-301) overflow or underflow on the way and would
     /// otherwise hand NaN spans to every later computation.
     fn checked(self, inputs: impl FnOnce() -> Vec<(String, f64)>) -> Result<Self, Error> {
-        let finite = [self.span, self.a, self.b, self.sinh_b, self.cosh_b, self.length()]
-            .iter()
-            .all(|v| v.is_finite());
+        // The parameters first: the derived quantities below clamp to [0, span].
+        let parameters = [self.span, self.a, self.b, self.sinh_b, self.cosh_b];
+        if !(parameters.iter().all(|v| v.is_finite()) && self.span > 0.0 && self.a > 0.0) {
+            return Err(Error::CatenaryNoSolution { inputs: inputs() });
+        }
+        let mid = self.point_at_arc_length(0.5 * self.length());
+        let finite = [
+            self.span,
+            self.a,
+            self.b,
+            self.sinh_b,
+            self.cosh_b,
+            self.c(),
+            self.length(),
+            self.sag(),
+            self.min_radius_of_curvature(),
+            mid.x,
+            mid.y,
+            mid.curvature,
+        ]
+        .iter()
+        .all(|v| v.is_finite());
         if finite && self.span > 0.0 && self.a > 0.0 {
             Ok(self)
         } else {

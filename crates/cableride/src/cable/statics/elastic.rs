@@ -25,6 +25,7 @@
 //! position of the loaded point (`x`); the material point carrying it is found by root finding.
 
 use crate::cable::Catenary;
+use crate::cable::ranges::require_physical;
 use crate::error::Error;
 use crate::error::{ParameterError, require_finite, require_non_negative, require_positive};
 use crate::numerics::brent;
@@ -44,9 +45,11 @@ pub struct CableProperties {
 impl CableProperties {
     /// Check every field, naming the first one out of its domain.
     pub fn validate(&self) -> Result<(), ParameterError> {
-        require_positive("mass_per_length", self.mass_per_length, "kg/m")?;
-        require_positive("axial_stiffness", self.axial_stiffness, "N")?;
-        require_positive("gravity", self.gravity, "m/s²")?;
+        // Physical ranges (crate::cable::ranges): μ = 1e-300 kg/m under g = 1e308 m/s² gave
+        // infinite wave speeds and frequencies (issue 13).
+        require_physical("mass_per_length", self.mass_per_length)?;
+        require_physical("axial_stiffness", self.axial_stiffness)?;
+        require_physical("gravity", self.gravity)?;
         Ok(())
     }
 
@@ -126,6 +129,22 @@ impl ElasticCatenary {
         };
         let (h0, v0) = cable.initial_guess();
         cable.solve_end_conditions(h0, v0)?;
+        // A converged solve can still have overflowed on the way (a sag of 1e-300 m puts H
+        // near 1e304 N): refuse a shape whose numbers are not finite (issue 13).
+        let numbers = [
+            cable.horizontal_tension,
+            cable.vertical_reaction,
+            cable.stretched_length(),
+            cable.sag(),
+        ];
+        if !numbers.iter().all(|v| v.is_finite()) {
+            return Err(Error::CatenaryNoSolution {
+                inputs: vec![
+                    ("span".into(), span),
+                    ("unstretched_length".into(), unstretched_length),
+                ],
+            });
+        }
         Ok(cable)
     }
 

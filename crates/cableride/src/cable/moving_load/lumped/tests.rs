@@ -358,7 +358,7 @@ fn bad_inputs_are_rejected_with_names() {
         other => panic!("{other:?}"),
     }
     let tiny_steps = SimulationSettings {
-        max_step: 1e-9,
+        max_step: 1e-6,
         ..Default::default()
     };
     let ok_motion = LoadMotion::ConstantSpeed {
