@@ -62,9 +62,13 @@ fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) if is_broken_pipe(&e) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("error: {e}");
+            // The edge defence against unreadable numbers (a 101-digit `{}` of 1e100).
+            eprintln!("error: {}", cableride::error::shorten_numbers(&e.to_string()));
             for cause in e.chain().skip(1) {
-                eprintln!("  Cause: {cause}");
+                eprintln!(
+                    "  Cause: {}",
+                    cableride::error::shorten_numbers(&cause.to_string())
+                );
             }
             ExitCode::from(2)
         }

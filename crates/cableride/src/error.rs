@@ -36,8 +36,9 @@ pub enum Error {
     /// The elastic catenary's Newton iteration did not converge.
     #[error(
         "elastic catenary did not converge after {iterations} Newton iterations \
-         (end-condition residual {residual_m} m); the inputs are outside the range the \
-         solver handles"
+         (end-condition residual {} m); the inputs are outside the range the \
+         solver handles",
+        format_value(*.residual_m)
     )]
     ElasticNotConverged {
         /// Iterations used.
@@ -48,7 +49,8 @@ pub enum Error {
     /// Newton's method for the lumped-mass cable's static state did not converge.
     #[error(
         "static state did not converge after {iterations} Newton iterations (largest \
-         out-of-balance force {residual_n} N); the cable may be slack or the load too large"
+         out-of-balance force {} N); the cable may be slack or the load too large",
+        format_value(*.residual_n)
     )]
     LumpedStaticNotConverged {
         /// Iterations used.
@@ -58,8 +60,9 @@ pub enum Error {
     },
     /// A lumped-mass Newton matrix had a zero or non-finite pivot (a slack, unsupported cable).
     #[error(
-        "singular stiffness at t = {time_s} s (pivot {row}): part of the cable is slack and \
-         carries no load"
+        "singular stiffness at t = {} s (pivot {row}): part of the cable is slack and \
+         carries no load",
+        format_value(*.time_s)
     )]
     LumpedSingular {
         /// Simulation time, s (0 for statics).
@@ -69,8 +72,9 @@ pub enum Error {
     },
     /// A lumped-mass time step's Newton iteration did not converge.
     #[error(
-        "time step at t = {time_s} s did not converge after {iterations} Newton iterations \
-         (last velocity update {update_m_per_s} m/s); try a smaller max_step"
+        "time step at t = {} s did not converge after {iterations} Newton iterations \
+         (last velocity update {} m/s); try a smaller max_step",
+        format_value(*.time_s), format_value(*.update_m_per_s)
     )]
     LumpedStepNotConverged {
         /// Start time of the failed step, s.
@@ -81,7 +85,10 @@ pub enum Error {
         update_m_per_s: f64,
     },
     /// The lumped-mass simulation state stopped being finite.
-    #[error("the simulation state became non-finite at t = {time_s} s")]
+    #[error(
+        "the simulation state became non-finite at t = {} s",
+        format_value(*.time_s)
+    )]
     LumpedNonFinite {
         /// Time, s.
         time_s: f64,
@@ -99,7 +106,8 @@ pub enum Error {
     },
     /// Two load trajectories compared on a common grid do not overlap in load position.
     #[error(
-        "the trajectories do not overlap: reference covers x = [{reference_start}, {reference_end}] m, other covers [{other_start}, {other_end}] m"
+        "the trajectories do not overlap: reference covers x = [{}, {}] m, other covers [{}, {}] m",
+        format_value(*.reference_start), format_value(*.reference_end), format_value(*.other_start), format_value(*.other_end)
     )]
     CompareNoOverlap {
         /// First load position of the reference, m.
@@ -116,7 +124,8 @@ pub enum Error {
     CompareTooFewPoints(usize),
     /// A two spring-mass ride to the support that starts less than one step before it.
     #[error(
-        "start_x = {start_x} m leaves no room before the right support at {span} m for a step of {step} m"
+        "start_x = {} m leaves no room before the right support at {} m for a step of {} m",
+        format_value(*.start_x), format_value(*.span), format_value(*.step)
     )]
     NoRoomForStep {
         /// Start position of the ride, m.
@@ -127,7 +136,10 @@ pub enum Error {
         step: f64,
     },
     /// A point of a comparison sweep failed; `source` says why.
-    #[error("span {span} m, speed {speed} m/s")]
+    #[error(
+        "span {} m, speed {} m/s",
+        format_value(*.span), format_value(*.speed)
+    )]
     StudyPoint {
         /// Span of the failed point, m.
         span: f64,
@@ -171,7 +183,7 @@ pub enum Error {
         reason: String,
     },
     /// A value a scenario key cannot take.
-    #[error("{key} = {value}: {reason}")]
+    #[error("{key} = {value}: {}", shorten_numbers(.reason))]
     InvalidValue {
         /// The dotted key.
         key: String,
@@ -233,6 +245,12 @@ pub enum Error {
         /// [`crate::sweep::MAX_SWEEP_POINTS`].
         limit: usize,
     },
+    /// Two sweep axes with the same key.
+    #[error("axis {key} is given twice: each key may be swept by one axis only")]
+    DuplicateAxis {
+        /// The key.
+        key: String,
+    },
     /// The sweep's model does not accept an axis key or its first value.
     #[error("axis {key}: {error}")]
     AxisRejected {
@@ -256,7 +274,12 @@ pub enum Error {
 /// A named input outside its allowed domain. `name` is the parameter's name as the library
 /// spells it (the scenario layer prefixes it with the key path).
 #[derive(Debug, Clone, PartialEq, Error)]
-#[error("{name} = {}{} is outside {allowed}", format_value(*.value), unit_suffix(.unit))]
+#[error(
+    "{name} = {}{} is outside {}",
+    format_value(*.value),
+    unit_suffix(.unit),
+    shorten_numbers(.allowed)
+)]
 pub struct ParameterError {
     /// Parameter name, e.g. `span` or `command.max_velocity`.
     pub name: String,
@@ -312,6 +335,42 @@ pub fn format_value(value: f64) -> String {
     } else {
         format!("{value:e}")
     }
+}
+
+/// `text` with every number longer than 20 characters (`{}` of 1e100 is a 101-digit integer)
+/// rewritten by [`format_value`]: the last defence against unreadable numbers in messages
+/// (issue 13, item 10). Shorter numbers and everything else are left as they are.
+pub fn shorten_numbers(text: &str) -> String {
+    let chars: Vec<char> = text.chars().collect();
+    let mut out = String::with_capacity(text.len());
+    let mut i = 0;
+    while i < chars.len() {
+        let boundary = i == 0 || !(chars[i - 1].is_alphanumeric() || chars[i - 1] == '_');
+        let starts = chars[i].is_ascii_digit()
+            || (chars[i] == '-' && chars.get(i + 1).is_some_and(char::is_ascii_digit));
+        if !(boundary && starts) {
+            out.push(chars[i]);
+            i += 1;
+            continue;
+        }
+        let start = i;
+        i += 1;
+        while i < chars.len() {
+            let c = chars[i];
+            let exponent_sign = matches!(c, '-' | '+') && matches!(chars[i - 1], 'e' | 'E');
+            if c.is_ascii_digit() || c == '.' || matches!(c, 'e' | 'E') || exponent_sign {
+                i += 1;
+            } else {
+                break;
+            }
+        }
+        let token: String = chars[start..i].iter().collect();
+        match token.parse::<f64>() {
+            Ok(x) if token.len() > 20 => out.push_str(&format_value(x)),
+            _ => out.push_str(&token),
+        }
+    }
+    out
 }
 
 /// A derived number (a period, a limit, a duration) as a message shows it: four significant
@@ -441,7 +500,10 @@ pub fn require_finite(name: &str, value: f64, unit: &'static str) -> Result<f64,
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum IntegrationFailure {
     /// The step budget ran out.
-    #[error("step budget of {max_steps} steps exhausted at t = {time} s")]
+    #[error(
+        "step budget of {max_steps} steps exhausted at t = {} s",
+        format_value(*.time)
+    )]
     TooManySteps {
         /// The budget (`max_steps`).
         max_steps: u64,
@@ -449,7 +511,10 @@ pub enum IntegrationFailure {
         time: f64,
     },
     /// The adaptive step fell below the round-off limit of t.
-    #[error("step size {step} s at t = {time} s is below round-off (stiff or singular problem)")]
+    #[error(
+        "step size {} s at t = {} s is below round-off (stiff or singular problem)",
+        format_value(*.step), format_value(*.time)
+    )]
     StepTooSmall {
         /// The step, s.
         step: f64,
@@ -457,7 +522,10 @@ pub enum IntegrationFailure {
         time: f64,
     },
     /// The right-hand side produced a non-finite value.
-    #[error("the state became non-finite at t = {time} s")]
+    #[error(
+        "the state became non-finite at t = {} s",
+        format_value(*.time)
+    )]
     NonFinite {
         /// Time reached, s.
         time: f64,
@@ -472,19 +540,28 @@ pub enum EmptyAxis {
     #[error("no values given")]
     NoValues,
     /// An explicit value that is not finite.
-    #[error("value {value} is not finite")]
+    #[error(
+        "value {} is not finite",
+        format_value(*.value)
+    )]
     NotFinite {
         /// The value.
         value: f64,
     },
     /// A range step that is not finite and positive.
-    #[error("step = {step} is outside (0, ∞)")]
+    #[error(
+        "step = {} is outside (0, ∞)",
+        format_value(*.step)
+    )]
     BadStep {
         /// The step.
         step: f64,
     },
     /// A range with more values than [`MAX_AXIS_VALUES`].
-    #[error("{count} values exceed the limit of {MAX_AXIS_VALUES}")]
+    #[error(
+        "{} values exceed the limit of {MAX_AXIS_VALUES}",
+        format_value(*.count)
+    )]
     TooManyValues {
         /// The number of values the range would have.
         count: f64,
@@ -496,7 +573,10 @@ pub enum EmptyAxis {
         points: usize,
     },
     /// A range end that is not finite.
-    #[error("from = {from}, to = {to} must be finite")]
+    #[error(
+        "from = {}, to = {} must be finite",
+        format_value(*.from), format_value(*.to)
+    )]
     EndsNotFinite {
         /// First value.
         from: f64,
@@ -504,7 +584,10 @@ pub enum EmptyAxis {
         to: f64,
     },
     /// A range whose start is after its end.
-    #[error("from = {from} is greater than to = {to}: the range is empty")]
+    #[error(
+        "from = {} is greater than to = {}: the range is empty",
+        format_value(*.from), format_value(*.to)
+    )]
     Reversed {
         /// First value.
         from: f64,
@@ -517,3 +600,24 @@ pub enum EmptyAxis {
 /// step of 1e-9 that would otherwise try to allocate billions of points). Defined here, next to
 /// [`EmptyAxis`] whose messages quote it; re-exported as `sweep::MAX_AXIS_VALUES`.
 pub const MAX_AXIS_VALUES: usize = 1_000_000;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_in_messages_stay_short() {
+        // {} of 1e100 and of -1e-300 are 101 and 302 characters.
+        let long = format!("(span, ∞) = ({}, ∞) m; t = {} s; 0.5 ok", 1e100, -1e-300);
+        assert_eq!(shorten_numbers(&long), "(span, ∞) = (1e100, ∞) m; t = -1e-300 s; 0.5 ok");
+        assert_eq!(shorten_numbers("x2 = 12345678901234567890123 m"), "x2 = 1.2345678901234568e22 m");
+        assert_eq!(format_value(1e300), "1e300");
+        assert_eq!(format_value(0.3), "0.3");
+        assert_eq!(format_value(f64::NAN), "NaN");
+        assert_eq!(format_approx(2.106_537_208_609_699_6), "2.107");
+        assert_eq!(format_approx(210_653.72), "210654");
+        assert_eq!(format_approx(3.464e6), "3.464e6");
+        let e = ParameterError::new("robot.gravity", 1e300, "m/s²", format!("[0, {}]", 1e100));
+        assert_eq!(e.to_string(), "robot.gravity = 1e300 m/s² is outside [0, 1e100]");
+    }
+}

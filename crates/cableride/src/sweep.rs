@@ -313,6 +313,15 @@ impl<S: Clone + Send + Sync> Sweep<S> {
                 limit: MAX_SWEEP_POINTS,
             });
         }
+        // One axis per key: a second one silently overrode the first while the table kept
+        // both columns (a wrong table with exit 0, issue 13).
+        for (i, axis) in axes.iter().enumerate() {
+            if axes[..i].iter().any(|a| a.key == axis.key) {
+                return Err(Error::DuplicateAxis {
+                    key: axis.key.clone(),
+                });
+            }
+        }
         for axis in &axes {
             let mut probe = base.clone();
             model

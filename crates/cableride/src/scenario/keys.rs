@@ -76,7 +76,7 @@ fn shorten(text: &str) -> String {
 
 /// The TOML parser's message with serde's Rust type names said in the scenario's terms.
 fn plain_message(message: &str) -> String {
-    message
+    crate::error::shorten_numbers(message)
         .replace("expected f64", "expected a number")
         .replace("expected u64", "expected a whole number in [0, 2^64)")
         .replace("expected usize", "expected a whole number ≥ 0")
