@@ -72,6 +72,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         Format::of(path)?;
     }
     let w = mass * g;
+    // The text summary shows the same numbers as the JSON one: refuse both alike.
+    crate::output::check_json_finite(&summary_json(&catenary, mass, w))?;
     if args.json {
         emit_json(&summary_json(&catenary, mass, w))?;
     } else {
@@ -103,7 +105,49 @@ fn solve(args: &Args) -> anyhow::Result<Catenary> {
             "give exactly two of --span, --sag, --length (or none of them for the thesis's Table 1 span)"
         ),
     };
-    result.map_err(library_flag_error)
+    let catenary = result.map_err(library_flag_error)?;
+    check_physical(&catenary, args)?;
+    Ok(catenary)
+}
+
+/// The physical ranges of a catenary this command reports on (the cable ranges of
+/// `cableride::cable::ranges`): span in [0.1, 1e5] m and sag at least 1e-7 of the span. A sag
+/// of 1e-301 m gave 300-digit tensions or inf; the flag that was given is named.
+fn check_physical(c: &Catenary, args: &Args) -> anyhow::Result<()> {
+    let (lo, hi) = cableride::cable::ranges::RANGES
+        .iter()
+        .find(|r| r.0 == "span")
+        .map_or((0.1, 1e5), |r| r.2);
+    let span = c.span();
+    if !(lo..=hi).contains(&span) {
+        let (flag, value) = match (args.span, args.length) {
+            (Some(s), _) => ("--span", s),
+            (None, Some(l)) => ("--length", l),
+            (None, None) => ("--sag", args.sag.unwrap_or(DEFAULT_SAG_M)),
+        };
+        bail!(
+            "{flag} = {} m gives a span of {} m, outside [{}, {}] m",
+            cableride::error::format_value(value),
+            cableride::error::format_approx(span),
+            cableride::error::format_value(lo),
+            cableride::error::format_value(hi)
+        );
+    }
+    let min_ratio = cableride::cable::ranges::SAG_TO_SPAN.0;
+    if !(c.sag() >= min_ratio * span) {
+        let (flag, value) = match (args.sag, args.length) {
+            (Some(s), _) => ("--sag", s),
+            (None, Some(l)) => ("--length", l),
+            (None, None) => ("--span", span),
+        };
+        bail!(
+            "{flag} = {} m gives a sag of {} m, below 1e-7 × span = {} m",
+            cableride::error::format_value(value),
+            cableride::error::format_approx(c.sag()),
+            cableride::error::format_approx(min_ratio * span)
+        );
+    }
+    Ok(())
 }
 
 fn summary_json(c: &Catenary, mass: f64, w: f64) -> serde_json::Value {
