@@ -59,11 +59,11 @@ pub const MAX_INPUT_BYTES: u64 = 16 << 20;
 pub fn read_input_text(path: &std::path::Path, what: &str) -> anyhow::Result<String> {
     use std::io::Read;
     let file = std::fs::File::open(path)
-        .map_err(|e| anyhow::anyhow!("cannot read {what} {}: {e}", path.display()))?;
+        .map_err(|e| anyhow::anyhow!("reading {what} {}: {e}", path.display()))?;
     let mut bytes = Vec::new();
     file.take(MAX_INPUT_BYTES + 1)
         .read_to_end(&mut bytes)
-        .map_err(|e| anyhow::anyhow!("cannot read {what} {}: {e}", path.display()))?;
+        .map_err(|e| anyhow::anyhow!("reading {what} {}: {e}", path.display()))?;
     if bytes.len() as u64 > MAX_INPUT_BYTES {
         anyhow::bail!(
             "{what} {} is larger than {} MiB: not a scenario (is it a device or a pipe?)",

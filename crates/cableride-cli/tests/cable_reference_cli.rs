@@ -179,7 +179,7 @@ fn a_run_that_would_not_finish_is_refused() {
         "--segments",
         "10",
         "--max-step",
-        "1e-7",
+        "1e-6",
     ]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("largest time step"), "{}", stderr(&o));

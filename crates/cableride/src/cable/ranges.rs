@@ -20,7 +20,7 @@ pub const RANGES: &[(&str, &str, (f64, f64))] = &[
     ("radius", "m", (1e-4, 1.0)),
     ("weight_density", "N/m³", (10.0, 1e7)),
     ("mass_per_length", "kg/m", (1e-5, 1e5)),
-    ("axial_stiffness", "N", (1.0, 1e13)),
+    ("axial_stiffness", "N", (1.0, 1e16)),
 ];
 
 /// Smallest non-zero start position, as a fraction of the span (see `MovingLoad::validate`).

@@ -98,6 +98,27 @@ pub fn modally_damped_cable(case: &Case, segments: usize) -> Result<(LumpedCable
 /// # Errors
 /// [`crate::Error::Parameter`] naming a bad setting, or a lumped-mass solver error.
 pub fn simulate_crossing(case: &Case, settings: &CrossingSettings) -> Result<Crossing> {
+    // The work budget first, before the cable (whose statics alone cost segments × Newton
+    // iterations) is built: segments × time steps ≤ MAX_NODE_STEPS.
+    let steps = (case.load.travel_time() + settings.settle_time) / settings.max_step;
+    let segments = settings.segments as f64;
+    // (A run over the step limit itself is refused by simulate_moving_mass, naming max_step.)
+    let step_limit = SimulationSettings::default().max_steps as f64;
+    if steps <= step_limit && steps * segments > super::dynamics::MAX_NODE_STEPS {
+        let most = (super::dynamics::MAX_NODE_STEPS / steps).floor().max(2.0);
+        return Err(crate::error::ParameterError::new(
+            "segments",
+            segments,
+            "",
+            format!(
+                "[2, {}] for this crossing of about {} steps (segments × steps ≤ {:e})",
+                crate::error::format_value(most),
+                crate::error::format_approx(steps),
+                super::dynamics::MAX_NODE_STEPS
+            ),
+        )
+        .into());
+    }
     let elastic = case.elastic_catenary()?;
     let (cable, f1) = modally_damped_cable(case, settings.segments)?;
     let start = elastic.material_at_x(case.load.start_x);

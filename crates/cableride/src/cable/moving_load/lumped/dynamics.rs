@@ -7,6 +7,10 @@ use super::{
     StationaryMass, StepWork, brent, mid, require_non_negative, require_positive,
 };
 
+/// Largest lumped-mass work per run, node-steps (segments × time steps): about a minute in a
+/// release build.
+pub const MAX_NODE_STEPS: f64 = 2e9;
+
 impl LumpedCable {
     /// Free vibration from `initial` over `duration` (s) with steps of at most `max_step` (s),
     /// with an optional stationary mass.
@@ -272,6 +276,24 @@ impl LumpedCable {
         let t_motion = motion.end_time();
         let t_end = t_motion + settings.settle_time;
         let estimate = t_end / settings.max_step + self.params.segments as f64;
+        // Work budget before the first step: each step costs a banded solve over every node,
+        // so steps × segments is bounded too (a million segments fit the step limit and ran
+        // for days).
+        let segments = self.params.segments as f64;
+        if estimate <= settings.max_steps as f64 && estimate * segments > MAX_NODE_STEPS {
+            let most = (MAX_NODE_STEPS / estimate).floor().max(2.0);
+            return Err(crate::error::ParameterError::new(
+                "segments",
+                segments,
+                "",
+                format!(
+                    "[2, {}] for this run of about {} steps (segments × steps ≤ {MAX_NODE_STEPS:e})",
+                    crate::error::format_value(most),
+                    crate::error::format_approx(estimate)
+                ),
+            )
+            .into());
+        }
         if estimate > settings.max_steps as f64 {
             return Err(Error::LumpedTooManySteps {
                 steps: estimate,
