@@ -75,9 +75,37 @@ impl Rng {
 
 /// Numbers that broke models before (issue 13) and the edges of the stated ranges.
 pub const INTERESTING_NUMBERS: &[&str] = &[
-    "0", "-0", "-1", "1", "2", "0.5", "3.0", "1e-300", "-1e-300", "1e308", "-1e308", "1e-12",
-    "1e12", "1e16", "1e-160", "1e100", "nan", "inf", "-inf", "1e-6", "1e6", "1e9", "0.999999",
-    "1e-320", "1000", "100000", "4294967296", "18446744073709551616", "\"3.0\"", "true", "[]",
+    "0",
+    "-0",
+    "-1",
+    "1",
+    "2",
+    "0.5",
+    "3.0",
+    "1e-300",
+    "-1e-300",
+    "1e308",
+    "-1e308",
+    "1e-12",
+    "1e12",
+    "1e16",
+    "1e-160",
+    "1e100",
+    "nan",
+    "inf",
+    "-inf",
+    "1e-6",
+    "1e6",
+    "1e9",
+    "0.999999",
+    "1e-320",
+    "1000",
+    "100000",
+    "4294967296",
+    "18446744073709551616",
+    "\"3.0\"",
+    "true",
+    "[]",
 ];
 
 /// A text mutation of `input` (structure-aware for `key = value` lines and flags): replace a
@@ -146,13 +174,15 @@ fn replace_number(text: &str, rng: &mut Rng) -> Vec<u8> {
     let mut i = 0;
     while i < bytes.len() {
         let starts = bytes[i].is_ascii_digit()
-            || (matches!(bytes[i], b'-' | b'.') && bytes.get(i + 1).is_some_and(u8::is_ascii_digit));
+            || (matches!(bytes[i], b'-' | b'.')
+                && bytes.get(i + 1).is_some_and(u8::is_ascii_digit));
         let boundary = i == 0 || !bytes[i - 1].is_ascii_alphanumeric() && bytes[i - 1] != b'_';
         if starts && boundary {
             let start = i;
             i += 1;
             while i < bytes.len()
-                && (bytes[i].is_ascii_digit() || matches!(bytes[i], b'.' | b'e' | b'E' | b'-' | b'+'))
+                && (bytes[i].is_ascii_digit()
+                    || matches!(bytes[i], b'.' | b'e' | b'E' | b'-' | b'+'))
             {
                 i += 1;
             }

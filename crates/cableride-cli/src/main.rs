@@ -63,7 +63,10 @@ fn main() -> ExitCode {
         Err(e) if is_broken_pipe(&e) => ExitCode::SUCCESS,
         Err(e) => {
             // The edge defence against unreadable numbers (a 101-digit `{}` of 1e100).
-            eprintln!("error: {}", cableride::error::shorten_numbers(&e.to_string()));
+            eprintln!(
+                "error: {}",
+                cableride::error::shorten_numbers(&e.to_string())
+            );
             for cause in e.chain().skip(1) {
                 eprintln!(
                     "  Cause: {}",
@@ -92,9 +95,9 @@ fn join_negative_specials(
         match out.last_mut() {
             Some(last)
                 if special
-                    && last
-                        .to_str()
-                        .is_some_and(|l| l.starts_with("--") && l.len() > 2 && !l.contains('=')) =>
+                    && last.to_str().is_some_and(|l| {
+                        l.starts_with("--") && l.len() > 2 && !l.contains('=')
+                    }) =>
             {
                 last.push("=");
                 last.push(&arg);

@@ -110,7 +110,11 @@ fn files_under(dir: &Path) -> Vec<String> {
     let mut out = Vec::new();
     for entry in std::fs::read_dir(dir).unwrap() {
         let path = entry.unwrap().path();
-        let rel = path.strip_prefix(dir).unwrap().to_string_lossy().into_owned();
+        let rel = path
+            .strip_prefix(dir)
+            .unwrap()
+            .to_string_lossy()
+            .into_owned();
         out.push(rel);
     }
     out.sort();
@@ -153,7 +157,10 @@ fn run_case(case: &Case) -> Result<(), String> {
     let stderr = String::from_utf8_lossy(&output.stderr);
     let first = stderr.lines().next().unwrap_or("");
     if status.code() != Some(2) {
-        return Err(format!("exit {:?} (expected 2); stderr: {first}", status.code()));
+        return Err(format!(
+            "exit {:?} (expected 2); stderr: {first}",
+            status.code()
+        ));
     }
     if !first.contains(&case.needle) {
         return Err(format!(
@@ -224,9 +231,15 @@ fn the_harness_fails_a_valid_input() {
         "--span = 137 :: catenary --span 137 --sag 2",
     );
     assert!(run_case(&valid).is_err());
-    let wrong_needle = parse_line("self-test".into(), "--sag = -1 :: catenary --span -1 --sag 2");
+    let wrong_needle = parse_line(
+        "self-test".into(),
+        "--sag = -1 :: catenary --span -1 --sag 2",
+    );
     assert!(run_case(&wrong_needle).is_err());
-    let right = parse_line("self-test".into(), "--span = -1 :: catenary --span -1 --sag 2");
+    let right = parse_line(
+        "self-test".into(),
+        "--span = -1 :: catenary --span -1 --sag 2",
+    );
     assert_eq!(run_case(&right), Ok(()));
     assert_eq!(unescape(r"a\nb\\c\xff"), b"a\nb\\c\xff".to_vec());
 }

@@ -83,7 +83,10 @@ fn shows_non_finite(text: &str) -> bool {
 fn check(input: &[u8]) -> Result<(), String> {
     let line = String::from_utf8_lossy(input);
     // A NUL byte cannot be part of a program argument.
-    let args: Vec<&str> = line.split(|c: char| c.is_whitespace() || c == '\0').filter(|a| !a.is_empty()).collect();
+    let args: Vec<&str> = line
+        .split(|c: char| c.is_whitespace() || c == '\0')
+        .filter(|a| !a.is_empty())
+        .collect();
     // Long runs are not what this target looks for: the lumped-mass cable only when coarse
     // (at most 50 segments), never the whole-study and reproduce commands.
     let coarse = args
@@ -130,7 +133,9 @@ fn check(input: &[u8]) -> Result<(), String> {
                     .map_err(|e| format!("exit 0 with {e}:\n{stdout}"));
             }
             if shows_non_finite(&stdout) {
-                Err(format!("exit 0 with a non-finite number in stdout:\n{stdout}"))
+                Err(format!(
+                    "exit 0 with a non-finite number in stdout:\n{stdout}"
+                ))
             } else {
                 Ok(())
             }

@@ -101,21 +101,15 @@ impl Command {
             min_s: MIN_PHASE_S,
             max_s: MAX_MOVE_DURATION_S,
         };
-        if !(total <= MAX_MOVE_DURATION_S) {
+        if total.is_nan() || total > MAX_MOVE_DURATION_S {
             // The longer of the two contributions names the input to change.
             return Err(if triangular || ramp >= distance / max_velocity {
-                timing(
-                    "max_acceleration",
-                    a,
-                    "m/s²",
-                    "a move",
-                    total,
-                )
+                timing("max_acceleration", a, "m/s²", "a move", total)
             } else {
                 timing("max_velocity", max_velocity, "m/s", "a move", total)
             });
         }
-        if !(ramp >= MIN_PHASE_S) {
+        if ramp.is_nan() || ramp < MIN_PHASE_S {
             return Err(timing(
                 "max_acceleration",
                 a,
@@ -124,7 +118,7 @@ impl Command {
                 ramp,
             ));
         }
-        if !(total <= MAX_DURATION_TO_RAMP * ramp) {
+        if total.is_nan() || total > MAX_DURATION_TO_RAMP * ramp {
             return Err(ShapingError::MoveRatio {
                 name: "max_velocity",
                 value: max_velocity,
@@ -345,7 +339,8 @@ mod tests {
         ] {
             match Command::bang_coast_bang(3.0, v, a) {
                 Err(
-                    ShapingError::MoveTiming { name: n, .. } | ShapingError::MoveRatio { name: n, .. },
+                    ShapingError::MoveTiming { name: n, .. }
+                    | ShapingError::MoveRatio { name: n, .. },
                 ) => assert_eq!(n, name, "{v} {a}"),
                 other => panic!("{v} {a}: {other:?}"),
             }

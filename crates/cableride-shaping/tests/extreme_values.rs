@@ -58,7 +58,10 @@ fn with_watchdog(name: &'static str, body: impl FnOnce() + Send + 'static) {
     let handle = std::thread::spawn(body);
     let limit = CASE_LIMIT * CASES;
     while !handle.is_finished() {
-        assert!(start.elapsed() < limit, "{name}: still running after {limit:?}");
+        assert!(
+            start.elapsed() < limit,
+            "{name}: still running after {limit:?}"
+        );
         std::thread::sleep(Duration::from_millis(20));
     }
     if let Err(panic) = handle.join() {
@@ -76,7 +79,11 @@ fn config() -> ProptestConfig {
 
 /// The result is an error, or passes `ok`; a slow case fails.
 fn check<T>(what: &str, start: Instant, r: Result<T, ShapingError>, ok: impl Fn(&T) -> bool) {
-    assert!(start.elapsed() < CASE_LIMIT, "{what}: took {:?}", start.elapsed());
+    assert!(
+        start.elapsed() < CASE_LIMIT,
+        "{what}: took {:?}",
+        start.elapsed()
+    );
     if let Ok(v) = &r {
         assert!(ok(v), "{what}: a non-finite result was returned as Ok");
     }

@@ -609,8 +609,14 @@ mod tests {
     fn numbers_in_messages_stay_short() {
         // {} of 1e100 and of -1e-300 are 101 and 302 characters.
         let long = format!("(span, ∞) = ({}, ∞) m; t = {} s; 0.5 ok", 1e100, -1e-300);
-        assert_eq!(shorten_numbers(&long), "(span, ∞) = (1e100, ∞) m; t = -1e-300 s; 0.5 ok");
-        assert_eq!(shorten_numbers("x2 = 12345678901234567890123 m"), "x2 = 1.2345678901234568e22 m");
+        assert_eq!(
+            shorten_numbers(&long),
+            "(span, ∞) = (1e100, ∞) m; t = -1e-300 s; 0.5 ok"
+        );
+        assert_eq!(
+            shorten_numbers("x2 = 12345678901234567890123 m"),
+            "x2 = 1.2345678901234568e22 m"
+        );
         assert_eq!(format_value(1e300), "1e300");
         assert_eq!(format_value(0.3), "0.3");
         assert_eq!(format_value(f64::NAN), "NaN");
@@ -618,6 +624,9 @@ mod tests {
         assert_eq!(format_approx(210_653.72), "210654");
         assert_eq!(format_approx(3.464e6), "3.464e6");
         let e = ParameterError::new("robot.gravity", 1e300, "m/s²", format!("[0, {}]", 1e100));
-        assert_eq!(e.to_string(), "robot.gravity = 1e300 m/s² is outside [0, 1e100]");
+        assert_eq!(
+            e.to_string(),
+            "robot.gravity = 1e300 m/s² is outside [0, 1e100]"
+        );
     }
 }

@@ -54,7 +54,10 @@ fn with_watchdog(name: &'static str, limit: Duration, body: impl FnOnce() + Send
     let start = Instant::now();
     let handle = std::thread::spawn(body);
     while !handle.is_finished() {
-        assert!(start.elapsed() < limit, "{name}: still running after {limit:?}");
+        assert!(
+            start.elapsed() < limit,
+            "{name}: still running after {limit:?}"
+        );
         std::thread::sleep(Duration::from_millis(20));
     }
     if let Err(panic) = handle.join() {
@@ -63,7 +66,11 @@ fn with_watchdog(name: &'static str, limit: Duration, body: impl FnOnce() + Send
 }
 
 fn check<T>(what: &str, start: Instant, r: &Result<T, Error>, ok: impl Fn(&T) -> bool) {
-    assert!(start.elapsed() < CASE_LIMIT, "{what}: took {:?}", start.elapsed());
+    assert!(
+        start.elapsed() < CASE_LIMIT,
+        "{what}: took {:?}",
+        start.elapsed()
+    );
     if let Ok(v) = r {
         assert!(ok(v), "{what}: a non-finite result was returned as Ok");
     }

@@ -105,8 +105,11 @@ fn check_record(r: &RideRecord) -> Result<(), String> {
     if !numbers.iter().all(|v| v.is_finite()) {
         return Err(format!("a sweep point gave non-finite numbers: {r:?}"));
     }
-    if !(r.command_duration > 0.0) {
-        return Err(format!("a ride whose command lasts {} s", r.command_duration));
+    if r.command_duration <= 0.0 {
+        return Err(format!(
+            "a ride whose command lasts {} s",
+            r.command_duration
+        ));
     }
     Ok(())
 }
@@ -129,7 +132,7 @@ fn check_scenario(s: &Scenario) -> Result<(), String> {
                     run.linear_transient_peak,
                     run.linear_residual_amplitude,
                 ];
-                if !numbers.iter().all(|v| v.is_finite()) || !(m.command_duration > 0.0) {
+                if !numbers.iter().all(|v| v.is_finite()) || m.command_duration <= 0.0 {
                     return Err(format!("non-finite or empty run: {m:?}"));
                 }
             }

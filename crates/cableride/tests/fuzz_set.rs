@@ -111,7 +111,7 @@ fn check(input: &[u8]) -> Result<(), String> {
                     r.residual_amplitude,
                     r.natural_frequency_hz,
                 ];
-                if !numbers.iter().all(|v| v.is_finite()) || !(r.command_duration > 0.0) {
+                if !numbers.iter().all(|v| v.is_finite()) || r.command_duration <= 0.0 {
                     return Err(format!("non-finite or empty sweep point: {r:?}"));
                 }
             }

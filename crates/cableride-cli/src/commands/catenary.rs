@@ -134,7 +134,7 @@ fn check_physical(c: &Catenary, args: &Args) -> anyhow::Result<()> {
         );
     }
     let min_ratio = cableride::cable::ranges::SAG_TO_SPAN.0;
-    if !(c.sag() >= min_ratio * span) {
+    if c.sag().is_nan() || c.sag() < min_ratio * span {
         let (flag, value) = match (args.sag, args.length) {
             (Some(s), _) => ("--sag", s),
             (None, Some(l)) => ("--length", l),

@@ -79,3 +79,21 @@ pub fn check_json_finite(value: &serde_json::Value) -> anyhow::Result<()> {
     }
     walk(value, &mut Vec::new())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::json;
+
+    /// Issue 13, item 7: a null (an inf or NaN turned into JSON) is refused unless its key is
+    /// documented as nullable; the error names the path.
+    #[test]
+    fn json_with_an_undocumented_null_is_refused() {
+        let bad = json!({ "runs": [{ "residual_amplitude_deg": f64::NAN }] });
+        let e = check_json_finite(&bad).unwrap_err().to_string();
+        assert!(e.contains("runs.[0].residual_amplitude_deg"), "{e}");
+        let ok = json!({ "rows": [{ "distance_to_support_m": f64::NAN, "span_m": 137.0 }] });
+        assert!(check_json_finite(&ok).is_ok());
+        assert!(emit_json(&json!({ "tension_n": f64::INFINITY })).is_err());
+    }
+}

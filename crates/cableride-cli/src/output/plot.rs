@@ -87,7 +87,10 @@ impl Format {
         {
             Some("svg") => Ok(Self::Svg),
             Some("png") => Ok(Self::Png),
-            _ => bail!("--plot = {}: the plot file must end in .svg or .png", path.display()),
+            _ => bail!(
+                "--plot = {}: the plot file must end in .svg or .png",
+                path.display()
+            ),
         }
     }
 }
@@ -419,6 +422,23 @@ pub fn padded_range(values: impl Iterator<Item = f64>) -> std::ops::Range<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Issue 13, items 7 and 11: no plot of infinite values, no empty plot; nothing written.
+    #[test]
+    fn plots_of_infinite_or_no_values_are_refused() {
+        let dir = tempfile::tempdir().unwrap();
+        let svg = dir.path().join("p.svg");
+        let mut inf = sample();
+        inf.series[0].y[3] = f64::INFINITY;
+        assert!(inf.render(&svg).is_err());
+        let mut empty = sample();
+        for s in &mut empty.series {
+            s.y.iter_mut().for_each(|y| *y = f64::NAN);
+        }
+        let e = empty.render(&svg).unwrap_err().to_string();
+        assert!(e.contains("no finite point"), "{e}");
+        assert!(!svg.exists());
+    }
 
     fn sample() -> LinePlot {
         let x: Vec<f64> = (0..200).map(|i| f64::from(i) * 0.05).collect();

@@ -231,6 +231,23 @@ mod tests {
         }
     }
 
+    /// Issue 13, item 7: no table is written with an infinite cell (NaN, an empty cell, is
+    /// "no value" and stays allowed), and the file is not created.
+    #[test]
+    fn a_table_with_an_infinite_cell_is_not_written() {
+        let t = Table::new().with_f64("tension_n", "N", vec![1.0, f64::INFINITY]);
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("t.csv");
+        let e = t.write_csv(&path).unwrap_err();
+        assert!(
+            format!("{e:#}").contains("tension_n has inf in row 2"),
+            "{e:#}"
+        );
+        assert!(!path.exists());
+        let nan = Table::new().with_f64("y_m", "m", vec![f64::NAN, 1.0]);
+        nan.write_csv(&path).unwrap();
+    }
+
     #[test]
     fn json_has_units_and_rows() {
         let t = Table::new().with_f64("y_m", "m", vec![1.5, f64::NAN]);

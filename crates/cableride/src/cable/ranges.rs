@@ -43,4 +43,3 @@ pub fn require_physical(name: &str, value: f64) -> Result<f64, ParameterError> {
         None => require_positive(name, value, ""),
     }
 }
-

@@ -59,7 +59,7 @@ fn wd_of(omega: f64, zeta: f64) -> f64 {
 /// Closed-form linearised transient peak (rad): the largest |δ| between the first and last
 /// step of the forcing. For ζ = 0 it is exact (on each constant piece δ = c + R cos(ωt − ψ),
 /// whose extrema are checked analytically); with damping each piece is sampled at 64 points
-/// per period over its first two damped periods (where its peak lies). Work: O(steps²), 
+/// per period over its first two damped periods (where its peak lies). Work: O(steps²),
 /// independent of the durations.
 pub fn linear_transient_peak(
     omega: f64,

@@ -56,7 +56,12 @@ pub const MAX_INERTIA: f64 = 1e9;
 pub fn require_length(name: &str, length: f64) -> Result<f64, ParameterError> {
     require_non_negative(name, length, "m")?;
     if length > MAX_LENGTH {
-        return Err(ParameterError::new(name, length, "m", format!("[0, {MAX_LENGTH}]")));
+        return Err(ParameterError::new(
+            name,
+            length,
+            "m",
+            format!("[0, {MAX_LENGTH}]"),
+        ));
     }
     Ok(length)
 }
@@ -113,10 +118,19 @@ impl RobotParameters {
         require_positive("m_act", self.m_act, "kg")?;
         for (name, mass) in [("m_t", self.m_t), ("m_act", self.m_act)] {
             if mass > MAX_MASS {
-                return Err(ParameterError::new(name, mass, "kg", format!("(0, {MAX_MASS:e}]")));
+                return Err(ParameterError::new(
+                    name,
+                    mass,
+                    "kg",
+                    format!("(0, {MAX_MASS:e}]"),
+                ));
             }
         }
-        for (name, length) in [("l_up", self.l_up), ("l_low", self.l_low), ("l_act", self.l_act)] {
+        for (name, length) in [
+            ("l_up", self.l_up),
+            ("l_low", self.l_low),
+            ("l_act", self.l_act),
+        ] {
             require_length(name, length)?;
         }
         require_non_negative("pulley_inertia", self.pulley_inertia, "kg m²")?;

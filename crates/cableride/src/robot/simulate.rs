@@ -201,7 +201,7 @@ pub fn simulate_ride(ride: &Ride, options: &SimulationOptions) -> Result<RunOutp
             .max(robot.natural_angular_frequency(robot.l_act))
             .max(omega_final);
         let longest = 0.1 * 2.0 * PI / omega_max;
-        if !(options.ode.fixed_step <= longest) {
+        if options.ode.fixed_step.is_nan() || options.ode.fixed_step > longest {
             return Err(ParameterError::new(
                 "ode.fixed_step",
                 options.ode.fixed_step,
@@ -214,7 +214,7 @@ pub fn simulate_ride(ride: &Ride, options: &SimulationOptions) -> Result<RunOutp
             .into());
         }
         let steps = end / options.ode.fixed_step;
-        if !(steps <= options.ode.max_steps as f64) {
+        if steps.is_nan() || steps > options.ode.max_steps as f64 {
             return Err(ParameterError::new(
                 "ode.fixed_step",
                 options.ode.fixed_step,

@@ -255,6 +255,31 @@ fn linear_transient_peak_matches_dense_sampling() {
     );
 }
 
+/// Regression (issue 13, item 5): with damping, the transient peak sampled the whole command
+/// at 64 points per period, so a 3e6 s move meant 1e8 samples (an endless run). Now each
+/// constant piece is sampled over its first two damped periods, where its peak lies; checked
+/// here against dense sampling of the whole command, on a move long enough for that to matter.
+#[test]
+fn damped_linear_transient_peak_is_bounded_and_matches_dense_sampling() {
+    let command = Command::bang_coast_bang(30.0, 0.3, 0.05).unwrap();
+    let steps = command.steps();
+    let (omega, zeta) = (2.98, 0.05);
+    let peak = linear_transient_peak(omega, zeta, 9.81, steps);
+    let mut sampled: f64 = 0.0;
+    let n = 400_000;
+    for j in 0..=n {
+        let t = command.end_time() * f64::from(j) / f64::from(n);
+        sampled = sampled.max(linear_response(omega, zeta, 9.81, steps, t).0.abs());
+    }
+    // 64 samples per period find a maximum to (2π/64)²/2 ≈ 0.5 % relative.
+    assert!((peak - sampled).abs() <= 5e-3 * sampled, "{peak} {sampled}");
+    // A move 30 times longer (3464 s) costs the same number of samples: it returns at once.
+    let long = Command::bang_coast_bang(3.0, 0.3, 1e-6).unwrap();
+    let start = std::time::Instant::now();
+    let p = linear_transient_peak(omega, zeta, 9.81, long.steps());
+    assert!(p.is_finite() && start.elapsed().as_secs_f64() < 1.0);
+}
+
 #[test]
 fn zv_at_own_frequency_cancels_linear_residual() {
     // Issue #4: ≤ 1 % of the unshaped residual on the linear model. The ZV condition makes

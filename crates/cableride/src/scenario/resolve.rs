@@ -10,7 +10,8 @@ use super::{
 };
 use crate::cable::Catenary;
 use crate::error::{
-    Error, ParameterError, format_approx, format_value, require_finite, require_non_negative, require_positive,
+    Error, ParameterError, format_approx, format_value, require_finite, require_non_negative,
+    require_positive,
 };
 use crate::ode;
 use crate::robot::{
@@ -77,14 +78,12 @@ pub(crate) fn shaping_error(e: ShapingError, prefix: &str) -> Error {
 pub(super) fn cable_error(e: Error) -> Error {
     match e {
         Error::Parameter(p) => p.prefixed("cable.").into(),
-        Error::CatenaryNoSolution { inputs } => {
-            Error::Cable(Box::new(Error::CatenaryNoSolution {
-                inputs: inputs
-                    .into_iter()
-                    .map(|(name, value)| (format!("cable.{name}"), value))
-                    .collect(),
-            }))
-        }
+        Error::CatenaryNoSolution { inputs } => Error::Cable(Box::new(Error::CatenaryNoSolution {
+            inputs: inputs
+                .into_iter()
+                .map(|(name, value)| (format!("cable.{name}"), value))
+                .collect(),
+        })),
         other => Error::Cable(Box::new(other)),
     }
 }
@@ -292,7 +291,8 @@ fn resolve_counterweight(
     }
     let lowering = if cw.lowering {
         let delay = require_non_negative("counterweight.lowering_delay", cw.lowering_delay, "s")?;
-        let fin = crate::robot::parameters::require_length("counterweight.final_l_act", cw.final_l_act)?;
+        let fin =
+            crate::robot::parameters::require_length("counterweight.final_l_act", cw.final_l_act)?;
         check_restoring(robot, "counterweight.final_l_act", fin)?;
         Some((
             delay,
@@ -525,10 +525,7 @@ fn check_time_scale(
     let cmd = &raw.command;
     let cw = &raw.counterweight;
     let move_duration = command.end_time() - cmd.start_time;
-    let shaper_duration = shaper
-        .shaper
-        .as_ref()
-        .map_or(0.0, |(_, s)| s.duration());
+    let shaper_duration = shaper.shaper.as_ref().map_or(0.0, |(_, s)| s.duration());
     let lowering = counterweight
         .lowering
         .as_ref()
@@ -549,7 +546,12 @@ fn check_time_scale(
             "s",
             counterweight.transition.end_time(),
         ),
-        ("counterweight.lowering_delay", cw.lowering_delay, "s", lowering),
+        (
+            "counterweight.lowering_delay",
+            cw.lowering_delay,
+            "s",
+            lowering,
+        ),
         (
             "solver.residual_window_periods",
             raw.solver.residual_window_periods,

@@ -60,7 +60,11 @@ fn unknown_keys_and_wrong_types_are_errors() {
     let e = Scenario::from_toml_str("[robot]\nmass = 3.0\n").unwrap_err();
     assert!(e.to_string().contains("robot.mass = 3.0 (line 2)"), "{e}");
     let e = Scenario::from_toml_str("# ride\n[command]\ndistance = \"far\"\n").unwrap_err();
-    assert!(e.to_string().contains("command.distance = \"far\" (line 3)"), "{e}");
+    assert!(
+        e.to_string()
+            .contains("command.distance = \"far\" (line 3)"),
+        "{e}"
+    );
     let e = Scenario::from_toml_str("[rocket]\nx = 1\n").unwrap_err();
     assert!(e.to_string().contains("rocket"), "{e}");
 

@@ -15,9 +15,9 @@
 //! assert!(case.rides_to_support());
 //! ```
 
+use crate::cable::conductor::require_physical;
 use crate::cable::conductor::{Conductor, MovingLoad, Preset, preset};
 use crate::cable::elastic::{CableProperties, ElasticCatenary};
-use crate::cable::conductor::require_physical;
 use crate::error::{Error, Result, require_positive};
 use std::f64::consts::PI;
 

@@ -247,7 +247,7 @@ impl MovingLoad {
         // weight must stay a real force. Case::from_preset checks g against RANGES.
         require_positive("gravity", self.gravity, "m/s²")?;
         let weight = self.mass * self.gravity;
-        if !(weight <= MAX_LOAD_WEIGHT_N) {
+        if weight.is_nan() || weight > MAX_LOAD_WEIGHT_N {
             return Err(ParameterError::new(
                 "gravity",
                 self.gravity,
@@ -262,8 +262,7 @@ impl MovingLoad {
         // the two spring-mass springs at a stiffness of ~1e300 N/m and the deflection at NaN
         // (issue 13): the start is the support itself (0) or at least 1e-9 span from it.
         let too_close = self.start_x > 0.0 && self.start_x < MIN_START_FRACTION * span;
-        if !(self.start_x.is_finite() && self.start_x >= 0.0 && self.start_x < span) || too_close
-        {
+        if !(self.start_x.is_finite() && self.start_x >= 0.0 && self.start_x < span) || too_close {
             return Err(ParameterError::new(
                 "start_x",
                 self.start_x,

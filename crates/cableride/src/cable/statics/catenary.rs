@@ -425,7 +425,10 @@ fn solve_increasing(f: impl Fn(f64) -> f64, target: f64, guess: f64) -> Option<f
     // never ended (a height difference of -1e308 m hung `catenary`, issue 13).
     for _ in 0..2200 {
         let mid = 0.5 * (lo + hi);
-        if g(hi).is_finite() || !(hi > lo) || mid == hi {
+        if g(hi).is_finite()
+            || hi.partial_cmp(&lo) != Some(core::cmp::Ordering::Greater)
+            || mid == hi
+        {
             break;
         }
         hi = mid;
