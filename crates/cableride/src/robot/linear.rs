@@ -49,8 +49,10 @@ pub fn linear_residual_amplitude(
 
 /// Samples per period of the damped transient-peak search.
 const SAMPLES_PER_PERIOD: f64 = 64.0;
-/// Periods of each constant piece the damped transient-peak search samples (see there).
+/// Periods of each long constant piece the damped transient-peak search samples (see there).
 const SAMPLED_PERIODS: f64 = 2.0;
+/// Longest piece (in samples) the damped search still samples over its whole length.
+const MAX_PIECE_SAMPLES: f64 = 1e5;
 
 fn wd_of(omega: f64, zeta: f64) -> f64 {
     omega * (1.0 - zeta * zeta).sqrt()
@@ -97,10 +99,10 @@ pub fn linear_transient_peak(
             // decreases with τ and is reached within the first damped period, so the first
             // two periods hold the piece's peak. Sampling only them bounds the work by the
             // number of steps, not by the command's length (a 3e11 s acceleration phase used
-            // to mean 1e13 samples: issue 13, item 5). Pieces shorter than that are sampled
-            // over their whole length exactly as before.
+            // to mean 1e13 samples: issue 13, item 5). Pieces of up to MAX_PIECE_SAMPLES
+            // samples (1560 periods) are sampled over their whole length exactly as before.
             let periods = (tb - ta) * omega / (2.0 * PI);
-            if periods <= SAMPLED_PERIODS {
+            if periods * SAMPLES_PER_PERIOD <= MAX_PIECE_SAMPLES {
                 let n = (periods * SAMPLES_PER_PERIOD).ceil().max(1.0) as usize;
                 for j in 1..n {
                     check(ta + (tb - ta) * j as f64 / n as f64);

@@ -256,28 +256,27 @@ fn linear_transient_peak_matches_dense_sampling() {
 }
 
 /// Regression (issue 13, item 5): with damping, the transient peak sampled the whole command
-/// at 64 points per period, so a 3e6 s move meant 1e8 samples (an endless run). Now each
-/// constant piece is sampled over its first two damped periods, where its peak lies; checked
-/// here against dense sampling of the whole command, on a move long enough for that to matter.
+/// at 64 points per period, so a 3e6 s move meant 1e8 samples (an endless run). Pieces longer
+/// than 1560 periods are now sampled over their first two damped periods, where their peak
+/// lies. Reference, closed form: a triangular move (+a, −2a, +a) with pieces of 26 000
+/// periods settles at −a/g before the second step, then overshoots the new equilibrium +a/g by
+/// 2a/g · e^{−ζπ/√(1−ζ²)}: peak (a/g)(1 + 2 e^{−ζπ/√(1−ζ²)}). Tolerance 0.5 %: 64 samples
+/// per period find a maximum to (2π/64)²/2.
 #[test]
-fn damped_linear_transient_peak_is_bounded_and_matches_dense_sampling() {
-    let command = Command::bang_coast_bang(30.0, 0.3, 0.05).unwrap();
-    let steps = command.steps();
-    let (omega, zeta) = (2.98, 0.05);
-    let peak = linear_transient_peak(omega, zeta, 9.81, steps);
-    let mut sampled: f64 = 0.0;
-    let n = 400_000;
-    for j in 0..=n {
-        let t = command.end_time() * f64::from(j) / f64::from(n);
-        sampled = sampled.max(linear_response(omega, zeta, 9.81, steps, t).0.abs());
-    }
-    // 64 samples per period find a maximum to (2π/64)²/2 ≈ 0.5 % relative.
-    assert!((peak - sampled).abs() <= 5e-3 * sampled, "{peak} {sampled}");
-    // A move 30 times longer (3464 s) costs the same number of samples: it returns at once.
-    let long = Command::bang_coast_bang(3.0, 0.3, 1e-6).unwrap();
+fn damped_linear_transient_peak_is_bounded_and_matches_the_closed_form() {
+    let (a, g, omega, zeta) = (1e-6, 9.81, 2.98, 0.05);
+    let command = Command::bang_coast_bang(3000.0, 0.3, a).unwrap();
+    assert_eq!(command.steps().len(), 3, "a triangular move");
     let start = std::time::Instant::now();
-    let p = linear_transient_peak(omega, zeta, 9.81, long.steps());
-    assert!(p.is_finite() && start.elapsed().as_secs_f64() < 1.0);
+    let peak = linear_transient_peak(omega, zeta, g, command.steps());
+    let expected =
+        a / g * (1.0 + 2.0 * (-zeta * core::f64::consts::PI / (1.0 - zeta * zeta).sqrt()).exp());
+    assert!(
+        (peak - expected).abs() <= 5e-3 * expected,
+        "{peak} {expected}"
+    );
+    // 1.1e5 s of command, bounded work: it returns at once.
+    assert!(start.elapsed().as_secs_f64() < 1.0);
 }
 
 #[test]
