@@ -21,6 +21,8 @@
 //! | integrators (DOP853, DP5(4), RK4; fixed- and slice-sized states) | [`ode::integrate`], [`ode::rk4`] |
 //! | root finding, quadrature, damped single-degree closed forms | [`numerics`] |
 //! | what went wrong | [`Error`](enum@Error): one enum, variants carry names, values and ranges |
+//! | the valid ranges of inputs (cable, load, robot, solver, time scale) | [`cable::ranges`], [`robot::parameters::MAX_GRAVITY`] and its neighbours, [`scenario::resolve::MAX_RIDE_PERIODS`], [`ode::MAX_STEPS_LIMIT`] (docs/reliability-inputs.md) |
+//! | numbers in messages (short, never 300 digits) | [`error::format_value`], [`error::format_approx`], [`error::shorten_numbers`] |
 //!
 //! Conventions (see `docs/conventions.md`): SI units inside (m, s, kg, N, rad); world frame x
 //! horizontal along the span from the left support, y up, gravity (0, −g); cable deflections
