@@ -157,7 +157,10 @@ fn bad_input_names_the_key_and_exits_2() {
             ],
             "solver.sample_interval",
         ),
-        (&["--set", "solver.max_steps=10"], "step budget of 10 steps"),
+        (
+            &["--set", "solver.max_steps=10"],
+            "solver.max_steps = 10 is outside budgets that cover this ride",
+        ),
     ];
     for (extra, expected) in cases {
         let mut args = vec!["simulate"];

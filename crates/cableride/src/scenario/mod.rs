@@ -48,7 +48,7 @@ pub use sections::{
 };
 pub use sweep_file::{AxisSpec, AxisSpecValue, SweepFile};
 
-use crate::error::Error;
+use crate::error::{Error, ParameterError};
 use crate::ode::Statistics;
 use crate::robot::{
     Ride, RobotParameters, RunMetrics, SimulationOptions, TimeSeries, TravelPath, linear_residual,
@@ -218,6 +218,34 @@ impl ResolvedScenario {
         })
     }
 
+    /// A ride's error at the scenario's keys; a step budget that ran out names
+    /// `solver.max_steps` and how far the ride got (the error used to name no key).
+    fn budget_error(&self, ride: &Ride, e: Error) -> Error {
+        match e {
+            Error::Integration(crate::ode::IntegrationFailure::TooManySteps {
+                max_steps,
+                time,
+            }) => {
+                let period = 1.0 / self.robot.natural_frequency_hz(self.robot.l_act);
+                let end = ride.quiet_time() + self.options.residual_window_periods * period;
+                ParameterError::new(
+                    "solver.max_steps",
+                    max_steps as f64,
+                    "",
+                    format!(
+                        "budgets that cover this ride: it ran out at t = {} s of {} s; raise \
+                         solver.max_steps (≤ {}) or shorten the ride",
+                        crate::error::format_approx(time),
+                        crate::error::format_approx(end),
+                        crate::ode::MAX_STEPS_LIMIT
+                    ),
+                )
+                .into()
+            }
+            other => ride_error_at_keys(other),
+        }
+    }
+
     fn run(&self, shaper: Option<ShaperKind>, ride: &Ride) -> Result<Run, Error> {
         let (lin_peak, lin_res) = linear_residual(ride);
         let time_penalty = ride.command_duration() - self.command.end_time()
@@ -238,7 +266,7 @@ impl ResolvedScenario {
                 None,
             )
         } else {
-            let out = simulate_ride(ride, &self.options).map_err(ride_error_at_keys)?;
+            let out = simulate_ride(ride, &self.options).map_err(|e| self.budget_error(ride, e))?;
             (out.metrics, out.statistics, out.series)
         };
         Ok(Run {
