@@ -24,16 +24,21 @@ pub enum Error {
     Shaping(#[from] ShapingError),
     // ---- cable statics and moving-load models ----------------------------------------------
     /// No catenary satisfies the inputs within the range of f64.
-    #[error("no catenary found for {what}: the inputs are outside the range f64 can represent")]
+    #[error(
+        "no catenary found for {}: the inputs are outside the range f64 can represent",
+        input_list(.inputs)
+    )]
     CatenaryNoSolution {
-        /// Which construction failed, e.g. `span and sag`.
-        what: &'static str,
+        /// The inputs of the failed construction as (name, value in m), e.g.
+        /// `[("length", 1e308), ("sag", 1.0)]`; the scenario layer prefixes the names.
+        inputs: Vec<(String, f64)>,
     },
     /// The elastic catenary's Newton iteration did not converge.
     #[error(
         "elastic catenary did not converge after {iterations} Newton iterations \
-         (end-condition residual {residual_m} m); the inputs are outside the range the \
-         solver handles"
+         (end-condition residual {} m); the inputs are outside the range the \
+         solver handles",
+        format_value(*.residual_m)
     )]
     ElasticNotConverged {
         /// Iterations used.
@@ -44,7 +49,8 @@ pub enum Error {
     /// Newton's method for the lumped-mass cable's static state did not converge.
     #[error(
         "static state did not converge after {iterations} Newton iterations (largest \
-         out-of-balance force {residual_n} N); the cable may be slack or the load too large"
+         out-of-balance force {} N); the cable may be slack or the load too large",
+        format_value(*.residual_n)
     )]
     LumpedStaticNotConverged {
         /// Iterations used.
@@ -54,8 +60,9 @@ pub enum Error {
     },
     /// A lumped-mass Newton matrix had a zero or non-finite pivot (a slack, unsupported cable).
     #[error(
-        "singular stiffness at t = {time_s} s (pivot {row}): part of the cable is slack and \
-         carries no load"
+        "singular stiffness at t = {} s (pivot {row}): part of the cable is slack and \
+         carries no load",
+        format_value(*.time_s)
     )]
     LumpedSingular {
         /// Simulation time, s (0 for statics).
@@ -65,8 +72,9 @@ pub enum Error {
     },
     /// A lumped-mass time step's Newton iteration did not converge.
     #[error(
-        "time step at t = {time_s} s did not converge after {iterations} Newton iterations \
-         (last velocity update {update_m_per_s} m/s); try a smaller max_step"
+        "time step at t = {} s did not converge after {iterations} Newton iterations \
+         (last velocity update {} m/s); try a smaller max_step",
+        format_value(*.time_s), format_value(*.update_m_per_s)
     )]
     LumpedStepNotConverged {
         /// Start time of the failed step, s.
@@ -77,15 +85,18 @@ pub enum Error {
         update_m_per_s: f64,
     },
     /// The lumped-mass simulation state stopped being finite.
-    #[error("the simulation state became non-finite at t = {time_s} s")]
+    #[error(
+        "the simulation state became non-finite at t = {} s",
+        format_value(*.time_s)
+    )]
     LumpedNonFinite {
         /// Time, s.
         time_s: f64,
     },
     /// A lumped-mass run would need more steps than allowed.
     #[error(
-        "the run needs about {steps} steps, more than the limit {limit}; raise the largest time \
-         step (max_step) or shorten the run"
+        "the run needs about {steps:.3e} steps, more than the limit {limit}; raise the largest \
+         time step (max_step) or shorten the run"
     )]
     LumpedTooManySteps {
         /// Steps the run would take.
@@ -95,7 +106,8 @@ pub enum Error {
     },
     /// Two load trajectories compared on a common grid do not overlap in load position.
     #[error(
-        "the trajectories do not overlap: reference covers x = [{reference_start}, {reference_end}] m, other covers [{other_start}, {other_end}] m"
+        "the trajectories do not overlap: reference covers x = [{}, {}] m, other covers [{}, {}] m",
+        format_value(*.reference_start), format_value(*.reference_end), format_value(*.other_start), format_value(*.other_end)
     )]
     CompareNoOverlap {
         /// First load position of the reference, m.
@@ -112,7 +124,8 @@ pub enum Error {
     CompareTooFewPoints(usize),
     /// A two spring-mass ride to the support that starts less than one step before it.
     #[error(
-        "start_x = {start_x} m leaves no room before the right support at {span} m for a step of {step} m"
+        "start_x = {} m leaves no room before the right support at {} m for a step of {} m",
+        format_value(*.start_x), format_value(*.span), format_value(*.step)
     )]
     NoRoomForStep {
         /// Start position of the ride, m.
@@ -123,7 +136,10 @@ pub enum Error {
         step: f64,
     },
     /// A point of a comparison sweep failed; `source` says why.
-    #[error("span {span} m, speed {speed} m/s")]
+    #[error(
+        "span {} m, speed {} m/s",
+        format_value(*.span), format_value(*.speed)
+    )]
     StudyPoint {
         /// Span of the failed point, m.
         span: f64,
@@ -185,10 +201,13 @@ pub enum Error {
     #[error("integration failed: {0}")]
     Integration(IntegrationFailure),
     /// A scenario's TOML text is malformed, has an unknown key or a value of the wrong type.
-    #[error("invalid scenario: {}", toml_message(.key, .line, .message))]
+    #[error("invalid scenario: {}", toml_message(.key, .value, .line, .message))]
     Toml {
         /// The dotted key of the offending line, if it is a `key = value` or `[section]` line.
         key: Option<String>,
+        /// The value as written on that line (cut to 60 characters), if it is a `key = value`
+        /// line.
+        value: Option<String>,
         /// The 1-based line of the error in the text as given, if the parser located it.
         line: Option<usize>,
         /// The TOML parser's message.
@@ -203,7 +222,7 @@ pub enum Error {
         reason: String,
     },
     /// A value a scenario key cannot take.
-    #[error("{key} = {value}: {reason}")]
+    #[error("{key} = {value}: {}", shorten_numbers(.reason))]
     InvalidValue {
         /// The dotted key.
         key: String,
@@ -264,6 +283,12 @@ pub enum Error {
         points: u128,
         /// [`crate::sweep::MAX_SWEEP_POINTS`].
         limit: usize,
+    },
+    /// Two sweep axes with the same key.
+    #[error("axis {key} is given twice: each key may be swept by one axis only")]
+    DuplicateAxis {
+        /// The key.
+        key: String,
     },
     /// The sweep's model does not accept an axis key or its first value.
     #[error("axis {key}: {error}")]
@@ -380,7 +405,12 @@ pub enum Error {
 /// A named input outside its allowed domain. `name` is the parameter's name as the library
 /// spells it (the scenario layer prefixes it with the key path).
 #[derive(Debug, Clone, PartialEq, Error)]
-#[error("{name} = {value}{} is outside {allowed}", unit_suffix(.unit))]
+#[error(
+    "{name} = {}{} is outside {}",
+    format_value(*.value),
+    unit_suffix(.unit),
+    shorten_numbers(.allowed)
+)]
 pub struct ParameterError {
     /// Parameter name, e.g. `span` or `command.max_velocity`.
     pub name: String,
@@ -394,9 +424,17 @@ pub struct ParameterError {
 
 // thiserror hands the fields to the formatter by reference.
 #[allow(clippy::ref_option)]
-fn toml_message(key: &Option<String>, line: &Option<usize>, message: &str) -> String {
+fn toml_message(
+    key: &Option<String>,
+    value: &Option<String>,
+    line: &Option<usize>,
+    message: &str,
+) -> String {
     match (key, line) {
-        (Some(key), Some(line)) => format!("{key} (line {line}): {message}"),
+        (Some(key), Some(line)) => match value {
+            Some(value) => format!("{key} = {value} (line {line}): {message}"),
+            None => format!("{key} (line {line}): {message}"),
+        },
         (None, Some(line)) => format!("line {line}: {message}"),
         _ => message.to_string(),
     }
@@ -407,6 +445,88 @@ fn sweep_file_message(at: &str, line: &Option<usize>, reason: &str) -> String {
     match line {
         Some(line) => format!("{at} (line {line}): {reason}"),
         None => format!("{at}: {reason}"),
+    }
+}
+
+fn input_list(inputs: &[(String, f64)]) -> String {
+    inputs
+        .iter()
+        .map(|(name, value)| format!("{name} = {} m", format_value(*value)))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// A number as an error message shows it: plain decimals between 1e-4 and 1e9, the shortest
+/// round-trip exponent form outside (`1e300`, not a 301-digit integer; `1e-300`, not 300
+/// zeros), and `NaN`, `inf`, `-inf` as Rust spells them. Both forms read back to the same f64.
+pub fn format_value(value: f64) -> String {
+    let magnitude = value.abs();
+    if value == 0.0 || !value.is_finite() || (1e-4..1e9).contains(&magnitude) {
+        format!("{value}")
+    } else {
+        format!("{value:e}")
+    }
+}
+
+/// `text` with every number longer than 20 characters (`{}` of 1e100 is a 101-digit integer)
+/// rewritten by [`format_value`]: the last defence against unreadable numbers in messages
+/// (issue 13, item 10). Shorter numbers and everything else are left as they are.
+pub fn shorten_numbers(text: &str) -> String {
+    let chars: Vec<char> = text.chars().collect();
+    let mut out = String::with_capacity(text.len());
+    let mut i = 0;
+    while i < chars.len() {
+        let boundary = i == 0 || !(chars[i - 1].is_alphanumeric() || chars[i - 1] == '_');
+        let starts = chars[i].is_ascii_digit()
+            || (chars[i] == '-' && chars.get(i + 1).is_some_and(char::is_ascii_digit));
+        if !(boundary && starts) {
+            out.push(chars[i]);
+            i += 1;
+            continue;
+        }
+        let start = i;
+        i += 1;
+        while i < chars.len() {
+            let c = chars[i];
+            let exponent_sign = matches!(c, '-' | '+') && matches!(chars[i - 1], 'e' | 'E');
+            if c.is_ascii_digit() || c == '.' || matches!(c, 'e' | 'E') || exponent_sign {
+                i += 1;
+            } else {
+                break;
+            }
+        }
+        let token: String = chars[start..i].iter().collect();
+        match token.parse::<f64>() {
+            Ok(x) if token.len() > 20 => out.push_str(&format_value(x)),
+            _ => out.push_str(&token),
+        }
+    }
+    out
+}
+
+/// A derived number (a period, a limit, a duration) as a message shows it: four significant
+/// digits (`2.107`, `2.107e5`), since it is computed, not typed, and need not read back exactly.
+pub fn format_approx(value: f64) -> String {
+    let magnitude = value.abs();
+    if value == 0.0 || !value.is_finite() {
+        format!("{value}")
+    } else if (1e-3..1e6).contains(&magnitude) {
+        let decimals = (3 - magnitude.log10().floor() as i32).max(0) as usize;
+        let text = format!("{value:.decimals$}");
+        if text.contains('.') {
+            text.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            text
+        }
+    } else {
+        let text = format!("{value:.3e}");
+        match text.split_once('e') {
+            Some((mantissa, exponent)) if mantissa.contains('.') => format!(
+                "{}e{exponent}",
+                mantissa.trim_end_matches('0').trim_end_matches('.')
+            ),
+            _ => text,
+        }
     }
 }
 
@@ -454,6 +574,30 @@ pub fn require_positive(name: &str, value: f64, unit: &'static str) -> Result<f6
     }
 }
 
+/// `value` if it is finite and inside the closed physical range [`range.0`, `range.1`], else an
+/// error naming it with the range. Ranges are what the models are built and tested for (a span
+/// of 1e-300 m or a mass of 1e308 kg/m is no cable, and gave inf or NaN results).
+///
+/// # Errors
+/// [`ParameterError`] naming `name` when `value` is not finite or outside `range`.
+pub fn require_in_range(
+    name: &str,
+    value: f64,
+    unit: &'static str,
+    range: (f64, f64),
+) -> Result<f64, ParameterError> {
+    if value.is_finite() && value >= range.0 && value <= range.1 {
+        Ok(value)
+    } else {
+        Err(ParameterError::new(
+            name,
+            value,
+            unit,
+            format!("[{}, {}]", format_value(range.0), format_value(range.1)),
+        ))
+    }
+}
+
 /// `value` if it is finite and ≥ 0, else an error naming it.
 ///
 /// # Errors
@@ -487,7 +631,10 @@ pub fn require_finite(name: &str, value: f64, unit: &'static str) -> Result<f64,
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum IntegrationFailure {
     /// The step budget ran out.
-    #[error("step budget of {max_steps} steps exhausted at t = {time} s")]
+    #[error(
+        "step budget of {max_steps} steps exhausted at t = {} s",
+        format_value(*.time)
+    )]
     TooManySteps {
         /// The budget (`max_steps`).
         max_steps: u64,
@@ -495,7 +642,10 @@ pub enum IntegrationFailure {
         time: f64,
     },
     /// The adaptive step fell below the round-off limit of t.
-    #[error("step size {step} s at t = {time} s is below round-off (stiff or singular problem)")]
+    #[error(
+        "step size {} s at t = {} s is below round-off (stiff or singular problem)",
+        format_value(*.step), format_value(*.time)
+    )]
     StepTooSmall {
         /// The step, s.
         step: f64,
@@ -503,7 +653,10 @@ pub enum IntegrationFailure {
         time: f64,
     },
     /// The right-hand side produced a non-finite value.
-    #[error("the state became non-finite at t = {time} s")]
+    #[error(
+        "the state became non-finite at t = {} s",
+        format_value(*.time)
+    )]
     NonFinite {
         /// Time reached, s.
         time: f64,
@@ -518,19 +671,28 @@ pub enum EmptyAxis {
     #[error("no values given")]
     NoValues,
     /// An explicit value that is not finite.
-    #[error("value {value} is not finite")]
+    #[error(
+        "value {} is not finite",
+        format_value(*.value)
+    )]
     NotFinite {
         /// The value.
         value: f64,
     },
     /// A range step that is not finite and positive.
-    #[error("step = {step} is outside (0, ∞)")]
+    #[error(
+        "step = {} is outside (0, ∞)",
+        format_value(*.step)
+    )]
     BadStep {
         /// The step.
         step: f64,
     },
     /// A range with more values than [`MAX_AXIS_VALUES`].
-    #[error("{count} values exceed the limit of {MAX_AXIS_VALUES}")]
+    #[error(
+        "{} values exceed the limit of {MAX_AXIS_VALUES}",
+        format_value(*.count)
+    )]
     TooManyValues {
         /// The number of values the range would have.
         count: f64,
@@ -542,7 +704,10 @@ pub enum EmptyAxis {
         points: usize,
     },
     /// A range end that is not finite.
-    #[error("from = {from}, to = {to} must be finite")]
+    #[error(
+        "from = {}, to = {} must be finite",
+        format_value(*.from), format_value(*.to)
+    )]
     EndsNotFinite {
         /// First value.
         from: f64,
@@ -550,7 +715,10 @@ pub enum EmptyAxis {
         to: f64,
     },
     /// A range whose start is after its end.
-    #[error("from = {from} is greater than to = {to}: the range is empty")]
+    #[error(
+        "from = {} is greater than to = {}: the range is empty",
+        format_value(*.from), format_value(*.to)
+    )]
     Reversed {
         /// First value.
         from: f64,
@@ -585,3 +753,33 @@ impl core::fmt::Display for RecordColumn {
 /// step of 1e-9 that would otherwise try to allocate billions of points). Defined here, next to
 /// [`EmptyAxis`] whose messages quote it; re-exported as `sweep::MAX_AXIS_VALUES`.
 pub const MAX_AXIS_VALUES: usize = 1_000_000;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_in_messages_stay_short() {
+        // {} of 1e100 and of -1e-300 are 101 and 302 characters.
+        let long = format!("(span, ∞) = ({}, ∞) m; t = {} s; 0.5 ok", 1e100, -1e-300);
+        assert_eq!(
+            shorten_numbers(&long),
+            "(span, ∞) = (1e100, ∞) m; t = -1e-300 s; 0.5 ok"
+        );
+        assert_eq!(
+            shorten_numbers("x2 = 12345678901234567890123 m"),
+            "x2 = 1.2345678901234568e22 m"
+        );
+        assert_eq!(format_value(1e300), "1e300");
+        assert_eq!(format_value(0.3), "0.3");
+        assert_eq!(format_value(f64::NAN), "NaN");
+        assert_eq!(format_approx(2.106_537_208_609_699_6), "2.107");
+        assert_eq!(format_approx(210_653.72), "210654");
+        assert_eq!(format_approx(3.464e6), "3.464e6");
+        let e = ParameterError::new("robot.gravity", 1e300, "m/s²", format!("[0, {}]", 1e100));
+        assert_eq!(
+            e.to_string(),
+            "robot.gravity = 1e300 m/s² is outside [0, 1e100]"
+        );
+    }
+}

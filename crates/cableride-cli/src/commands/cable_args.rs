@@ -80,8 +80,11 @@ pub struct CaseArgs {
 
 /// A library parameter error, with the library's field names mapped to this command's flags.
 pub fn case_flag_error(mut e: ParameterError) -> anyhow::Error {
-    if e.name == "mass_density" {
-        e.name = "density".into();
+    // Library names that are not this command's flags.
+    match e.name.as_str() {
+        "mass_density" => e.name = "density".into(),
+        "snapshot_interval" => e.name = "shape_interval".into(),
+        _ => {}
     }
     flag_error(e)
 }
@@ -95,7 +98,10 @@ pub fn cable_error(e: cableride::Error) -> anyhow::Error {
             span,
             step,
         } => anyhow::anyhow!(
-            "--start-x = {start_x} m leaves no room before the right support at {span} m for a step of {step} m"
+            "--start-x = {} m leaves no room before the right support at {} m for a step of {} m",
+            cableride::error::format_value(start_x),
+            cableride::error::format_value(span),
+            cableride::error::format_value(step)
         ),
         cableride::Error::StudyPoint {
             span,

@@ -1,13 +1,12 @@
 //! `cableride catenary`: statics of one span.
 
-use crate::args::{check_count, flag_error};
+use crate::args::{check_count, flag_error, library_flag_error};
 use crate::output::plot::{Format, LinePlot, Series};
 use crate::output::table::Table;
 use crate::output::{emit, emit_json};
 use anyhow::bail;
-use cableride::Error;
 use cableride::cable::Catenary;
-use cableride::error::require_positive;
+use cableride::cable::conductor::require_physical;
 use cableride::reference;
 use serde_json::json;
 use std::path::PathBuf;
@@ -64,14 +63,17 @@ pub struct Args {
 /// Runs `cableride catenary`.
 pub fn run(args: Args) -> anyhow::Result<()> {
     let catenary = solve(&args)?;
-    let mass =
-        require_positive("mass_per_length", args.mass_per_length, "kg/m").map_err(flag_error)?;
-    let g = require_positive("gravity", args.gravity, "m/s²").map_err(flag_error)?;
+    // The cable ranges of the moving-load models (cable::conductor::RANGES): a mass of
+    // 1e308 kg/m once printed `inf N` tensions.
+    let mass = require_physical("mass_per_length", args.mass_per_length).map_err(flag_error)?;
+    let g = require_physical("gravity", args.gravity).map_err(flag_error)?;
     let points = check_count("--points", args.points, 2, 10_000_000)?;
     if let Some(path) = &args.plot {
         Format::of(path)?;
     }
     let w = mass * g;
+    // The text summary shows the same numbers as the JSON one: refuse both alike.
+    crate::output::check_json_finite(&summary_json(&catenary, mass, w))?;
     if args.json {
         emit_json(&summary_json(&catenary, mass, w))?;
     } else {
@@ -103,10 +105,49 @@ fn solve(args: &Args) -> anyhow::Result<Catenary> {
             "give exactly two of --span, --sag, --length (or none of them for the thesis's Table 1 span)"
         ),
     };
-    result.map_err(|e| match e {
-        Error::Parameter(p) => flag_error(p),
-        other => other.into(),
-    })
+    let catenary = result.map_err(library_flag_error)?;
+    check_physical(&catenary, args)?;
+    Ok(catenary)
+}
+
+/// The physical ranges of a catenary this command reports on (the cable ranges of
+/// `cableride::cable::ranges`): span in [0.1, 1e5] m and sag at least 1e-7 of the span. A sag
+/// of 1e-301 m gave 300-digit tensions or inf; the flag that was given is named.
+fn check_physical(c: &Catenary, args: &Args) -> anyhow::Result<()> {
+    let (lo, hi) = cableride::cable::ranges::RANGES
+        .iter()
+        .find(|r| r.0 == "span")
+        .map_or((0.1, 1e5), |r| r.2);
+    let span = c.span();
+    if !(lo..=hi).contains(&span) {
+        let (flag, value) = match (args.span, args.length) {
+            (Some(s), _) => ("--span", s),
+            (None, Some(l)) => ("--length", l),
+            (None, None) => ("--sag", args.sag.unwrap_or(DEFAULT_SAG_M)),
+        };
+        bail!(
+            "{flag} = {} m gives a span of {} m, outside [{}, {}] m",
+            cableride::error::format_value(value),
+            cableride::error::format_approx(span),
+            cableride::error::format_value(lo),
+            cableride::error::format_value(hi)
+        );
+    }
+    let min_ratio = cableride::cable::ranges::SAG_TO_SPAN.0;
+    if c.sag().is_nan() || c.sag() < min_ratio * span {
+        let (flag, value) = match (args.sag, args.length) {
+            (Some(s), _) => ("--sag", s),
+            (None, Some(l)) => ("--length", l),
+            (None, None) => ("--span", span),
+        };
+        bail!(
+            "{flag} = {} m gives a sag of {} m, below 1e-7 × span = {} m",
+            cableride::error::format_value(value),
+            cableride::error::format_approx(c.sag()),
+            cableride::error::format_approx(min_ratio * span)
+        );
+    }
+    Ok(())
 }
 
 fn summary_json(c: &Catenary, mass: f64, w: f64) -> serde_json::Value {

@@ -87,7 +87,10 @@ impl Format {
         {
             Some("svg") => Ok(Self::Svg),
             Some("png") => Ok(Self::Png),
-            _ => bail!("plot file {} must end in .svg or .png", path.display()),
+            _ => bail!(
+                "--plot = {}: the plot file must end in .svg or .png",
+                path.display()
+            ),
         }
     }
 }
@@ -131,6 +134,28 @@ pub fn drawing_error<E: std::error::Error + Send + Sync>(
 impl LinePlot {
     /// Renders the plot to `path` (`.svg` or `.png`), atomically.
     pub fn render(&self, path: &Path) -> anyhow::Result<()> {
+        // No plot of infinite values, and no empty plot: NaN points are gaps (a series
+        // shorter than the others), but a plot needs at least one finite point (issue 13).
+        for s in &self.series {
+            if let Some(v) = s.x.iter().chain(&s.y).find(|v| v.is_infinite()) {
+                anyhow::bail!(
+                    "plot {}: series {:?} has the value {v}; the plot was not drawn",
+                    path.display(),
+                    s.label
+                );
+            }
+        }
+        let finite_point = self.series.iter().any(|s| {
+            s.x.iter()
+                .zip(&s.y)
+                .any(|(x, y)| x.is_finite() && y.is_finite())
+        });
+        if !finite_point {
+            anyhow::bail!(
+                "plot {}: no finite point to draw; the plot was not drawn",
+                path.display()
+            );
+        }
         render_to_file(self, path)
     }
 
@@ -397,6 +422,23 @@ pub fn padded_range(values: impl Iterator<Item = f64>) -> std::ops::Range<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Issue 13, items 7 and 11: no plot of infinite values, no empty plot; nothing written.
+    #[test]
+    fn plots_of_infinite_or_no_values_are_refused() {
+        let dir = tempfile::tempdir().unwrap();
+        let svg = dir.path().join("p.svg");
+        let mut inf = sample();
+        inf.series[0].y[3] = f64::INFINITY;
+        assert!(inf.render(&svg).is_err());
+        let mut empty = sample();
+        for s in &mut empty.series {
+            s.y.iter_mut().for_each(|y| *y = f64::NAN);
+        }
+        let e = empty.render(&svg).unwrap_err().to_string();
+        assert!(e.contains("no finite point"), "{e}");
+        assert!(!svg.exists());
+    }
 
     fn sample() -> LinePlot {
         let x: Vec<f64> = (0..200).map(|i| f64::from(i) * 0.05).collect();

@@ -24,6 +24,7 @@ impl NumberSlot<'_> {
 /// line) and the 1-based line number.
 struct Location {
     key: Option<String>,
+    value: Option<String>,
     line: usize,
 }
 
@@ -40,6 +41,11 @@ fn locate(text: &str, offset: usize) -> Location {
         }
     }
     let trimmed = line_text.trim();
+    let value = if trimmed.starts_with('[') {
+        None
+    } else {
+        trimmed.split_once('=').map(|(_, v)| shorten(v.trim()))
+    };
     let key = if trimmed.starts_with('[') {
         Some(
             trimmed
@@ -56,7 +62,25 @@ fn locate(text: &str, offset: usize) -> Location {
             }
         })
     };
-    Location { key, line }
+    Location { key, value, line }
+}
+
+/// `text` cut to at most 60 characters (an error line quotes the value, not a whole array).
+fn shorten(text: &str) -> String {
+    if text.chars().count() <= 60 {
+        text.to_string()
+    } else {
+        format!("{}…", text.chars().take(59).collect::<String>())
+    }
+}
+
+/// The TOML parser's message with serde's Rust type names said in the scenario's terms.
+fn plain_message(message: &str) -> String {
+    crate::error::shorten_numbers(message)
+        .replace("expected f64", "expected a number")
+        .replace("expected u64", "expected a whole number in [0, 2^64)")
+        .replace("expected usize", "expected a whole number ≥ 0")
+        .replace("expected a boolean", "expected true or false")
 }
 
 impl Scenario {
@@ -74,6 +98,7 @@ impl Scenario {
     pub fn to_toml_string(&self) -> Result<String, Error> {
         toml::to_string_pretty(self).map_err(|e| Error::Toml {
             key: None,
+            value: None,
             line: None,
             message: e.to_string(),
         })
@@ -159,6 +184,7 @@ impl Scenario {
         };
         let mut root = toml::Table::try_from(&*self).map_err(|e| Error::Toml {
             key: None,
+            value: None,
             line: None,
             message: e.to_string(),
         })?;
@@ -172,7 +198,17 @@ impl Scenario {
         if trimmed.is_empty() {
             table.remove(field);
         } else {
-            let parsed = parse_value(key, trimmed)?;
+            let parsed = match (parse_value(key, trimmed)?, table.get(field)) {
+                // A whole number written as a float (a sweep axis's `1000.0`) into an integer
+                // key (`solver.max_steps`): the integer, so integer keys can be swept
+                // (issue 13, item 11).
+                (toml::Value::Float(x), Some(toml::Value::Integer(_)))
+                    if x.fract() == 0.0 && x.abs() < 9.0e15 =>
+                {
+                    toml::Value::Integer(x as i64)
+                }
+                (parsed, _) => parsed,
+            };
             table.insert(field.into(), parsed);
         }
         let updated: Scenario = root.try_into().map_err(|e: toml::de::Error| {
@@ -186,7 +222,7 @@ impl Scenario {
                 Error::InvalidValue {
                     key: key.into(),
                     value: value.into(),
-                    reason: message,
+                    reason: plain_message(&message),
                 }
             }
         })?;
@@ -217,15 +253,17 @@ impl Scenario {
 /// numbers are the user's).
 pub(crate) fn toml_error(text: &str, e: &toml::de::Error) -> Error {
     match e.span().map(|span| locate(text, span.start)) {
-        Some(Location { key, line }) => Error::Toml {
+        Some(Location { key, value, line }) => Error::Toml {
             key,
+            value,
             line: Some(line),
-            message: e.message().to_string(),
+            message: plain_message(e.message()),
         },
         None => Error::Toml {
             key: None,
+            value: None,
             line: None,
-            message: e.to_string(),
+            message: plain_message(&e.to_string()),
         },
     }
 }

@@ -9,18 +9,23 @@
 //!
 //! | field | unit | domain |
 //! |---|---|---|
-//! | `span` L | m | (0, ∞) |
-//! | `sag` s (mid-span, level supports) | m | (0, ∞) |
-//! | `area` A | m² | (0, ∞) |
-//! | `second_moment_of_area` I (beam bending) | m⁴ | (0, ∞) |
-//! | `youngs_modulus` E | Pa | (0, ∞) |
-//! | `mass_density` ρ (kg/m³, not a weight density) | kg/m³ | (0, ∞) |
+//! | `span` L | m | [0.1, 1e5] |
+//! | `sag` s (mid-span, level supports) | m | [1e-7 L, L] |
+//! | `area` A | m² | [1e-8, 1] |
+//! | `second_moment_of_area` I (beam bending) | m⁴ | [1e-20, 1] |
+//! | `youngs_modulus` E | Pa | [1e3, 1e13] |
+//! | `mass_density` ρ (kg/m³, not a weight density) | kg/m³ | [1, 1e5] |
 //! | `damping_ratio` ζ (viscous, of the model's fundamental mode) | – | [0, 1) |
-//! | `mass` m of the load | kg | (0, ∞) |
-//! | `speed` v (horizontal) | m/s | (0, ∞) |
-//! | `start_x` x₀ (from the left support) | m | [0, L) |
+//! | `mass` m of the load | kg | [1e-9, 1e6] |
+//! | `speed` v (horizontal) | m/s | [1e-6, 1e4] |
+//! | `start_x` x₀ (from the left support) | m | 0 or [1e-9 L, L) |
 //! | `distance` (horizontal, toward the right support) | m | (0, L − x₀] |
-//! | `gravity` g | m/s² | (0, ∞) |
+//! | `gravity` g | m/s² | [0.01, 1000] |
+//!
+//! The ranges are physical (a 10 cm to 100 km span, a sag from a micro-strain-taut wire to one
+//! span, areas from a 0.1 mm wire to a 1 m² bar, moduli from rubber to diamond and beyond) and
+//! wide; outside them the models' numbers overflow or underflow (a sag of 1e-200 m, a mass of
+//! 1e308 kg/m gave inf, NaN and aborted eigen solves, issue 13). They are [`RANGES`].
 //!
 //! The thesis gives weight densities (Table 4: 76980 N/m³ for steel); convert them with
 //! [`mass_density_from_weight_density`] (76980 / 9.81 = 7847 kg/m³).
@@ -51,6 +56,10 @@ pub fn mass_density_from_weight_density(
     require_positive("gravity", gravity, "m/s²")?;
     Ok(weight_density / gravity)
 }
+
+pub use crate::cable::ranges::{
+    MAX_LOAD_WEIGHT_N, MIN_START_FRACTION, RANGES, SAG_TO_SPAN, require_physical,
+};
 
 /// A cable on a level span, seen by the moving-load models (module docs give the table of
 /// fields, units and domains).
@@ -99,12 +108,25 @@ impl Conductor {
 
     /// Checks every field against its domain (module docs), naming the first offender.
     pub fn validate(&self) -> Result<(), ParameterError> {
-        require_positive("span", self.span, "m")?;
+        require_physical("span", self.span)?;
         require_positive("sag", self.sag, "m")?;
-        require_positive("area", self.area, "m²")?;
-        require_positive("second_moment_of_area", self.second_moment_of_area, "m⁴")?;
-        require_positive("youngs_modulus", self.youngs_modulus, "Pa")?;
-        require_positive("mass_density", self.mass_density, "kg/m³")?;
+        let (lo, hi) = (SAG_TO_SPAN.0 * self.span, SAG_TO_SPAN.1 * self.span);
+        if !(self.sag >= lo && self.sag <= hi) {
+            return Err(ParameterError::new(
+                "sag",
+                self.sag,
+                "m",
+                format!(
+                    "[1e-7 × span, span] = [{}, {}] m",
+                    crate::error::format_approx(lo),
+                    crate::error::format_approx(hi)
+                ),
+            ));
+        }
+        require_physical("area", self.area)?;
+        require_physical("second_moment_of_area", self.second_moment_of_area)?;
+        require_physical("youngs_modulus", self.youngs_modulus)?;
+        require_physical("mass_density", self.mass_density)?;
         require_non_negative("damping_ratio", self.damping_ratio, "")?;
         if self.damping_ratio >= 1.0 {
             return Err(ParameterError::new(
@@ -219,15 +241,37 @@ impl MovingLoad {
     /// Checks the load on a span of `span` metres: positive mass, speed and g, a start point
     /// on the span, and a distance that does not run past the right support.
     pub fn validate(&self, span: f64) -> Result<(), ParameterError> {
-        require_positive("load_mass", self.mass, "kg")?;
-        require_positive("speed", self.speed, "m/s")?;
+        require_physical("load_mass", self.mass)?;
+        require_physical("speed", self.speed)?;
+        // g itself only positive here (limit tests scale it up while the mass vanishes); the
+        // weight must stay a real force. Case::from_preset checks g against RANGES.
         require_positive("gravity", self.gravity, "m/s²")?;
-        if !(self.start_x.is_finite() && self.start_x >= 0.0 && self.start_x < span) {
+        let weight = self.mass * self.gravity;
+        if weight.is_nan() || weight > MAX_LOAD_WEIGHT_N {
+            return Err(ParameterError::new(
+                "gravity",
+                self.gravity,
+                "m/s²",
+                format!(
+                    "values giving a weight m g ≤ {MAX_LOAD_WEIGHT_N:e} N with load_mass = {} kg",
+                    crate::error::format_value(self.mass)
+                ),
+            ));
+        }
+        // A start within a nanometre per metre of span of the support, but not on it, puts
+        // the two spring-mass springs at a stiffness of ~1e300 N/m and the deflection at NaN
+        // (issue 13): the start is the support itself (0) or at least 1e-9 span from it.
+        let too_close = self.start_x > 0.0 && self.start_x < MIN_START_FRACTION * span;
+        if !(self.start_x.is_finite() && self.start_x >= 0.0 && self.start_x < span) || too_close {
             return Err(ParameterError::new(
                 "start_x",
                 self.start_x,
                 "m",
-                format!("[0, span) = [0, {span}) m"),
+                format!(
+                    "0 or [1e-9 × span, span) = [{}, {}) m",
+                    crate::error::format_approx(MIN_START_FRACTION * span),
+                    crate::error::format_value(span)
+                ),
             ));
         }
         let room = span - self.start_x;

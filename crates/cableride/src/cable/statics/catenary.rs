@@ -94,18 +94,38 @@ impl Catenary {
         require_positive("length", length, "m")?;
         require_positive("sag", sag, "m")?;
         if length <= 2.0 * sag {
-            return Err(ParameterError::new(
-                "length",
-                length,
-                "m",
-                format!("(2 × sag, ∞) = ({}, ∞) m", 2.0 * sag),
-            )
+            // Name the value that is out of scale: a huge sag for an ordinary length (1e308 m
+            // gave "length is outside (inf, ∞)"), or a tiny length for an ordinary sag.
+            // The value farther from metre scale (in decades) is the one out of scale.
+            let decades = |v: f64| v.log10().abs();
+            return Err(if decades(sag) > decades(length) {
+                ParameterError::new(
+                    "sag",
+                    sag,
+                    "m",
+                    format!(
+                        "(0, length / 2) = (0, {}) m",
+                        crate::error::format_value(0.5 * length)
+                    ),
+                )
+            } else {
+                ParameterError::new(
+                    "length",
+                    length,
+                    "m",
+                    format!(
+                        "(2 × sag, ∞) = ({}, ∞) m",
+                        crate::error::format_value(2.0 * sag)
+                    ),
+                )
+            }
             .into());
         }
         let half = 0.5 * length;
         let a = (half - sag) * (half + sag) / (2.0 * sag);
         let span = 2.0 * a * (half / a).asinh();
-        Ok(Self::from_parameters(span, 0.0, a, span / (2.0 * a)))
+        Self::from_parameters(span, 0.0, a, span / (2.0 * a))
+            .checked(|| vec![("length".to_string(), length), ("sag".to_string(), sag)])
     }
 
     /// Inclined span: right support `height_difference` metres above the left one (negative
@@ -131,12 +151,17 @@ impl Catenary {
         // r − 1 with r = √(S² − h²)/L, written without cancellation.
         let d = ((length - height_difference.abs()) * (length + height_difference.abs())).sqrt();
         let excess = (length - chord) * (length + chord) / (span * (d + span));
-        let u = solve_increasing(sinhc_minus_one, excess, (6.0 * excess).sqrt()).ok_or(
-            Error::CatenaryNoSolution {
-                what: "span and length",
-            },
-        )?;
-        Ok(Self::from_span_u(span, height_difference, u))
+        let inputs = || {
+            let mut inputs = vec![("span".to_string(), span), ("length".to_string(), length)];
+            if height_difference != 0.0 {
+                inputs.push(("height_difference".to_string(), height_difference));
+            }
+            inputs
+        };
+        let Some(u) = solve_increasing(sinhc_minus_one, excess, (6.0 * excess).sqrt()) else {
+            return Err(Error::CatenaryNoSolution { inputs: inputs() });
+        };
+        Self::from_span_u(span, height_difference, u).checked(inputs)
     }
 
     /// Inclined span: right support `height_difference` metres above the left one, with sag
@@ -151,15 +176,55 @@ impl Catenary {
         require_finite("height_difference", height_difference, "m")?;
         require_positive("sag", sag, "m")?;
         let relative = sag / span;
-        let u = solve_increasing(
+        let inputs = || {
+            let mut inputs = vec![("span".to_string(), span), ("sag".to_string(), sag)];
+            if height_difference != 0.0 {
+                inputs.push(("height_difference".to_string(), height_difference));
+            }
+            inputs
+        };
+        let Some(u) = solve_increasing(
             |u| Self::from_span_u(span, height_difference, u).sag() / span,
             relative,
             4.0 * relative,
-        )
-        .ok_or(Error::CatenaryNoSolution {
-            what: "span and sag",
-        })?;
-        Ok(Self::from_span_u(span, height_difference, u))
+        ) else {
+            return Err(Error::CatenaryNoSolution { inputs: inputs() });
+        };
+        Self::from_span_u(span, height_difference, u).checked(inputs)
+    }
+
+    /// The shape if everything derived from it is finite (span, a, b, c, their sinh/cosh, the
+    /// arc length, the sag, the curvature and the mid-length point), else [`Error::CatenaryNoSolution`]: inputs near the ends of f64's range
+    /// (a length of 1e308, a sag of 1e-301) overflow or underflow on the way and would
+    /// otherwise hand NaN spans to every later computation.
+    fn checked(self, inputs: impl FnOnce() -> Vec<(String, f64)>) -> Result<Self, Error> {
+        // The parameters first: the derived quantities below clamp to [0, span].
+        let parameters = [self.span, self.a, self.b, self.sinh_b, self.cosh_b];
+        if !(parameters.iter().all(|v| v.is_finite()) && self.span > 0.0 && self.a > 0.0) {
+            return Err(Error::CatenaryNoSolution { inputs: inputs() });
+        }
+        let mid = self.point_at_arc_length(0.5 * self.length());
+        let finite = [
+            self.span,
+            self.a,
+            self.b,
+            self.sinh_b,
+            self.cosh_b,
+            self.c(),
+            self.length(),
+            self.sag(),
+            self.min_radius_of_curvature(),
+            mid.x,
+            mid.y,
+            mid.curvature,
+        ]
+        .iter()
+        .all(|v| v.is_finite());
+        if finite && self.span > 0.0 && self.a > 0.0 {
+            Ok(self)
+        } else {
+            Err(Error::CatenaryNoSolution { inputs: inputs() })
+        }
     }
 
     /// The catenary through both supports with u = L/(2a).
@@ -356,8 +421,17 @@ fn solve_increasing(f: impl Fn(f64) -> f64, target: f64, guess: f64) -> Option<f
         hi *= 4.0;
     }
     // u beyond ~700 overflows cosh; clamp the bracket to where f is finite.
-    while !g(hi).is_finite() && hi > lo {
-        hi = 0.5 * (lo + hi);
+    // Bounded: once lo and hi are adjacent floats the midpoint can round to hi, and the loop
+    // never ended (a height difference of -1e308 m hung `catenary`, issue 13).
+    for _ in 0..2200 {
+        let mid = 0.5 * (lo + hi);
+        if g(hi).is_finite()
+            || hi.partial_cmp(&lo) != Some(core::cmp::Ordering::Greater)
+            || mid == hi
+        {
+            break;
+        }
+        hi = mid;
     }
     brent(g, lo, hi, 0.0, 200)
 }
