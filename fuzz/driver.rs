@@ -207,7 +207,7 @@ pub fn escaped(input: &[u8]) -> String {
     String::from_utf8_lossy(input).escape_debug().to_string()
 }
 
-/// What a fuzz run did (printed at its end; docs/reliability-inputs.md quotes these numbers).
+/// What a fuzz run did (printed at its end; docs/reliability.md quotes these numbers).
 #[derive(Debug, Clone, Copy, Default)]
 pub struct Stats {
     /// Corpus entries replayed.

@@ -27,7 +27,7 @@
 //! | seeded synthetic records, IMU noise on a simulated ride | [`identify::synthetic`] |
 //! | the scenario key that reproduces identified frequencies; the shaper for the identified interval | [`identify::calibrate`] |
 //! | what went wrong | [`Error`](enum@Error): one enum, variants carry names, values and ranges |
-//! | the valid ranges of inputs (cable, load, robot, solver, time scale) | [`cable::ranges`], [`robot::parameters::MAX_GRAVITY`] and its neighbours, [`scenario::resolve::MAX_RIDE_PERIODS`], [`ode::MAX_STEPS_LIMIT`] (docs/reliability-inputs.md) |
+//! | the valid ranges of inputs (cable, load, robot, solver, time scale) | [`cable::ranges`], [`robot::parameters::MAX_GRAVITY`] and its neighbours, [`scenario::resolve::MAX_RIDE_PERIODS`], [`ode::MAX_STEPS_LIMIT`] (docs/reliability.md, Inputs) |
 //! | numbers in messages (short, never 300 digits) | [`error::format_value`], [`error::format_approx`], [`error::shorten_numbers`] |
 //!
 //! Conventions (see `docs/conventions.md`): SI units inside (m, s, kg, N, rad); world frame x
