@@ -11,7 +11,7 @@
 
 use crate::output::plot::{LinePlot, Series};
 use crate::output::table::json_number;
-use crate::output::{emit, emit_json};
+use crate::output::{emit, emit_json, emit_json_allowing_null};
 use anyhow::{Context, anyhow, bail};
 use cableride::Error as LibError;
 use cableride::identify::calibrate::{self, FrequencyObservation, KeyFit};
@@ -596,17 +596,26 @@ fn run_spectrum(args: &Args) -> anyhow::Result<()> {
     let refusal = "the peak is narrower than 4 bins: the bins are too wide for this mode's \
                    half-power bandwidth, so no damping is reported (record longer or use --method fit on a free decay)";
     if args.json {
-        return emit_json(&json!({
-            "file": file.display().to_string(),
-            "method": "spectrum",
-            "frequency_hz": json_number(est.frequency_hz),
-            "bin_width_hz": json_number(est.bin_width_hz),
-            "half_power_bandwidth_hz": json_number(est.half_power_bandwidth_hz),
-            "damping_ratio": est.damping_ratio.map_or(Value::Null, json_number),
-            "segments": psd.segments,
-            "window_s": [json_number(from), json_number(to)],
-            "warnings": if est.damping_ratio.is_none() { vec![refusal] } else { vec![] },
-        }));
+        // A refused damping is null, with the refusal among the warnings.
+        let nullable: &[&str] = if est.damping_ratio.is_none() {
+            &["damping_ratio"]
+        } else {
+            &[]
+        };
+        return emit_json_allowing_null(
+            &json!({
+                "file": file.display().to_string(),
+                "method": "spectrum",
+                "frequency_hz": json_number(est.frequency_hz),
+                "bin_width_hz": json_number(est.bin_width_hz),
+                "half_power_bandwidth_hz": json_number(est.half_power_bandwidth_hz),
+                "damping_ratio": est.damping_ratio.map_or(Value::Null, json_number),
+                "segments": psd.segments,
+                "window_s": [json_number(from), json_number(to)],
+                "warnings": if est.damping_ratio.is_none() { vec![refusal] } else { vec![] },
+            }),
+            nullable,
+        );
     }
     let mut s = format!(
         "Spectrum (Welch, {} segments of {} samples, bins {:.4} Hz) of {}, column {}\n",

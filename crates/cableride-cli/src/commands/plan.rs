@@ -5,7 +5,7 @@
 use crate::args::flag_name;
 use crate::output::plot::{Drawable, LinePlot, Series, render_to_file};
 use crate::output::table::{Table, json_number};
-use crate::output::{emit, emit_json};
+use crate::output::{emit, emit_json_allowing_null};
 use anyhow::{Context, anyhow};
 use cableride::plan::{
     BandMap, BandTable, ConstantBand, LinearRocking, MoveLimits, NonlinearCheck, OptimumSource,
@@ -233,7 +233,14 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     };
     let plan = plan_for_scenario(&resolved, &request).map_err(|e| plan_error_for(e, band_flag))?;
     if args.json {
-        emit_json(&summary_json(&plan, band.as_ref()))?;
+        // Documented nulls: `source_candidate` when the optimum is the grid's, and the
+        // nonlinear residuals that `--linear-only` does not ride.
+        let nullable: &[&str] = if args.linear_only {
+            &["source_candidate", "nonlinear_residual_deg"]
+        } else {
+            &["source_candidate"]
+        };
+        emit_json_allowing_null(&summary_json(&plan, band.as_ref()), nullable)?;
     } else {
         emit(&summary_text(&plan, &request))?;
     }
@@ -322,11 +329,12 @@ fn summary_text(plan: &ScenarioPlan, request: &PlanRequest<'_>) -> String {
     s += "\n  candidate     duration_s  worst_residual_deg  nonlinear_residual_deg  within_limits  meets_tolerance\n";
     for (m, c) in rows(plan) {
         s += &format!(
-            "  {:<12}  {:>10.4}  {:>18.6}  {:>22.6}  {:>13}  {:>15}\n",
+            "  {:<12}  {:>10.4}  {:>18.6}  {:>22}  {:>13}  {:>15}\n",
             m.name,
             m.duration_s,
             m.worst_residual_rad.to_degrees(),
-            nonlinear_deg(c),
+            // Not ridden (`--linear-only`): a dash, not NaN.
+            c.map_or_else(|| "—".to_string(), |_| format!("{:.6}", nonlinear_deg(c))),
             yes_no(m.within_limits),
             yes_no(m.meets_tolerance)
         );

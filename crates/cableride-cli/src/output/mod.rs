@@ -26,7 +26,17 @@ pub fn emit(text: &str) -> anyhow::Result<()> {
 /// [`check_json_finite`]: JSON has no inf or NaN, so serde writes them as `null`, and a null
 /// where a number belongs is a wrong answer printed with exit 0 (issue 13, item 7).
 pub fn emit_json(value: &serde_json::Value) -> anyhow::Result<()> {
-    check_json_finite(value)?;
+    emit_json_allowing_null(value, &[])
+}
+
+/// [`emit_json`] for a command whose output documents further keys as nullable (e.g. `plan`'s
+/// `source_candidate` when the optimum is the grid's, `identify --method spectrum`'s refused
+/// `damping_ratio`): `null` is allowed under those keys in this document only.
+pub fn emit_json_allowing_null(
+    value: &serde_json::Value,
+    nullable_here: &[&str],
+) -> anyhow::Result<()> {
+    check_json_finite_allowing(value, nullable_here)?;
     emit(&serde_json::to_string_pretty(value)?)
 }
 
@@ -48,11 +58,23 @@ pub const NULLABLE_JSON_KEYS: &[&str] = &[
 /// the null came from an inf or NaN the models should have refused (the error names the path,
 /// e.g. `support_tension_left_n`).
 pub fn check_json_finite(value: &serde_json::Value) -> anyhow::Result<()> {
-    fn walk(value: &serde_json::Value, path: &mut Vec<String>) -> anyhow::Result<()> {
+    check_json_finite_allowing(value, &[])
+}
+
+/// [`check_json_finite`] with `nullable_here` allowed as `null` besides [`NULLABLE_JSON_KEYS`].
+pub fn check_json_finite_allowing(
+    value: &serde_json::Value,
+    nullable_here: &[&str],
+) -> anyhow::Result<()> {
+    fn walk(
+        value: &serde_json::Value,
+        path: &mut Vec<String>,
+        nullable_here: &[&str],
+    ) -> anyhow::Result<()> {
         match value {
             serde_json::Value::Null => {
                 let key = path.last().map_or("", String::as_str);
-                if !NULLABLE_JSON_KEYS.contains(&key) {
+                if !NULLABLE_JSON_KEYS.contains(&key) && !nullable_here.contains(&key) {
                     anyhow::bail!(
                         "output {} is not a finite number (inf or NaN): the inputs are outside \
                          the model's range; nothing was printed",
@@ -63,14 +85,14 @@ pub fn check_json_finite(value: &serde_json::Value) -> anyhow::Result<()> {
             serde_json::Value::Array(items) => {
                 for (i, item) in items.iter().enumerate() {
                     path.push(format!("[{i}]"));
-                    walk(item, path)?;
+                    walk(item, path, nullable_here)?;
                     path.pop();
                 }
             }
             serde_json::Value::Object(map) => {
                 for (k, v) in map {
                     path.push(k.clone());
-                    walk(v, path)?;
+                    walk(v, path, nullable_here)?;
                     path.pop();
                 }
             }
@@ -78,7 +100,7 @@ pub fn check_json_finite(value: &serde_json::Value) -> anyhow::Result<()> {
         }
         Ok(())
     }
-    walk(value, &mut Vec::new())
+    walk(value, &mut Vec::new(), nullable_here)
 }
 
 #[cfg(test)]
@@ -96,5 +118,9 @@ mod tests {
         let ok = json!({ "rows": [{ "distance_to_support_m": f64::NAN, "span_m": 137.0 }] });
         assert!(check_json_finite(&ok).is_ok());
         assert!(emit_json(&json!({ "tension_n": f64::INFINITY })).is_err());
+        // A key one command documents as nullable is allowed there only.
+        let refused = json!({ "damping_ratio": f64::NAN });
+        assert!(check_json_finite(&refused).is_err());
+        assert!(check_json_finite_allowing(&refused, &["damping_ratio"]).is_ok());
     }
 }

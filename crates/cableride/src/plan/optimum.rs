@@ -22,7 +22,7 @@ use super::{
     CandidateKind, OptimumSource, Plan, PlanProblem, PlannedMove, assess, candidates,
     check_samples, meets,
 };
-use crate::error::Error;
+use crate::error::{Error, ParameterError, format_value};
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
     DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
@@ -64,6 +64,19 @@ pub fn plan(problem: &PlanProblem<'_>) -> Result<Plan, Error> {
         .options
         .max_duration_s
         .unwrap_or(lower + 20.0 * geometry.max_period);
+    // A search bound below the rigid-body time can try nothing: refuse it, naming the bound.
+    if max_duration < lower {
+        return Err(ParameterError::new(
+            "max_duration_s",
+            max_duration,
+            "s",
+            format!(
+                "[{}, ∞) (the rigid-body time of this move)",
+                format_value(lower)
+            ),
+        )
+        .into());
+    }
     let mut search = Search {
         problem,
         geometry,
