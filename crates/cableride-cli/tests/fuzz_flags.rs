@@ -25,6 +25,15 @@ const DICTIONARY: &[&str] = &[
     "modes",
     "simulate",
     "shaper",
+    "plan",
+    "--band-hz",
+    "--residual-deg",
+    "--residual-v",
+    "--max-velocity",
+    "--max-acceleration",
+    "--max-jerk",
+    "--band-samples",
+    "--linear-only",
     "zv",
     "ei",
     "--span",
@@ -129,7 +138,14 @@ fn check(input: &[u8]) -> Result<(), String> {
         Some(0) => {
             // JSON: nulls only under the keys documented to allow them; text: no inf/NaN.
             if let Ok(value) = serde_json::from_str::<serde_json::Value>(&stdout) {
-                return cableride_cli::output::check_json_finite(&value)
+                let nullable_here = if args.first() == Some(&"plan") {
+                    cableride_cli::commands::plan::nullable_json_keys(
+                        args.contains(&"--linear-only"),
+                    )
+                } else {
+                    &[]
+                };
+                return cableride_cli::output::check_json_finite_allowing(&value, nullable_here)
                     .map_err(|e| format!("exit 0 with {e}:\n{stdout}"));
             }
             if shows_non_finite(&stdout) {

@@ -233,14 +233,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     };
     let plan = plan_for_scenario(&resolved, &request).map_err(|e| plan_error_for(e, band_flag))?;
     if args.json {
-        // Documented nulls: `source_candidate` when the optimum is the grid's, and the
-        // nonlinear residuals that `--linear-only` does not ride.
-        let nullable: &[&str] = if args.linear_only {
-            &["source_candidate", "nonlinear_residual_deg"]
-        } else {
-            &["source_candidate"]
-        };
-        emit_json_allowing_null(&summary_json(&plan, band.as_ref()), nullable)?;
+        emit_json_allowing_null(
+            &summary_json(&plan, band.as_ref()),
+            nullable_json_keys(args.linear_only),
+        )?;
     } else {
         emit(&summary_text(&plan, &request))?;
     }
@@ -267,6 +263,16 @@ fn rows(plan: &ScenarioPlan) -> Vec<(&PlannedMove, Option<&NonlinearCheck>)> {
                 .zip(plan.candidate_checks.iter().map(Option::as_ref)),
         )
         .collect()
+}
+
+/// Keys of `plan --json` that may be `null`: `source_candidate` when the optimum is the grid's
+/// (not a candidate's), and with `--linear-only` the nonlinear residuals it does not ride.
+pub fn nullable_json_keys(linear_only: bool) -> &'static [&'static str] {
+    if linear_only {
+        &["source_candidate", "nonlinear_residual_deg"]
+    } else {
+        &["source_candidate"]
+    }
 }
 
 fn nonlinear_deg(check: Option<&NonlinearCheck>) -> f64 {
