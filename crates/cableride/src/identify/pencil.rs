@@ -11,6 +11,9 @@ use nalgebra::{DMatrix, DVector};
 /// SVD small (≈ 107 × 54) whatever the sampling rate: 240 samples took 5.0 ms per
 /// identification, 160 take 2.4 ms (docs/performance.md).
 const PENCIL_SAMPLES: usize = 160;
+/// Most uniform samples per recorded sample in [`uniform_blocks`] (bounds its memory for a
+/// record with long gaps; a uniform record needs one).
+const MAX_UNIFORM_PER_SAMPLE: usize = 16;
 /// Largest model order (poles) the pencil keeps.
 const MAX_ORDER: usize = 12;
 
@@ -53,8 +56,13 @@ pub(crate) fn noise_from_second_differences(y: &[f64]) -> f64 {
 pub(crate) fn uniform_blocks(t: &[f64], y: &[f64]) -> (Vec<f64>, Vec<f64>, f64, usize) {
     let mut dts: Vec<f64> = t.windows(2).map(|w| w[1] - w[0]).collect();
     dts.sort_by(f64::total_cmp);
-    let dt = dts[dts.len() / 2];
-    let n = (((t[t.len() - 1] - t[0]) / dt).floor() as usize + 1).max(2);
+    let span = t[t.len() - 1] - t[0];
+    // The median step, unless a few huge gaps would make the uniform copy enormous (40 samples
+    // 1 µs apart and one at 10⁶ s asked for 8 TB and aborted): at most
+    // MAX_UNIFORM_PER_SAMPLE uniform samples per recorded one.
+    let cap = (MAX_UNIFORM_PER_SAMPLE * t.len().max(PENCIL_SAMPLES)) as f64;
+    let dt = dts[dts.len() / 2].max(span / (cap - 1.0));
+    let n = ((span / dt).floor() + 1.0).clamp(2.0, cap) as usize;
     let mut yu = Vec::with_capacity(n);
     let mut j = 0;
     for i in 0..n {

@@ -210,6 +210,20 @@ fn bad_records_are_refused() {
     assert!(matches!(e, Error::WindowOutsideRecord { .. }), "{e}");
 }
 
+/// A record with a huge gap (40 samples 1 µs apart, then one at 10⁶ s) made the pencil's
+/// uniform copy ask for 10¹² samples and abort: now it returns (any result or a named error),
+/// with the uniform copy bounded by 16 samples per recorded one.
+#[test]
+fn a_huge_gap_does_not_abort() {
+    let mut t: Vec<f64> = (0..40).map(|i| f64::from(i) * 1e-6).collect();
+    let mut y: Vec<f64> = (0..40).map(|i| f64::from(i).sin()).collect();
+    t.push(1e6);
+    y.push(0.5);
+    let (tb, yb, _, _) = pencil::uniform_blocks(&t, &y);
+    assert!(tb.len() <= 160 && tb.len() == yb.len(), "{} blocks", tb.len());
+    let _ = identify(&t, &y, whole(&t), &IdentifyOptions::default());
+}
+
 /// Outcome of the Monte-Carlo study (normalised errors z = (estimate − truth) / CRB).
 #[derive(Debug)]
 #[allow(dead_code)] // `records` is read by the Debug output of the failing assertion.
