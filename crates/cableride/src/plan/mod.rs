@@ -252,7 +252,8 @@ pub struct PlannedMove {
     pub peak_acceleration: f64,
     /// Largest |velocity| of the command, m/s.
     pub peak_velocity: f64,
-    /// Whether the command keeps the limits (|a| ≤ a_max, |v| ≤ v_max, 1e-9 relative slack).
+    /// Whether the command keeps the limits (|a| ≤ a_max, |v| ≤ v_max, 1e-6 relative slack;
+    /// under a jerk limit, only the grid optimum, whose jumps are ≤ j_max h).
     pub within_limits: bool,
     /// Whether the worst residual meets the tolerance.
     pub meets_tolerance: bool,
@@ -325,8 +326,12 @@ pub(crate) fn assess(
     let (lo, hi) = problem.band.band_hz(0.0);
     let (peak_a, peak_v) = peaks(&command);
     let l = &problem.limits;
+    // A candidate's acceleration steps are instantaneous: no jump bound of a grid interval
+    // applies to them, so under a jerk limit only the grid optimum (jumps ≤ j_max h) counts.
+    let jerk_ok = l.max_jerk.is_none() || kind == CandidateKind::Optimum;
     let within_limits = peak_a <= l.max_acceleration * (1.0 + LIMIT_SLACK)
-        && peak_v <= l.max_velocity * (1.0 + LIMIT_SLACK);
+        && peak_v <= l.max_velocity * (1.0 + LIMIT_SLACK)
+        && jerk_ok;
     PlannedMove {
         name,
         kind,

@@ -64,6 +64,15 @@ pub fn plan(problem: &PlanProblem<'_>) -> Result<Plan, Error> {
         .options
         .max_duration_s
         .unwrap_or(lower + 20.0 * geometry.max_period);
+    if max_duration < lower {
+        return Err(crate::error::ParameterError::new(
+            "max_duration_s",
+            max_duration,
+            "s",
+            format!("[{lower}, ∞) s (the rigid-body time-optimal duration)"),
+        )
+        .into());
+    }
     let mut search = Search {
         problem,
         geometry,

@@ -281,6 +281,47 @@ fn dimensionless_tolerance_scales_with_the_step() {
     assert!((r - 0.05 * GAIN * 2.0).abs() < 1e-18);
 }
 
+/// A candidate (instantaneous steps) never counts as within a jerk limit: with a jerk limit
+/// so small that no grid command reaches the tolerance, the plan is infeasible. Before, the
+/// ZV-shaped move was returned as the optimum, `within_limits`, with steps of a_max.
+#[test]
+fn candidates_do_not_pass_a_jerk_limit() {
+    let band = ConstantBand::relative(F7, 0.1).unwrap();
+    let p = problem(
+        &band,
+        MoveLimits {
+            max_jerk: Some(1e-6),
+            ..limits(3.0, 0.3, 1.0)
+        },
+        0.02,
+        ResidualTolerance::Degrees(1.0),
+    );
+    let Err(Error::PlanInfeasible { .. }) = plan(&p) else {
+        panic!("a 1e-6 m/s³ jerk limit was met")
+    };
+    let c = candidates(&p, 1f64.to_radians()).unwrap();
+    assert!(c.iter().all(|m| !m.within_limits));
+}
+
+/// A longest duration below the rigid-body time-optimal move (10.3 s for 3 m at 0.3 m/s,
+/// 1 m/s²: d/v + v/a) is refused by name; before, it was silently ignored and a candidate
+/// longer than it returned.
+#[test]
+fn max_duration_below_the_rigid_bound_is_named() {
+    let band = ConstantBand::relative(F7, 0.1).unwrap();
+    let mut p = problem(
+        &band,
+        limits(3.0, 0.3, 1.0),
+        0.02,
+        ResidualTolerance::Degrees(1.0),
+    );
+    p.options.max_duration_s = Some(5.0);
+    let Err(Error::Parameter(e)) = plan(&p) else {
+        panic!("max_duration 5 s < 10.3 s accepted")
+    };
+    assert_eq!(e.name, "max_duration_s");
+}
+
 /// A jerk limit is kept: every acceleration jump of the grid optimum is ≤ j_max h.
 #[test]
 fn jerk_limit_bounds_every_jump() {
