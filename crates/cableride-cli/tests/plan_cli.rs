@@ -238,3 +238,24 @@ fn band_table_is_read() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("at position 3 m"), "{}", stderr(&o));
 }
+
+/// `--linear-only` leaves the nonlinear column empty: the table says `skipped`, never NaN.
+#[test]
+fn linear_only_table_prints_no_nan() {
+    let o = cableride(&EXAMPLE);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8(o.stdout).unwrap();
+    assert!(!text.contains("NaN") && text.contains("skipped"), "{text}");
+}
+
+/// A `--max-duration` below the rigid-body bound (10.3 s here) and a jerk limit no command
+/// can meet are named errors, exit 2 (both used to print a candidate as the optimum).
+#[test]
+fn impossible_duration_or_jerk_limits_are_errors() {
+    let o = cableride(&[&EXAMPLE[..], &["--max-duration", "1"]].concat());
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("--max-duration = 1"), "{}", stderr(&o));
+    let o = cableride(&[&EXAMPLE[..], &["--max-jerk", "1e-6"]].concat());
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("infeasible"), "{}", stderr(&o));
+}

@@ -322,11 +322,15 @@ fn summary_text(plan: &ScenarioPlan, request: &PlanRequest<'_>) -> String {
     s += "\n  candidate     duration_s  worst_residual_deg  nonlinear_residual_deg  within_limits  meets_tolerance\n";
     for (m, c) in rows(plan) {
         s += &format!(
-            "  {:<12}  {:>10.4}  {:>18.6}  {:>22.6}  {:>13}  {:>15}\n",
+            "  {:<12}  {:>10.4}  {:>18.6}  {:>22}  {:>13}  {:>15}\n",
             m.name,
             m.duration_s,
             m.worst_residual_rad.to_degrees(),
-            nonlinear_deg(c),
+            // No check (--linear-only): say so rather than print NaN.
+            c.map_or_else(
+                || "skipped".to_string(),
+                |c| format!("{:.6}", c.residual_rad.to_degrees())
+            ),
             yes_no(m.within_limits),
             yes_no(m.meets_tolerance)
         );
