@@ -381,3 +381,20 @@ fn accelerometer_needs_a_radius_and_units_a_name() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("give --units"), "{}", stderr(&o));
 }
+
+/// A `--segment-s` too short or too long for the window is named in the user's flag and
+/// unit (it used to be reported as `--segment-length` in samples, e.g. 9223372036854776000).
+#[test]
+fn spectrum_segment_outside_the_window_names_segment_s() {
+    // 50 rows at 10 Hz: 8 samples = 0.8 s, the window's 50 = 5 s.
+    for value in ["1e-300", "0.5", "1e300"] {
+        let e = bad(
+            rows(50).as_bytes(),
+            &["--method", "spectrum", "--segment-s", value],
+        );
+        assert!(
+            e.contains("--segment-s = ") && e.contains("s is outside [0.800000, 5.000000] s"),
+            "{e}"
+        );
+    }
+}

@@ -590,6 +590,15 @@ fn run_spectrum(args: &Args) -> anyhow::Result<()> {
     } else {
         seg_samples
     };
+    if let (Some(s), false) = (args.segment_s, (8..=t.len()).contains(&seg)) {
+        // Named in the user's flag and unit (the library's error speaks of samples).
+        bail!(
+            "--segment-s = {s} s is outside [{:.6}, {:.6}] s (8 samples to the window's {})",
+            8.0 / fs,
+            t.len() as f64 / fs,
+            t.len()
+        );
+    }
     let psd = identify::welch_psd(&y, fs, seg).map_err(lib_flag_error)?;
     let est = identify::spectrum_peak(&psd, 0.5 * psd.bin_width_hz)
         .map_err(|e| anyhow!("{}: {e}", file.display()))?;

@@ -220,7 +220,11 @@ fn a_huge_gap_does_not_abort() {
     t.push(1e6);
     y.push(0.5);
     let (tb, yb, _, _) = pencil::uniform_blocks(&t, &y);
-    assert!(tb.len() <= 160 && tb.len() == yb.len(), "{} blocks", tb.len());
+    assert!(
+        tb.len() <= 160 && tb.len() == yb.len(),
+        "{} blocks",
+        tb.len()
+    );
     let _ = identify(&t, &y, whole(&t), &IdentifyOptions::default());
 }
 
