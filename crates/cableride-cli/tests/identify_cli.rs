@@ -398,3 +398,29 @@ fn spectrum_segment_outside_the_window_names_segment_s() {
         );
     }
 }
+
+/// `--noise-deg 1e308` overflowed the angle column to inf and wrote it with exit 0: now a
+/// one-line error naming the flags, exit 2, and no file.
+#[test]
+fn record_overflow_is_refused_and_nothing_written() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("r.csv");
+    let o = cableride(&[
+        "simulate",
+        "--set",
+        "solver.residual_window_periods=2",
+        "--record",
+        path_str(&p),
+        "--noise-deg",
+        "1e308",
+        "--decay-s",
+        "2",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = stderr(&o);
+    assert!(
+        e.contains("--noise-deg") && e.trim_end().lines().count() == 1,
+        "{e}"
+    );
+    assert!(!p.exists());
+}

@@ -180,10 +180,34 @@ fn write_record(path: &Path, result: &RideResult, imu: &RecordArgs) -> anyhow::R
     let (angle, rate) =
         cableride::identify::synthetic::imu_record(&ts.time, &ts.theta, &ts.theta_rate, &noise);
     let deg = |v: &[f64]| v.iter().map(|x| x.to_degrees()).collect::<Vec<_>>();
+    let (angle, rate) = (deg(&angle), deg(&rate));
+    // Huge noise, bias or drift overflow the columns: refuse rather than write inf.
+    for (column, values, flags) in [
+        (
+            "theta_deg",
+            &angle,
+            "--noise-deg, --bias-deg, --drift-deg-per-s",
+        ),
+        (
+            "theta_rate_deg_per_s",
+            &rate,
+            "--rate-noise-deg-per-s, --rate-bias-deg-per-s",
+        ),
+    ] {
+        if let Some(k) = values.iter().position(|v| !v.is_finite()) {
+            anyhow::bail!(
+                "{flags}: the record's {column} is {} at t = {} s (too large to represent); \
+                 nothing written to {}",
+                values[k],
+                ts.time[k],
+                path.display()
+            );
+        }
+    }
     Table::new()
         .with_f64("time_s", "s", ts.time.clone())
-        .with_f64("theta_deg", "deg", deg(&angle))
-        .with_f64("theta_rate_deg_per_s", "deg/s", deg(&rate))
+        .with_f64("theta_deg", "deg", angle)
+        .with_f64("theta_rate_deg_per_s", "deg/s", rate)
         .with_f64(
             "command_velocity_m_per_s",
             "m/s",
