@@ -341,6 +341,20 @@ pub enum Error {
         /// Record end, s.
         end_s: f64,
     },
+    /// The signal's peak-to-peak range in the window is outside what the fit's normal matrix
+    /// (squares of the signal's size) can represent.
+    #[error(
+        "the signal's peak-to-peak range {peak_to_peak} is outside [{min}, {max}] (signal unit): \
+         rescale the column (e.g. another unit)"
+    )]
+    RecordSignalOutOfRange {
+        /// Largest minus smallest sample in the window, signal unit.
+        peak_to_peak: f64,
+        /// Smallest range accepted.
+        min: f64,
+        /// Largest range accepted.
+        max: f64,
+    },
     /// No oscillation stands above the record's noise.
     #[error(
         "no oscillation above the noise (noise floor {noise_std}, {samples} samples): nothing to \

@@ -366,6 +366,9 @@ pub fn validate_record(time_s: &[f64], values: &[f64]) -> Result<(), Error> {
     Ok(())
 }
 
+/// Peak-to-peak signal range (signal unit) [`identify`] accepts: squares stay within f64.
+pub const SIGNAL_RANGE: (f64, f64) = (1e-150, 1e150);
+
 /// Identifies the damped modes of `values` (sampled at `time_s`, s) inside `window` ([t₀, t₁],
 /// s; use [`select_window`] to choose it).
 ///
@@ -373,7 +376,8 @@ pub fn validate_record(time_s: &[f64], values: &[f64]) -> Result<(), Error> {
 /// The record errors of [`validate_record`]; [`Error::WindowOutsideRecord`],
 /// [`Error::RecordTooShort`] for a window with fewer than [`MIN_SAMPLES`] samples;
 /// [`Error::Parameter`] for a mode count outside 1..=[`MAX_MODES`] or a bad sensor radius;
-/// [`Error::NoOscillation`] when the record holds no oscillation above its noise;
+/// [`Error::RecordSignalOutOfRange`] when the window's peak-to-peak range is outside
+/// [`SIGNAL_RANGE`]; [`Error::NoOscillation`] when the record holds no oscillation above its noise;
 /// [`Error::TooFewModes`] when fewer modes are found than requested.
 pub fn identify(
     time_s: &[f64],
@@ -401,6 +405,21 @@ pub fn identify(
         return Err(Error::RecordTooShort {
             samples: t.len(),
             minimum: MIN_SAMPLES,
+        });
+    }
+    // The normal matrix JᵀJ holds squares of the signal's size: outside 1e±150 they under- or
+    // overflow (a 1e-300° decay gave ±inf intervals and a NaN CRB, 1e300° an inf noise floor).
+    let (lowest, highest) = y
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &v| {
+            (l.min(v), h.max(v))
+        });
+    let peak_to_peak = highest - lowest;
+    if peak_to_peak > 0.0 && !(SIGNAL_RANGE.0..=SIGNAL_RANGE.1).contains(&peak_to_peak) {
+        return Err(Error::RecordSignalOutOfRange {
+            peak_to_peak,
+            min: SIGNAL_RANGE.0,
+            max: SIGNAL_RANGE.1,
         });
     }
     let t_origin = t[0];

@@ -228,6 +228,32 @@ fn a_huge_gap_does_not_abort() {
     let _ = identify(&t, &y, whole(&t), &IdentifyOptions::default());
 }
 
+/// A decay of 1e-300 (or 1e300) signal units made JᵀJ under- (over-)flow: ±inf intervals and
+/// a NaN CRB were returned as a result. Now a named error outside [`SIGNAL_RANGE`]; inside it
+/// (1e-140) the estimate and its interval are finite and ζ is recovered (noise-free, 1e-3).
+#[test]
+fn signal_scale_outside_the_representable_range_is_refused() {
+    let t: Vec<f64> = (0..1000).map(|i| f64::from(i) * 0.01).collect();
+    let decay = |scale: f64| -> Vec<f64> {
+        t.iter()
+            .map(|&x| scale * (-0.03 * 2.98 * x).exp() * (2.98 * x).cos())
+            .collect()
+    };
+    for scale in [1e-300, 1e300] {
+        let e = identify(&t, &decay(scale), whole(&t), &IdentifyOptions::default()).unwrap_err();
+        assert!(matches!(e, Error::RecordSignalOutOfRange { .. }), "{e}");
+    }
+    let id = identify(&t, &decay(1e-140), whole(&t), &IdentifyOptions::default()).unwrap();
+    let m = id.primary();
+    assert!(m.frequency_hz_ci95.iter().all(|v| v.is_finite()), "{m:?}");
+    assert!(
+        m.frequency_hz_crb.is_finite() && m.damping_ratio_crb.is_finite(),
+        "{m:?}"
+    );
+    // ζ = 0.03 × 2.98 / ω with ω ≈ 2.98 (ζω = 0.0894, ω_d = 2.98): ζ ≈ 0.02999.
+    assert!((m.damping_ratio - 0.03).abs() < 1e-3, "{m:?}");
+}
+
 /// Outcome of the Monte-Carlo study (normalised errors z = (estimate − truth) / CRB).
 #[derive(Debug)]
 #[allow(dead_code)] // `records` is read by the Debug output of the failing assertion.
