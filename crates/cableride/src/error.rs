@@ -344,7 +344,7 @@ pub enum Error {
     /// The signal's peak-to-peak range in the window is outside what the fit's normal matrix
     /// (squares of the signal's size) can represent.
     #[error(
-        "the signal's peak-to-peak range {peak_to_peak} is outside [{min}, {max}] (signal unit): \
+        "the signal's peak-to-peak range {peak_to_peak:e} is outside [{min:e}, {max:e}] (signal unit): \
          rescale the column (e.g. another unit)"
     )]
     RecordSignalOutOfRange {
