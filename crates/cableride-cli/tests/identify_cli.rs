@@ -424,3 +424,30 @@ fn record_overflow_is_refused_and_nothing_written() {
     );
     assert!(!p.exists());
 }
+
+/// `--record-set KEY=NaN,…` used to reach the fit and fail as "no valid value of the fitted
+/// key reproduces the frequency"; now the flag and the value are named.
+#[test]
+fn record_set_names_a_non_finite_value() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = decay_csv(dir.path(), "d.csv");
+    let scenario = dir.path().join("s.toml");
+    std::fs::write(&scenario, "[robot]\ndamping_ratio = 0.03\n").unwrap();
+    let o = cableride(&[
+        "identify",
+        path_str(&f),
+        path_str(&f),
+        "--scenario",
+        path_str(&scenario),
+        "--fit-key",
+        "robot.pulley_inertia",
+        "--record-set",
+        "robot.l_act=NaN,0.6",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = stderr(&o);
+    assert!(
+        e.contains("--record-set robot.l_act: `NaN` is not a finite number"),
+        "{e}"
+    );
+}

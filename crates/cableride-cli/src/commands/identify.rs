@@ -520,9 +520,11 @@ fn fit_key(
         let values: Vec<f64> = values
             .split(',')
             .map(|v| {
-                v.trim()
-                    .parse::<f64>()
-                    .map_err(|_| anyhow!("--record-set {k}: `{v}` is not a number"))
+                match v.trim().parse::<f64>() {
+                    Ok(x) if x.is_finite() => Ok(x),
+                    // NaN and inf parse, but no scenario key takes them.
+                    _ => Err(anyhow!("--record-set {k}: `{v}` is not a finite number")),
+                }
             })
             .collect::<anyhow::Result<_>>()?;
         if values.len() != results.len() {
