@@ -164,8 +164,9 @@ fn zero_width_band_reproduces_the_three_switch_time_optimum() {
         }
     }
     let t_star = big_t(0.5 * (lo + hi));
-    // 2.0531 s here, against the rigid bang-bang 1.4142 s and ZV-shaped bang-bang 2.4675 s.
-    assert!((t_star - 2.0531).abs() < 1e-3, "{t_star}");
+    // 2.0529 s here (x = 0.52611 s; recomputed independently in Python by the same scan and
+    // bisection), against the rigid bang-bang 1.4142 s and ZV-shaped bang-bang 2.4675 s.
+    assert!((t_star - 2.0529).abs() < 1e-4, "{t_star}");
     let band = ConstantBand::new(F7, F7).unwrap();
     let mut errors = Vec::new();
     for per_period in [12.0, 24.0, 48.0] {
