@@ -381,3 +381,73 @@ fn accelerometer_needs_a_radius_and_units_a_name() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("give --units"), "{}", stderr(&o));
 }
+
+/// A `--segment-s` too short or too long for the window is named in the user's flag and
+/// unit (it used to be reported as `--segment-length` in samples, e.g. 9223372036854776000).
+#[test]
+fn spectrum_segment_outside_the_window_names_segment_s() {
+    // 50 rows at 10 Hz: 8 samples = 0.8 s, the window's 50 = 5 s.
+    for value in ["1e-300", "0.5", "1e300"] {
+        let e = bad(
+            rows(50).as_bytes(),
+            &["--method", "spectrum", "--segment-s", value],
+        );
+        assert!(
+            e.contains("--segment-s = ") && e.contains("s is outside [0.800000, 5.000000] s"),
+            "{e}"
+        );
+    }
+}
+
+/// `--noise-deg 1e308` overflowed the angle column to inf and wrote it with exit 0: now a
+/// one-line error naming the flags, exit 2, and no file.
+#[test]
+fn record_overflow_is_refused_and_nothing_written() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("r.csv");
+    let o = cableride(&[
+        "simulate",
+        "--set",
+        "solver.residual_window_periods=2",
+        "--record",
+        path_str(&p),
+        "--noise-deg",
+        "1e308",
+        "--decay-s",
+        "2",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = stderr(&o);
+    assert!(
+        e.contains("--noise-deg") && e.trim_end().lines().count() == 1,
+        "{e}"
+    );
+    assert!(!p.exists());
+}
+
+/// `--record-set KEY=NaN,…` used to reach the fit and fail as "no valid value of the fitted
+/// key reproduces the frequency"; now the flag and the value are named.
+#[test]
+fn record_set_names_a_non_finite_value() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = decay_csv(dir.path(), "d.csv");
+    let scenario = dir.path().join("s.toml");
+    std::fs::write(&scenario, "[robot]\ndamping_ratio = 0.03\n").unwrap();
+    let o = cableride(&[
+        "identify",
+        path_str(&f),
+        path_str(&f),
+        "--scenario",
+        path_str(&scenario),
+        "--fit-key",
+        "robot.pulley_inertia",
+        "--record-set",
+        "robot.l_act=NaN,0.6",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = stderr(&o);
+    assert!(
+        e.contains("--record-set robot.l_act: `NaN` is not a finite number"),
+        "{e}"
+    );
+}

@@ -520,9 +520,11 @@ fn fit_key(
         let values: Vec<f64> = values
             .split(',')
             .map(|v| {
-                v.trim()
-                    .parse::<f64>()
-                    .map_err(|_| anyhow!("--record-set {k}: `{v}` is not a number"))
+                match v.trim().parse::<f64>() {
+                    Ok(x) if x.is_finite() => Ok(x),
+                    // NaN and inf parse, but no scenario key takes them.
+                    _ => Err(anyhow!("--record-set {k}: `{v}` is not a finite number")),
+                }
             })
             .collect::<anyhow::Result<_>>()?;
         if values.len() != results.len() {
@@ -590,6 +592,15 @@ fn run_spectrum(args: &Args) -> anyhow::Result<()> {
     } else {
         seg_samples
     };
+    if let (Some(s), false) = (args.segment_s, (8..=t.len()).contains(&seg)) {
+        // Named in the user's flag and unit (the library's error speaks of samples).
+        bail!(
+            "--segment-s = {s} s is outside [{:.6}, {:.6}] s (8 samples to the window's {})",
+            8.0 / fs,
+            t.len() as f64 / fs,
+            t.len()
+        );
+    }
     let psd = identify::welch_psd(&y, fs, seg).map_err(lib_flag_error)?;
     let est = identify::spectrum_peak(&psd, 0.5 * psd.bin_width_hz)
         .map_err(|e| anyhow!("{}: {e}", file.display()))?;

@@ -339,8 +339,11 @@ fn summary_text(plan: &ScenarioPlan, request: &PlanRequest<'_>) -> String {
             m.name,
             m.duration_s,
             m.worst_residual_rad.to_degrees(),
-            // Not ridden (`--linear-only`): a dash, not NaN.
-            c.map_or_else(|| "—".to_string(), |_| format!("{:.6}", nonlinear_deg(c))),
+            // No check (--linear-only): say so rather than print NaN.
+            c.map_or_else(
+                || "skipped".to_string(),
+                |c| format!("{:.6}", c.residual_rad.to_degrees())
+            ),
             yes_no(m.within_limits),
             yes_no(m.meets_tolerance)
         );
