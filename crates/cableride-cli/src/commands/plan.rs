@@ -113,7 +113,14 @@ fn plan_error_for(e: Error, band_flag: &str) -> anyhow::Error {
             } else {
                 format!(" {unit}")
             };
-            anyhow!("{} = {value}{unit} is outside {allowed}", plan_flag(&name))
+            // A band edge from a table is the table's column, not `--band-hz`.
+            let flag = match name.as_str() {
+                "band_low_hz" | "band_high_hz" if band_flag == "--band-table" => {
+                    format!("--band-table {name}")
+                }
+                _ => plan_flag(&name),
+            };
+            anyhow!("{flag} = {value}{unit} is outside {allowed}")
         }
         Error::PlanBandReversed {
             low_hz,

@@ -37,13 +37,18 @@ pub(crate) fn transition(omega: f64, zeta: f64, h: f64) -> [f64; 4] {
 
 /// Sub-step of the time-varying evaluation: 1/64 of the shortest period seen.
 const SUBSTEPS_PER_PERIOD: f64 = 64.0;
+/// Fewest sub-pieces a whole command needs for a varying band: ω is frozen on each piece with
+/// an exact transition, so a piece may span many periods, and this bounds the work whatever
+/// the frequency (a 1e5 Hz band table took 7e8 sub-pieces per sample with the period rule alone).
+const MAX_SUBSTEPS_PER_COMMAND: f64 = 4096.0;
 
 /// Residual amplitude (rad) left by `command` (starting at t = 0 from rest, position 0) on
 /// the band sample at relative position `u` ∈ [0, 1] of `band`.
 ///
 /// For a constant band this is the closed form of [`crate::robot::linear`]; otherwise the
 /// state is propagated piece by piece with ω frozen at each sub-piece's mid-position
-/// (sub-pieces ≤ 1/64 of the local period).
+/// (sub-pieces ≤ 1/64 of the local period, but never shorter than 1/4096 of the command:
+/// the transition is exact for a frozen ω, so only ω's change along the path needs resolving).
 pub(crate) fn residual(band: &dyn BandMap, u: f64, plant: LinearRocking, command: &Command) -> f64 {
     if band.is_constant() {
         let omega = 2.0 * PI * sample_frequency(band, u, 0.0);
@@ -58,11 +63,12 @@ pub(crate) fn residual(band: &dyn BandMap, u: f64, plant: LinearRocking, command
     let g = plant.gain_rad_per_m_s2;
     let (mut x0, mut x1) = (0.0, 0.0);
     let (mut s, mut v) = (0.0, 0.0);
+    let shortest_piece = command.end_time() / MAX_SUBSTEPS_PER_COMMAND;
     for (t0, t1, a) in command.segments() {
         let mut t = t0;
         while t < t1 {
             let omega_here = 2.0 * PI * sample_frequency(band, u, s);
-            let h = (t1 - t).min(2.0 * PI / omega_here / SUBSTEPS_PER_PERIOD);
+            let h = (t1 - t).min((2.0 * PI / omega_here / SUBSTEPS_PER_PERIOD).max(shortest_piece));
             let mid = s + v * 0.5 * h + a * h * h / 8.0;
             let omega = 2.0 * PI * sample_frequency(band, u, mid);
             let phi = transition(omega, plant.damping, h);

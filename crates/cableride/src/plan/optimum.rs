@@ -48,14 +48,34 @@ pub fn plan(problem: &PlanProblem<'_>) -> Result<Plan, Error> {
     let tolerance_rad = problem
         .tolerance
         .radians(problem.plant.gain_rad_per_m_s2, l.max_acceleration)?;
+    let lower = l.rigid_time_optimal();
+    let geometry = BandGeometry::of(problem);
+    // The grid needs `intervals_per_period` intervals per period of the highest band
+    // frequency; beyond the largest grid allowed (20 000 intervals at the rigid-body time) no
+    // grid can represent the band, and the solves would only fail slowly.
+    let finest_grid = lower / geometry.min_period * problem.options.intervals_per_period;
+    if finest_grid > MAX_GRID_INTERVALS {
+        let resolvable_hz = MAX_GRID_INTERVALS / (lower * problem.options.intervals_per_period);
+        return Err(ParameterError::new(
+            "band_high_hz",
+            geometry.max_hz,
+            "Hz",
+            format!(
+                "(0, {}] Hz for this {} s move (a grid of at most {} intervals, {} per period)",
+                format_value(resolvable_hz),
+                format_value(lower),
+                MAX_GRID_INTERVALS,
+                problem.options.intervals_per_period
+            ),
+        )
+        .into());
+    }
     let candidates = candidates(problem, tolerance_rad)?;
     let best_candidate = candidates
         .iter()
         .filter(|c| c.within_limits && c.meets_tolerance)
         .min_by(|a, b| a.duration_s.total_cmp(&b.duration_s))
         .cloned();
-    let lower = l.rigid_time_optimal();
-    let geometry = BandGeometry::of(problem);
     let resolution = problem
         .options
         .duration_resolution_s
@@ -249,6 +269,8 @@ fn require_plant(problem: &PlanProblem<'_>) -> Result<(), Error> {
 /// Periods of the band's extreme frequencies (at the start, middle and end of the move).
 #[derive(Debug, Clone, Copy)]
 struct BandGeometry {
+    /// Highest band frequency along the move, Hz.
+    max_hz: f64,
     min_period: f64,
     max_period: f64,
 }
@@ -263,11 +285,15 @@ impl BandGeometry {
             f_max = f_max.max(hi);
         }
         Self {
+            max_hz: f_max,
             min_period: 1.0 / f_max,
             max_period: 1.0 / f_min,
         }
     }
 }
+
+/// Largest grid any plan may use (the bound of `PlanOptions::max_intervals`).
+const MAX_GRID_INTERVALS: f64 = 20_000.0;
 
 /// The result of one fixed-duration attempt.
 #[derive(Debug, Clone)]
