@@ -63,6 +63,7 @@ fn optimum_beats_candidates_and_meets_the_tolerance_densely() {
         (3.0, 0.1, 0.05, 0.5),
         (1.0, 0.2, 0.0, 0.3),
     ];
+    let mut grid_wins = 0;
     for (d, w, zeta, tol_deg) in cases {
         let band = ConstantBand::relative(F7, w).unwrap();
         let p = problem(
@@ -76,6 +77,11 @@ fn optimum_beats_candidates_and_meets_the_tolerance_densely() {
         let best = plan
             .best_candidate()
             .expect("some shaper meets these tolerances");
+        // `plan` falls back on the best candidate when the grid is not faster, so this bound
+        // holds by construction; what can fail is the grid beating it, counted below.
+        if matches!(plan.source, OptimumSource::Grid { .. }) && o.duration_s < best.duration_s {
+            grid_wins += 1;
+        }
         assert!(
             o.duration_s <= best.duration_s,
             "{d} m ±{w}: optimum {} s slower than {} ({} s)",
@@ -103,6 +109,12 @@ fn optimum_beats_candidates_and_meets_the_tolerance_densely() {
             );
         }
     }
+    // The four cases with a band (w > 0) or damping leave room below the best shaper (docs/planning.md
+    // §7: 0.5–18 % saved); the zero-width undamped 4 m case may tie a candidate.
+    assert!(
+        grid_wins >= 4,
+        "the grid beat the best candidate in only {grid_wins} of 5 cases"
+    );
 }
 
 /// With an uncertain band the conic optimum itself (not a candidate) is strictly faster than
