@@ -8,6 +8,8 @@
 // Each test file is its own crate and uses only some of these.
 #![allow(dead_code)]
 
+use cableride::Error;
+use cableride::sweep::{Cell, SweepModel};
 use std::path::{Path, PathBuf};
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
@@ -270,4 +272,45 @@ where
         corpus.len(),
         start.elapsed().as_secs_f64()
     );
+}
+
+/// The toy sweep both data targets run: y = a·x², fails for x < 0; two rows per point (like
+/// unshaped + shaped), so a point computes in microseconds and the journal and merge code are
+/// what the fuzzer exercises.
+pub struct Toy;
+
+impl SweepModel for Toy {
+    type Scenario = (f64, f64);
+    type Record = Vec<Cell>;
+    fn set(&self, s: &mut (f64, f64), key: &str, value: &str) -> Result<(), Error> {
+        let v: f64 = value.parse().map_err(|_| Error::InvalidValue {
+            key: key.into(),
+            value: value.into(),
+            reason: "not a number".into(),
+        })?;
+        match key {
+            "x" => s.0 = v,
+            _ => s.1 = v,
+        }
+        Ok(())
+    }
+    fn columns(&self) -> Vec<(String, String)> {
+        vec![("run".into(), String::new()), ("y_m".into(), "m".into())]
+    }
+    fn run(&self, s: &(f64, f64)) -> Result<Vec<Vec<Cell>>, Error> {
+        cableride::error::require_non_negative("x", s.0, "")?;
+        Ok(vec![
+            vec![Cell::Text("plain".into()), Cell::Number(s.1 * s.0 * s.0)],
+            vec![
+                Cell::Text("third".into()),
+                Cell::Number(s.1 * s.0 * s.0 / 3.0),
+            ],
+        ])
+    }
+    fn cells(&self, record: &Vec<Cell>) -> Vec<Cell> {
+        record.clone()
+    }
+    fn expected_records(&self, _: &(f64, f64)) -> Option<usize> {
+        Some(2)
+    }
 }
