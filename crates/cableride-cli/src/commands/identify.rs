@@ -563,10 +563,17 @@ fn run_spectrum(args: &Args) -> anyhow::Result<()> {
         &args.signal_column,
         args.motion_column.as_deref(),
     )?;
-    let (from, to) = (
-        args.from.unwrap_or(cols.time[0]),
-        args.to.unwrap_or(cols.time[cols.time.len() - 1]),
-    );
+    // The same window rules (and errors) as the fit path.
+    let window = identify::select_window(
+        &cols.time,
+        &cols.signal,
+        &WindowChoice::Between {
+            from_s: args.from,
+            to_s: args.to,
+        },
+    )
+    .map_err(|e| record_error(file, args, e))?;
+    let [from, to] = window.window_s;
     let idx: Vec<usize> = (0..cols.time.len())
         .filter(|&i| cols.time[i] >= from && cols.time[i] <= to)
         .collect();
