@@ -106,51 +106,65 @@ pub fn plan(problem: &PlanProblem<'_>) -> Result<Plan, Error> {
 
     // The rigid-body time-optimal move is unique (bang-coast-bang): the grid can only tie
     // it, and only if it meets the tolerance itself, so T = lower is decided without a solve.
-    let mut feasible: Option<(f64, Attempt)> = None;
     let mut best_infeasible: Option<Attempt> = None;
     let mut lo_t = lower;
     // g(T_rigid) is known: the only command of that duration is the unshaped move.
     let mut lo_g = candidates[0].worst_residual_rad - search.allowed();
     let unshaped_meets = candidates[0].within_limits && candidates[0].meets_tolerance;
+    let allowed = search.allowed();
+    // A residual far below the tolerance (zero for one frequency, whenever reachable)
+    // says little about where the boundary is: floor the ratio at 1e-3.
+    let log_ratio = |g: f64| ((g + allowed) / allowed).max(1e-3).ln();
+    let floor_excess = allowed * 1e-3 - allowed;
+    // The feasible end of the bracket: its duration, its excess g, the grid attempt there
+    // (`None` while it is a candidate's), and the grid size N of the whole search.
+    let mut upper: Option<(f64, f64, Option<Attempt>, usize)> = None;
     if !unshaped_meets {
-        // Upper bound: the best candidate's duration if the grid reaches the tolerance there,
-        // otherwise growing steps past the lower bound up to max_duration.
-        let mut step = geometry.max_period;
-        let mut t = match &best_candidate {
-            Some(c) => c.duration_s.min(max_duration),
-            None => (lower + step).min(max_duration),
-        };
-        loop {
-            let n = search.intervals(t);
-            let at = search.attempt(t, n)?;
-            if at.feasible {
-                feasible = Some((t, at));
-                break;
+        match &best_candidate {
+            // A candidate meeting the tolerance bounds the optimum from above without a
+            // solve: the grid, freer than any shaped bang-coast-bang, leaves a residual far
+            // below the tolerance there (its excess is taken at the floor), and if no grid
+            // attempt below it is feasible, the candidate is the answer.
+            Some(c) if c.duration_s <= max_duration => {
+                let t = c.duration_s;
+                upper = Some((t, floor_excess, None, search.intervals(t)));
             }
-            lo_t = t;
-            lo_g = at.excess;
-            best_infeasible = Some(at);
-            if t >= max_duration || best_candidate.is_some() {
-                break;
+            _ => {
+                // Otherwise growing steps past the lower bound up to max_duration.
+                let mut step = geometry.max_period;
+                let mut t = match &best_candidate {
+                    Some(_) => max_duration,
+                    None => (lower + step).min(max_duration),
+                };
+                loop {
+                    let n = search.intervals(t);
+                    let at = search.attempt(t, n)?;
+                    if at.feasible {
+                        upper = Some((t, at.excess, Some(at), n));
+                        break;
+                    }
+                    lo_t = t;
+                    lo_g = at.excess;
+                    best_infeasible = Some(at);
+                    if t >= max_duration || best_candidate.is_some() {
+                        break;
+                    }
+                    step *= 2.0;
+                    t = (t + step).min(max_duration);
+                }
             }
-            step *= 2.0;
-            t = (t + step).min(max_duration);
         }
     }
-    if let Some((mut hi_t, mut hi_at)) = feasible {
+    let mut feasible: Option<Attempt> = None;
+    if let Some((mut hi_t, mut hi_g, hi_at, n)) = upper {
         // Illinois regula falsi on the logarithm of worst residual / allowed (the residual
         // falls by orders of magnitude across the bracket), on a fixed grid of N intervals
         // (h = T/N, so the family is continuous in T); bisection while g(lo) is unknown (the
         // solver found no command) or after two steps on one side. Stops when the bracket is
         // below the resolution or the feasible end is within 2 % of the tolerance.
-        let n = hi_at.accelerations.len();
-        let mut hi_g = hi_at.excess;
+        feasible = hi_at;
         let mut side = 0i8;
         let mut repeats = 0;
-        let allowed = search.allowed();
-        // A residual far below the tolerance (zero for one frequency, whenever reachable)
-        // says little about where the boundary is: floor the ratio at 1e-3.
-        let log_ratio = |g: f64| ((g + allowed) / allowed).max(1e-3).ln();
         while hi_t - lo_t > resolution && hi_g < -0.02 * allowed {
             let width = hi_t - lo_t;
             // Regula falsi stalls on one side when g jumps (a zero tolerance): bisect after
@@ -171,23 +185,23 @@ pub fn plan(problem: &PlanProblem<'_>) -> Result<Plan, Error> {
             if at.feasible {
                 hi_t = t;
                 hi_g = at.excess;
-                hi_at = at;
+                feasible = Some(at);
                 if side == 1 {
                     lo_g = halve_log(lo_g, allowed);
                 }
             } else {
                 lo_t = t;
                 lo_g = at.excess;
+                best_infeasible = Some(at);
                 if side == -1 {
                     hi_g = halve_log(hi_g, allowed);
                 }
             }
             side = new_side;
         }
-        feasible = Some((hi_t, hi_at));
     }
 
-    let grid = feasible.map(|(_, at)| {
+    let grid = feasible.map(|at| {
         let intervals = at.accelerations.len();
         let command = grid_command(&at.accelerations, at.h);
         (
