@@ -296,3 +296,31 @@ fn parquet_without_the_feature_is_a_clear_error() {
         "--format = \"xlsx\"",
     );
 }
+
+#[test]
+fn a_sweep_rides_an_si_shaper() {
+    // Issue 14, item 1: `sweep` accepts shaper.kind = "si" with its band (two points, two
+    // rows each: none and si).
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("si-sweep");
+    let o = run(&[
+        "sweep",
+        "--set",
+        "shaper.kind=si",
+        "--set",
+        "shaper.band_hz=[0.4,0.55]",
+        "--set",
+        "solver.method=linear",
+        "--axis",
+        "command.max_velocity=0.3:0.4:0.1",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(out.join("sweep.csv")).unwrap();
+    assert_eq!(
+        csv.lines().filter(|l| l.contains(",si,")).count(),
+        2,
+        "{csv}"
+    );
+}

@@ -250,6 +250,14 @@ pub enum Error {
         /// The accepted names.
         allowed: String,
     },
+    /// `shaper.from_file` could not be read as the JSON `cableride shaper … --json` writes.
+    #[error("shaper.from_file = \"{path}\": {reason}")]
+    ShaperFile {
+        /// The path as resolved (relative paths joined to the scenario file's directory).
+        path: String,
+        /// What went wrong: the I/O error, or what the JSON lacks.
+        reason: String,
+    },
     /// The scenario's shaper could not be designed.
     #[error("shaper: {0}")]
     ShaperDesign(ShapingError),

@@ -181,8 +181,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         Some(path) => {
             let text = std::fs::read_to_string(path)
                 .with_context(|| format!("reading scenario {}", path.display()))?;
-            Scenario::from_toml_str(&text)
-                .with_context(|| format!("in scenario {}", path.display()))?
+            let mut scenario = Scenario::from_toml_str(&text)
+                .with_context(|| format!("in scenario {}", path.display()))?;
+            scenario.relative_to(path.parent().unwrap_or(std::path::Path::new("")));
+            scenario
         }
         None => Scenario::default(),
     };

@@ -6,6 +6,7 @@
 //!   [--out FILE.csv] [--plot FILE.png|svg]`
 //! - `cableride shaper recommend --band-hz LO HI [--damping Z] [--vtol V] [--json]`
 //! - `cableride shaper custom --impulses T:A,T:A,... [--frequency-hz F] ...`
+//! - any single design with `--export c|json|csv FILE`: the impulse table for a controller
 
 use crate::args::check_count;
 use crate::output::plot::{Format, LinePlot, Series};
@@ -64,6 +65,33 @@ pub struct Args {
     /// Plot the sensitivity curve(s) (.png or .svg).
     #[arg(long, value_name = "FILE.png|svg")]
     plot: Option<PathBuf>,
+    /// Write the impulse table of one designed shaper for a controller: FORMAT `c` (a header
+    /// with `static const double` arrays of times (s) and amplitudes, the count, and the mode
+    /// it was designed for), `json` (what --json prints) or `csv` (time_s, amplitude).
+    #[arg(long, num_args = 2, value_names = ["FORMAT", "FILE"])]
+    export: Option<Vec<String>>,
+}
+
+/// What `--export FORMAT FILE` writes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum ExportFormat {
+    C,
+    Json,
+    Csv,
+}
+
+/// `--export FORMAT FILE` parsed.
+fn export_target(args: &Args) -> anyhow::Result<Option<(ExportFormat, PathBuf)>> {
+    let Some(v) = &args.export else {
+        return Ok(None);
+    };
+    let format = match v[0].to_ascii_lowercase().as_str() {
+        "c" | "h" => ExportFormat::C,
+        "json" => ExportFormat::Json,
+        "csv" => ExportFormat::Csv,
+        other => bail!("--export FORMAT = `{other}` is not one of c, json, csv"),
+    };
+    Ok(Some((format, PathBuf::from(&v[1]))))
 }
 
 /// A library error reworded to name the user's flag (`v_tol` → `--vtol`).
@@ -170,7 +198,19 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     if let Some(path) = &args.plot {
         Format::of(path)?;
     }
+    let export = export_target(&args)?;
+    if export.is_some() && args.kinds.len() != 1 {
+        bail!(
+            "--export writes one shaper's table: give one KIND (got {})",
+            args.kinds.len()
+        );
+    }
     if args.kinds.len() == 1 && args.kinds[0].eq_ignore_ascii_case("recommend") {
+        if export.is_some() {
+            bail!(
+                "--export writes a designed shaper; `recommend` ranks several (export its winner with `shaper KIND`)"
+            );
+        }
         let (lo, hi) = band.context("`shaper recommend` needs --band-hz LO HI")?;
         return recommend(lo, hi, &args);
     }
@@ -231,6 +271,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             frequency_hz,
         });
     }
+    if let Some((format, path)) = &export {
+        write_export(&designed[0], *format, path, &args, band)?;
+    }
     if args.sensitivity || args.out.is_some() || args.plot.is_some() {
         return sensitivity(&designed, band, &args);
     }
@@ -252,6 +295,92 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         emit(&text)?;
     }
     Ok(())
+}
+
+/// Writes `--export`'s impulse table (atomically).
+fn write_export(
+    d: &Designed,
+    format: ExportFormat,
+    path: &std::path::Path,
+    args: &Args,
+    band: Option<(f64, f64)>,
+) -> anyhow::Result<()> {
+    match format {
+        ExportFormat::Csv => {
+            let imp = d.shaper.impulses();
+            Table::new()
+                .with_f64("time_s", "s", imp.iter().map(|i| i.time_s).collect())
+                .with_f64("amplitude", "", imp.iter().map(|i| i.amplitude).collect())
+                .write_csv(path)
+        }
+        ExportFormat::Json => {
+            let value = shaper_json(d, args.damping);
+            crate::output::check_json_finite(&value)?;
+            let text = serde_json::to_string_pretty(&value)? + "\n";
+            crate::output::atomic::write_atomic(path, |w| Ok(w.write_all(text.as_bytes())?))
+        }
+        ExportFormat::C => {
+            let text = c_header(d, args.damping, args.vtol, band);
+            crate::output::atomic::write_atomic(path, |w| Ok(w.write_all(text.as_bytes())?))
+        }
+    }
+}
+
+/// The C header of `--export c`: the count, the times (s) and the amplitudes as
+/// `static const` arrays, each number the shortest decimal that reads back to the same
+/// double (a C compiler rounds decimal literals correctly), and a comment naming the mode.
+fn c_header(d: &Designed, damping: f64, vtol: f64, band: Option<(f64, f64)>) -> String {
+    let imp = d.shaper.impulses();
+    let list = |values: Vec<f64>| {
+        values
+            .iter()
+            .map(|v| format!("    {v:?}"))
+            .collect::<Vec<_>>()
+            .join(",\n")
+    };
+    let designed_for = match (d.label.as_str(), band) {
+        ("si", Some((lo, hi))) => format!(
+            "band {lo:?} to {hi:?} Hz (geometric centre f = {:?} Hz)",
+            d.frequency_hz
+        ),
+        _ => format!("f = {:?} Hz", d.frequency_hz),
+    };
+    let count = imp.len();
+    [
+        format!(
+            "/* Input shaper impulse table written by cableride {} (`cableride shaper ... --export c`).",
+            env!("CARGO_PKG_VERSION")
+        ),
+        format!(" * kind: {}", d.label),
+        format!(
+            " * designed for: {designed_for}, damping ratio zeta = {damping:?}, V_tol = {vtol:?}"
+        ),
+        " * (V_tol applies to the EI family, si and recommend; other kinds ignore it)".into(),
+        format!(" * duration: {:?} s", d.shaper.duration()),
+        " * Shaped command: u_shaped(t) = sum_i amplitudes[i] * u(t - times_s[i]).".into(),
+        " */".into(),
+        "#ifndef CABLERIDE_SHAPER_H".into(),
+        "#define CABLERIDE_SHAPER_H".into(),
+        String::new(),
+        format!("#define CABLERIDE_SHAPER_IMPULSE_COUNT {count}"),
+        String::new(),
+        "/* Number of impulses. */".into(),
+        format!("static const unsigned int cableride_shaper_impulse_count = {count};"),
+        String::new(),
+        "/* Impulse times, s (the first at 0, non-decreasing). */".into(),
+        format!("static const double cableride_shaper_times_s[{count}] = {{"),
+        list(imp.iter().map(|i| i.time_s).collect()),
+        "};".into(),
+        String::new(),
+        "/* Impulse amplitudes (dimensionless, summing to 1). */".into(),
+        format!("static const double cableride_shaper_amplitudes[{count}] = {{"),
+        list(imp.iter().map(|i| i.amplitude).collect()),
+        "};".into(),
+        String::new(),
+        "#endif /* CABLERIDE_SHAPER_H */".into(),
+    ]
+    .join("\n")
+        + "\n"
 }
 
 fn shaper_json(d: &Designed, damping: f64) -> Value {

@@ -79,8 +79,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         Some(path) => {
             let text = crate::args::read_input_text(path, "scenario")?;
             // One line: the file, then the key, value, line and reason (issue 13, item 10).
-            Scenario::from_toml_str(&text)
-                .map_err(|e| anyhow::anyhow!("in scenario {}: {e}", path.display()))?
+            let mut scenario = Scenario::from_toml_str(&text)
+                .map_err(|e| anyhow::anyhow!("in scenario {}: {e}", path.display()))?;
+            scenario.relative_to(path.parent().unwrap_or(Path::new("")));
+            scenario
         }
         None => Scenario::default(),
     };

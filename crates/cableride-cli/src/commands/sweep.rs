@@ -209,8 +209,10 @@ fn fingerprint(resolved: &Scenario, sweep: &Sweep<Scenario>) -> anyhow::Result<S
 pub fn read_sweep_file(path: &Path) -> anyhow::Result<(Scenario, Vec<Axis>)> {
     let text = crate::args::read_input_text(path, "sweep file")?;
     // One line: the file, then the key, value, line and reason (issue 13, item 10).
-    let file = SweepFile::from_toml_str(&text)
+    let mut file = SweepFile::from_toml_str(&text)
         .map_err(|e| anyhow::anyhow!("in sweep file {}: {e}", path.display()))?;
+    file.scenario
+        .relative_to(path.parent().unwrap_or(Path::new("")));
     Ok((file.scenario, file.axes))
 }
 

@@ -230,6 +230,20 @@ impl Scenario {
         Ok(())
     }
 
+    /// Joins the relative paths of the scenario (`shaper.from_file`) to `dir`, the directory
+    /// of the scenario file they were written in, so a scenario file and the shaper file
+    /// beside it work from any working directory. Absolute paths are kept. Paths given later
+    /// with [`Scenario::set`] (the CLI's `--set`) are not touched: they are relative to the
+    /// working directory, as command-line paths are.
+    pub fn relative_to(&mut self, dir: &std::path::Path) {
+        if let Some(path) = &self.shaper.from_file
+            && std::path::Path::new(path).is_relative()
+            && !dir.as_os_str().is_empty()
+        {
+            self.shaper.from_file = Some(dir.join(path).to_string_lossy().into_owned());
+        }
+    }
+
     /// Applies `key=value` assignments in order (the CLI's `--set`).
     pub fn apply_overrides<'a>(
         &mut self,

@@ -28,7 +28,8 @@
 //!                  # direction, start_time
 //! [counterweight]  # transition, initial_l_act, transition_start_time, max_velocity,
 //!                  # max_acceleration, lowering, lowering_delay, final_l_act, shaped
-//! [shaper]         # kind ("none" or a shaper), frequency_hz, damping, v_tol, compare_unshaped
+//! [shaper]         # kind ("none", a shaper, "si" or "custom"), frequency_hz, damping, v_tol,
+//!                  # compare_unshaped, band_hz (si), impulses or from_file (custom)
 //! [solver]         # method, relative_tolerance, absolute_tolerance, fixed_step, max_steps,
 //!                  # residual_window_periods, sample_interval
 //! ```
@@ -43,7 +44,7 @@ pub use resolve::design_shaper;
 pub use ride_sweep::{RideRecord, RideSweep};
 pub use sections::{
     CableKind, CableSection, CommandSection, CounterweightSection, PlacementKind, Scenario,
-    ShaperChoice, ShaperSection, SolverMethod, SolverSection, TABLE7_CABLE_LENGTH,
+    ShaperChoice, ShaperName, ShaperSection, SolverMethod, SolverSection, TABLE7_CABLE_LENGTH,
     TABLE7_CABLE_SAG, shaper_kind_names,
 };
 pub use sweep_file::{AxisSpec, AxisSpecValue, SweepFile};
@@ -54,7 +55,7 @@ use crate::robot::{
     Ride, RobotParameters, RunMetrics, SimulationOptions, TimeSeries, TravelPath, linear_residual,
     simulate_ride,
 };
-use cableride_shaping::{Command, Mode, Shaper, ShaperKind};
+use cableride_shaping::{Command, Mode, Shaper};
 
 impl Scenario {
     /// Checks every key and builds the validated scenario.
@@ -81,7 +82,7 @@ pub struct ResolvedScenario {
     /// The unshaped ride command (absolute time).
     pub command: Command,
     /// The shaper and its kind, if `shaper.kind` is not `none`.
-    pub shaper: Option<(ShaperKind, Shaper)>,
+    pub shaper: Option<(ShaperName, Shaper)>,
     /// Design mode of the shaper (frequency Hz, damping).
     pub shaper_mode: Mode,
     /// Run the unshaped command as well.
@@ -105,7 +106,7 @@ pub struct ResolvedScenario {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Run {
     /// The shaper of this run's command (`None` for the unshaped command).
-    pub shaper: Option<ShaperKind>,
+    pub shaper: Option<ShaperName>,
     /// The metrics (rad, s). For `solver.method = "linear"` they come from the closed form
     /// and the window cross-checks are NaN.
     pub metrics: RunMetrics,
@@ -124,7 +125,7 @@ pub struct Run {
 impl Run {
     /// The shaper's name as `shaper.kind` spells it, `none` for the unshaped command.
     pub fn shaper_name(&self) -> &'static str {
-        self.shaper.map_or("none", ShaperKind::name)
+        self.shaper.map_or("none", ShaperName::name)
     }
 }
 
@@ -246,7 +247,7 @@ impl ResolvedScenario {
         }
     }
 
-    fn run(&self, shaper: Option<ShaperKind>, ride: &Ride) -> Result<Run, Error> {
+    fn run(&self, shaper: Option<ShaperName>, ride: &Ride) -> Result<Run, Error> {
         let (lin_peak, lin_res) = linear_residual(ride);
         let time_penalty = ride.command_duration() - self.command.end_time()
             + self.command.steps().first().map_or(0.0, |s| s.time_s);

@@ -5,8 +5,8 @@
 
 use super::{
     CableKind, CableSection, CommandSection, CounterweightSection, PlacementKind, ResolvedScenario,
-    Scenario, ShaperChoice, ShaperSection, SolverMethod, SolverSection, TABLE7_CABLE_LENGTH,
-    TABLE7_CABLE_SAG,
+    Scenario, ShaperChoice, ShaperName, ShaperSection, SolverMethod, SolverSection,
+    TABLE7_CABLE_LENGTH, TABLE7_CABLE_SAG,
 };
 use crate::cable::Catenary;
 use crate::error::{
@@ -17,7 +17,10 @@ use crate::ode;
 use crate::robot::{
     PathModel, Placement, RobotParameters, SimulationOptions, StraightPath, TravelPath,
 };
-use cableride_shaping::{AccelerationStep, Command, Mode, Shaper, ShaperKind, ShapingError};
+use cableride_shaping::shaper::AMPLITUDE_SUM_TOLERANCE;
+use cableride_shaping::{
+    AccelerationStep, Command, Impulse, Mode, Shaper, ShaperKind, ShapingError,
+};
 
 /// A shaping error at the scenario edge: a parameter out of range gets the key prefix (e.g.
 /// `shaper.`), a failed design stays the typed shaping error.
@@ -321,20 +324,42 @@ fn resolve_counterweight(
 pub(crate) struct ShaperPlan {
     /// Design mode (frequency Hz, damping).
     pub mode: Mode,
-    /// The kind and the designed shaper, unless `shaper.kind = "none"`.
-    pub shaper: Option<(ShaperKind, Shaper)>,
+    /// The name and the designed shaper, unless `shaper.kind = "none"`.
+    pub shaper: Option<(ShaperName, Shaper)>,
 }
 
 /// `[shaper]`: the design mode (defaults from the robot) and the shaper. Fills the frequency
-/// and damping used into `filled`.
+/// and damping used into `filled`. A key given is used or refused, never ignored:
+/// `band_hz` only with `si`, `impulses` and `from_file` only with `custom` (exactly one), and
+/// `frequency_hz` not with `si` (its band sets the design; the mode reported is the band's
+/// geometric centre).
 fn resolve_shaper(
     sh: &ShaperSection,
     robot: &RobotParameters,
     filled: &mut ShaperSection,
 ) -> Result<ShaperPlan, Error> {
-    let frequency_hz = sh
-        .frequency_hz
-        .unwrap_or_else(|| robot.natural_frequency_hz(robot.l_act));
+    let choice = sh.kind()?;
+    check_shaper_keys(sh, choice)?;
+    let band = match (choice, sh.band_hz) {
+        (ShaperChoice::Si, Some([lo, hi])) => {
+            cableride_shaping::analysis::validate_band(lo, hi)
+                .map_err(|e| band_error(e, lo, hi))?;
+            Some((lo, hi))
+        }
+        (ShaperChoice::Si, None) => {
+            return Err(Error::MissingKey {
+                key: "shaper.band_hz".into(),
+                reason: "shaper.kind = \"si\" needs the band [lo, hi] it covers, Hz",
+            });
+        }
+        _ => None,
+    };
+    let frequency_hz = match band {
+        Some((lo, hi)) => (lo * hi).sqrt(),
+        None => sh
+            .frequency_hz
+            .unwrap_or_else(|| robot.natural_frequency_hz(robot.l_act)),
+    };
     let damping = sh.damping.unwrap_or(robot.damping_ratio);
     let mode = Mode::new(frequency_hz, damping).map_err(|e| match e {
         // A frequency the user did not give is the robot's: name the robot value that moved it.
@@ -342,19 +367,230 @@ fn resolve_shaper(
             name: "frequency_hz",
             allowed,
             ..
-        } if sh.frequency_hz.is_none() => derived_frequency_error(robot, frequency_hz, allowed),
+        } if sh.frequency_hz.is_none() && band.is_none() => {
+            derived_frequency_error(robot, frequency_hz, allowed)
+        }
         other => shaping_error(other, "shaper."),
     })?;
     if !(sh.v_tol.is_finite() && sh.v_tol > 0.0 && sh.v_tol < 1.0) {
         return Err(ParameterError::new("shaper.v_tol", sh.v_tol, "", "(0, 1)").into());
     }
-    filled.frequency_hz = Some(frequency_hz);
+    if band.is_none() {
+        filled.frequency_hz = Some(frequency_hz);
+    }
     filled.damping = Some(damping);
-    let shaper = match sh.kind()? {
+    let shaper = match choice {
         ShaperChoice::None => None,
-        ShaperChoice::Shaper(kind) => Some((kind, design_shaper(kind, mode, sh.v_tol)?)),
+        ShaperChoice::Shaper(kind) => Some((
+            ShaperName::Standard(kind),
+            design_shaper(kind, mode, sh.v_tol)?,
+        )),
+        ShaperChoice::Si => {
+            let (lo, hi) = band.expect("si has a band here");
+            let shaper =
+                Shaper::si(lo, hi, damping, sh.v_tol).map_err(|e| shaping_error(e, "shaper."))?;
+            Some((ShaperName::Si, shaper))
+        }
+        ShaperChoice::Custom => {
+            let pairs = match (&sh.impulses, &sh.from_file) {
+                (Some(pairs), None) => pairs.clone(),
+                (None, Some(path)) => read_shaper_file(path)?,
+                _ => unreachable!("check_shaper_keys allows exactly one impulse source"),
+            };
+            Some((
+                ShaperName::Custom,
+                custom_shaper(&pairs, sh.from_file.is_some())?,
+            ))
+        }
     };
     Ok(ShaperPlan { mode, shaper })
+}
+
+/// Refuses shaper keys the kind does not use (a value given is used or refused).
+fn check_shaper_keys(sh: &ShaperSection, choice: ShaperChoice) -> Result<(), Error> {
+    let refuse = |key: &str, value: String, reason: &str| {
+        Err(Error::InvalidValue {
+            key: key.into(),
+            value,
+            reason: reason.into(),
+        })
+    };
+    let is_si = choice == ShaperChoice::Si;
+    let is_custom = choice == ShaperChoice::Custom;
+    if let Some([lo, hi]) = sh.band_hz
+        && !is_si
+    {
+        return refuse(
+            "shaper.band_hz",
+            format!("[{}, {}]", format_value(lo), format_value(hi)),
+            "used by shaper.kind = \"si\" only (remove it or set the kind)",
+        );
+    }
+    if is_si && let Some(f) = sh.frequency_hz {
+        return refuse(
+            "shaper.frequency_hz",
+            format_value(f),
+            "not used by shaper.kind = \"si\": shaper.band_hz sets its design",
+        );
+    }
+    if !is_custom {
+        if let Some(pairs) = &sh.impulses {
+            return refuse(
+                "shaper.impulses",
+                format!("{} impulses", pairs.len()),
+                "used by shaper.kind = \"custom\" only (remove it or set the kind)",
+            );
+        }
+        if let Some(path) = &sh.from_file {
+            return refuse(
+                "shaper.from_file",
+                format!("\"{path}\""),
+                "used by shaper.kind = \"custom\" only (remove it or set the kind)",
+            );
+        }
+    }
+    if is_custom {
+        match (&sh.impulses, &sh.from_file) {
+            (Some(_), Some(path)) => {
+                return refuse(
+                    "shaper.from_file",
+                    format!("\"{path}\""),
+                    "give shaper.impulses or shaper.from_file, not both",
+                );
+            }
+            (None, None) => {
+                return Err(Error::MissingKey {
+                    key: "shaper.impulses".into(),
+                    reason: "shaper.kind = \"custom\" needs shaper.impulses = [[t, A], …] or \
+                             shaper.from_file = \"PATH\"",
+                });
+            }
+            _ => {}
+        }
+    }
+    Ok(())
+}
+
+/// A band error named at `shaper.band_hz`.
+fn band_error(e: ShapingError, lo: f64, hi: f64) -> Error {
+    match e {
+        ShapingError::OutOfRange {
+            name,
+            value,
+            unit,
+            allowed,
+        } => {
+            let edge = if name == "band_low_hz" { "lo" } else { "hi" };
+            ParameterError::new(format!("shaper.band_hz {edge}"), value, unit, allowed).into()
+        }
+        _ => Error::InvalidValue {
+            key: "shaper.band_hz".into(),
+            value: format!("[{}, {}]", format_value(lo), format_value(hi)),
+            reason: "the lower edge must be below the upper edge".into(),
+        },
+    }
+}
+
+/// Largest impulse count of a custom shaper (a controller's table; the SI convolutions stay
+/// within 256).
+pub const MAX_CUSTOM_IMPULSES: usize = 1024;
+
+/// A custom shaper from `[t, A]` pairs, each checked with its index: times finite, the first
+/// at 0 s, non-decreasing; amplitudes finite and summing to 1 within
+/// [`AMPLITUDE_SUM_TOLERANCE`].
+fn custom_shaper(pairs: &[[f64; 2]], from_file: bool) -> Result<Shaper, Error> {
+    let key = if from_file {
+        "shaper.from_file"
+    } else {
+        "shaper.impulses"
+    };
+    if pairs.is_empty() || pairs.len() > MAX_CUSTOM_IMPULSES {
+        return Err(ParameterError::new(
+            format!("{key} impulse count"),
+            pairs.len() as f64,
+            "",
+            format!("[1, {MAX_CUSTOM_IMPULSES}]"),
+        )
+        .into());
+    }
+    let mut previous = 0.0;
+    for (i, [t, a]) in pairs.iter().copied().enumerate() {
+        let allowed = if i == 0 {
+            "{0} (the first impulse is at 0 s)".to_string()
+        } else {
+            format!("[{}, ∞) (times non-decreasing)", format_value(previous))
+        };
+        if !t.is_finite() || (i == 0 && t != 0.0) || t < previous {
+            return Err(ParameterError::new(format!("{key}[{i}] time"), t, "s", allowed).into());
+        }
+        if !a.is_finite() {
+            return Err(ParameterError::new(
+                format!("{key}[{i}] amplitude"),
+                a,
+                "",
+                "finite values",
+            )
+            .into());
+        }
+        previous = t;
+    }
+    let sum: f64 = pairs.iter().map(|p| p[1]).sum();
+    if (sum - 1.0).abs() > AMPLITUDE_SUM_TOLERANCE {
+        return Err(ParameterError::new(
+            format!("{key} amplitude sum"),
+            sum,
+            "",
+            format!(
+                "[1 − {0}, 1 + {0}] (amplitudes sum to 1)",
+                format_value(AMPLITUDE_SUM_TOLERANCE)
+            ),
+        )
+        .into());
+    }
+    let impulses = pairs
+        .iter()
+        .map(|&[time_s, amplitude]| Impulse { time_s, amplitude })
+        .collect();
+    Shaper::from_impulses(impulses).map_err(|e| shaping_error(e, "shaper."))
+}
+
+/// The `[t, A]` pairs of the JSON `cableride shaper … --json` writes: one object with
+/// `impulses: [{time_s, amplitude}, …]`, or an array holding exactly one such object.
+fn read_shaper_file(path: &str) -> Result<Vec<[f64; 2]>, Error> {
+    let fail = |reason: String| Error::ShaperFile {
+        path: path.to_string(),
+        reason,
+    };
+    let text = std::fs::read_to_string(path).map_err(|e| fail(e.to_string()))?;
+    let value: serde_json::Value =
+        serde_json::from_str(&text).map_err(|e| fail(format!("not JSON: {e}")))?;
+    let object = match &value {
+        serde_json::Value::Array(items) if items.len() == 1 => &items[0],
+        serde_json::Value::Array(items) => {
+            return Err(fail(format!(
+                "holds {} shapers; give a file with one (`cableride shaper KIND … --json`)",
+                items.len()
+            )));
+        }
+        other => other,
+    };
+    let Some(impulses) = object.get("impulses").and_then(serde_json::Value::as_array) else {
+        return Err(fail(
+            "has no \"impulses\" array (expected the JSON of `cableride shaper … --json`)".into(),
+        ));
+    };
+    impulses
+        .iter()
+        .enumerate()
+        .map(|(i, item)| {
+            let field = |name: &str| {
+                item.get(name)
+                    .and_then(serde_json::Value::as_f64)
+                    .ok_or_else(|| fail(format!("impulse {i} has no number \"{name}\"")))
+            };
+            Ok([field("time_s")?, field("amplitude")?])
+        })
+        .collect()
 }
 
 /// The error for a natural frequency (derived from `[robot]`, `shaper.frequency_hz` not given)
@@ -409,12 +645,25 @@ fn shaped_counterweight(
     if !cw.shaped {
         return Ok(None);
     }
-    let Some((kind, _)) = &shaper.shaper else {
-        return Err(Error::InvalidValue {
-            key: "counterweight.shaped".into(),
-            value: "true".into(),
-            reason: "needs a shaper: set shaper.kind to a shaper, not none".into(),
-        });
+    let kind = match &shaper.shaper {
+        Some((ShaperName::Standard(kind), _)) => kind,
+        Some((name, _)) => {
+            return Err(Error::InvalidValue {
+                key: "counterweight.shaped".into(),
+                value: "true".into(),
+                reason: format!(
+                    "needs a standard shaper kind designed per configuration, not shaper.kind = \"{}\"",
+                    name.name()
+                ),
+            });
+        }
+        None => {
+            return Err(Error::InvalidValue {
+                key: "counterweight.shaped".into(),
+                value: "true".into(),
+                reason: "needs a shaper: set shaper.kind to a shaper, not none".into(),
+            });
+        }
     };
     let damping = shaper.mode.damping();
     let design = |l_act: f64| {

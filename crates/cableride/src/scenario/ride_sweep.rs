@@ -11,7 +11,7 @@ use crate::sweep::{Cell, SweepModel};
 #[derive(Debug, Clone, PartialEq)]
 pub struct RideRecord {
     /// The run's shaper (`None`: the unshaped command).
-    pub shaper: Option<cableride_shaping::ShaperKind>,
+    pub shaper: Option<super::ShaperName>,
     /// Linearised natural frequency at the riding l_act, Hz.
     pub natural_frequency_hz: f64,
     /// Duration of the ride command, s.
@@ -88,7 +88,7 @@ impl SweepModel for RideSweep {
 
     fn cells(&self, r: &RideRecord) -> Vec<Cell> {
         vec![
-            Cell::Text(r.shaper.map_or("none", |k| k.name()).to_owned()),
+            Cell::Text(r.shaper.map_or("none", super::ShaperName::name).to_owned()),
             Cell::Number(r.natural_frequency_hz),
             Cell::Number(r.command_duration),
             Cell::Number(r.time_penalty),

@@ -140,8 +140,8 @@ impl Default for CounterweightSection {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct ShaperSection {
-    /// `none` or a shaper name (see [`shaper_kind_names`]: zv, zvd, zvdd, zvddd, mzv, ei, ei2,
-    /// ei3, umzv).
+    /// `none`, a shaper name (see [`shaper_kind_names`]: zv, zvd, zvdd, zvddd, mzv, ei, ei2,
+    /// ei3, umzv), `si` (designed for `band_hz`) or `custom` (`impulses` or `from_file`).
     pub kind: String,
     /// Design frequency, Hz (default: the robot's linearised frequency at `robot.l_act`).
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -149,10 +149,23 @@ pub struct ShaperSection {
     /// Design damping ratio (default: `robot.damping_ratio`), [0, 1).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub damping: Option<f64>,
-    /// Vibration tolerance of EI-type shapers, (0, 1).
+    /// Vibration tolerance of EI-type and SI shapers, (0, 1).
     pub v_tol: f64,
     /// Also run the unshaped command for comparison.
     pub compare_unshaped: bool,
+    /// Frequency band `[lo, hi]` of an `si` shaper, Hz (0 < lo < hi).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub band_hz: Option<[f64; 2]>,
+    /// Impulses `[[t, A], …]` of a `custom` shaper: times in s, finite, the first at 0,
+    /// non-decreasing; amplitudes summing to 1 within
+    /// [`AMPLITUDE_SUM_TOLERANCE`](cableride_shaping::shaper::AMPLITUDE_SUM_TOLERANCE).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub impulses: Option<Vec<[f64; 2]>>,
+    /// The impulses of a `custom` shaper from a file: the JSON `cableride shaper … --json`
+    /// writes (`{"impulses": [{"time_s": …, "amplitude": …}, …], …}`). A relative path in a
+    /// scenario file is relative to that file's directory ([`Scenario::relative_to`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub from_file: Option<String>,
 }
 
 impl Default for ShaperSection {
@@ -163,6 +176,9 @@ impl Default for ShaperSection {
             damping: None,
             v_tol: 0.05,
             compare_unshaped: true,
+            band_hz: None,
+            impulses: None,
+            from_file: None,
         }
     }
 }
@@ -240,18 +256,46 @@ pub struct Scenario {
 
 /// Shaper names accepted by `shaper.kind` besides `none` (those of [`ShaperKind`]).
 pub fn shaper_kind_names() -> String {
-    ShaperKind::ALL
+    let mut names: Vec<&str> = ShaperKind::ALL
         .map(cableride_shaping::ShaperKind::name)
-        .join(", ")
+        .to_vec();
+    names.extend(["si", "custom"]);
+    names.join(", ")
 }
 
-/// `shaper.kind` parsed: no shaper, or one of the shaping crate's kinds.
+/// `shaper.kind` parsed: no shaper, one of the shaping crate's kinds, SI or custom.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ShaperChoice {
     /// `none`: the unshaped command only.
     None,
     /// A shaper of this kind.
     Shaper(ShaperKind),
+    /// `si`: a specified-insensitivity shaper designed for `shaper.band_hz`.
+    Si,
+    /// `custom`: the impulses of `shaper.impulses` or `shaper.from_file`.
+    Custom,
+}
+
+/// The name of a run's shaper: a standard kind, `si` or `custom`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ShaperName {
+    /// A standard kind of the shaping crate.
+    Standard(ShaperKind),
+    /// A specified-insensitivity design (`shaper.kind = "si"`).
+    Si,
+    /// Impulses given by the user (`shaper.kind = "custom"`).
+    Custom,
+}
+
+impl ShaperName {
+    /// The name as `shaper.kind` spells it.
+    pub fn name(self) -> &'static str {
+        match self {
+            ShaperName::Standard(kind) => kind.name(),
+            ShaperName::Si => "si",
+            ShaperName::Custom => "custom",
+        }
+    }
 }
 
 impl ShaperSection {
@@ -261,8 +305,11 @@ impl ShaperSection {
     /// [`Error::UnknownShaper`] naming the value and the accepted names.
     pub fn kind(&self) -> Result<ShaperChoice, Error> {
         let lower = self.kind.trim().to_ascii_lowercase();
-        if lower == "none" {
-            return Ok(ShaperChoice::None);
+        match lower.as_str() {
+            "none" => return Ok(ShaperChoice::None),
+            "si" => return Ok(ShaperChoice::Si),
+            "custom" => return Ok(ShaperChoice::Custom),
+            _ => {}
         }
         lower
             .parse::<ShaperKind>()

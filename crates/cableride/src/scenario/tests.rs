@@ -2,6 +2,7 @@
 
 use super::*;
 use crate::robot::{Direction, PathModel};
+use cableride_shaping::ShaperKind;
 
 fn linear() -> Scenario {
     let mut s = Scenario::default();
@@ -27,7 +28,10 @@ fn default_is_table7() {
     }
     assert!((r.start - (274.0 - 3.0)).abs() < 1e-9);
     assert!((r.shaper_mode.frequency_hz() - 0.4747).abs() < 1e-4);
-    assert_eq!(r.shaper.as_ref().unwrap().0, ShaperKind::Zv);
+    assert_eq!(
+        r.shaper.as_ref().unwrap().0,
+        ShaperName::Standard(ShaperKind::Zv)
+    );
     assert!((r.command.end_time() - 10.3).abs() < 1e-12);
 }
 
@@ -237,7 +241,7 @@ fn every_shaper_kind_cancels_the_linear_residual() {
         let mut s = linear();
         s.set("shaper.kind", kind.name()).unwrap();
         let r = simulate(&s).unwrap();
-        assert_eq!(r.runs[1].shaper, Some(kind));
+        assert_eq!(r.runs[1].shaper, Some(ShaperName::Standard(kind)));
         let ratio = r.runs[1].metrics.residual_amplitude / r.runs[0].metrics.residual_amplitude;
         let bound = if kind.uses_vtol() { 0.05 + 1e-9 } else { 1e-9 };
         assert!(ratio <= bound, "{kind}: {ratio}");
@@ -517,4 +521,71 @@ fn library_errors_name_parameters_and_scenarios_name_keys() {
         matches!(&e, Error::Parameter(p) if p.name == "command.distance"),
         "{e:?}"
     );
+}
+
+#[test]
+fn an_si_shaper_rides_and_keeps_the_linear_residual_under_v_tol_across_its_band() {
+    // SI over [0.40, 0.55] Hz at V_tol = 0.05 (Singhose et al. 1996): on the linear model the
+    // shaped residual relative to the unshaped one is the shaper's V at the robot's frequency
+    // (physics.md §6), so it must stay ≤ V_tol (+1e-9) for robots anywhere in the band. The
+    // robot's frequency is moved through the band by robot.l_act (0.4747 Hz at Table 7).
+    for l_act in [0.6, 0.75, 0.9] {
+        let mut s = linear();
+        s.set("robot.l_act", &l_act.to_string()).unwrap();
+        s.set("shaper.kind", "si").unwrap();
+        s.set("shaper.band_hz", "[0.40, 0.55]").unwrap();
+        let r = simulate(&s).unwrap();
+        assert!((0.40..=0.55).contains(&r.natural_frequency_hz), "{l_act}");
+        assert_eq!(r.runs[1].shaper, Some(ShaperName::Si));
+        assert_eq!(r.runs[1].shaper_name(), "si");
+        let ratio = r.runs[1].metrics.residual_amplitude / r.runs[0].metrics.residual_amplitude;
+        assert!(ratio <= 0.05 + 1e-9, "l_act {l_act}: {ratio}");
+    }
+}
+
+#[test]
+fn from_file_paths_are_relative_to_the_scenario_file() {
+    let mut s = Scenario::from_toml_str("[shaper]\nkind = \"custom\"\nfrom_file = \"a/zv.json\"\n")
+        .unwrap();
+    s.relative_to(std::path::Path::new("/data/rides"));
+    assert_eq!(s.shaper.from_file.as_deref(), Some("/data/rides/a/zv.json"));
+    s.shaper.from_file = Some("/abs/zv.json".into());
+    s.relative_to(std::path::Path::new("/data/rides"));
+    assert_eq!(s.shaper.from_file.as_deref(), Some("/abs/zv.json"));
+}
+
+#[test]
+fn a_custom_shaper_from_a_json_file_equals_its_impulses_given_inline() {
+    // The file holds what `cableride shaper zv --frequency-hz 0.5 --json` prints (impulses at
+    // 0 and 1/(2 · 0.5) = 1 s, amplitudes 0.5: physics.md §6); the same impulses inline must
+    // give the same ride, bit for bit.
+    let dir = std::env::temp_dir().join(format!("cableride-from-file-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(
+        dir.join("zv.json"),
+        r#"{"kind": "zv", "frequency_hz": 0.5, "damping": 0.0, "duration_s": 1.0,
+            "impulses": [{"time_s": 0.0, "amplitude": 0.5}, {"time_s": 1.0, "amplitude": 0.5}]}"#,
+    )
+    .unwrap();
+    let mut file =
+        Scenario::from_toml_str("[shaper]\nkind = \"custom\"\nfrom_file = \"zv.json\"\n").unwrap();
+    file.relative_to(&dir);
+    file.set("solver.method", "linear").unwrap();
+    let mut inline = linear();
+    inline.set("shaper.kind", "custom").unwrap();
+    inline
+        .set("shaper.impulses", "[[0, 0.5], [1, 0.5]]")
+        .unwrap();
+    let a = simulate(&file).unwrap();
+    let b = simulate(&inline).unwrap();
+    std::fs::remove_dir_all(&dir).unwrap();
+    // (The closed form's window cross-checks are NaN, so compare the numbers, not the runs.)
+    for (x, y) in a.runs.iter().zip(&b.runs) {
+        assert_eq!(
+            x.metrics.residual_amplitude.to_bits(),
+            y.metrics.residual_amplitude.to_bits()
+        );
+        assert_eq!(x.time_penalty.to_bits(), y.time_penalty.to_bits());
+    }
+    assert_eq!(a.runs[1].shaper, Some(ShaperName::Custom));
 }
