@@ -304,3 +304,124 @@ fn fnv1a64_matches_its_published_test_vectors() {
     assert_eq!(fnv1a64(b"a"), 0xaf63_dc4c_8601_ec8c);
     assert_eq!(fnv1a64(b"foobar"), 0x8594_4171_f739_67e8);
 }
+
+/// The decimal literals `from, from + step, …` of an axis, written out as text: the
+/// reference for the axis columns (issue 14, item 6). `cents` are the values × 100.
+fn decimal_literals(cents: std::ops::RangeInclusive<i32>) -> Vec<String> {
+    cents
+        .map(|c| {
+            let sign = if c < 0 { "-" } else { "" };
+            let (whole, frac) = (c.abs() / 100, c.abs() % 100);
+            let text = format!("{sign}{whole}.{frac:02}");
+            // As Rust's shortest form writes the same number: 0.30 → 0.3, 2.00 → 2.0.
+            let trimmed = text.trim_end_matches('0');
+            if trimmed.ends_with('.') {
+                format!("{trimmed}0")
+            } else {
+                trimmed.to_string()
+            }
+        })
+        .collect()
+}
+
+/// The distinct values of column `name` of a CSV text, in order of first appearance.
+fn column_values(csv: &str, name: &str) -> Vec<String> {
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let j = header.iter().position(|h| *h == name).unwrap();
+    let mut seen = Vec::new();
+    for line in lines {
+        let cell = line.split(',').nth(j).unwrap().to_string();
+        if !seen.contains(&cell) {
+            seen.push(cell);
+        }
+    }
+    seen
+}
+
+#[test]
+fn sweep_and_reproduction_axis_values_are_the_decimals_of_their_definitions() {
+    // Reference: the decimal literals themselves (0.33, not 0.32999999999999996), so that
+    // `df[df["command.max_velocity"] == 0.33]` finds its rows. Each literal is also checked to
+    // name the same double as Rust's parse of it, i.e. the CSV text is the exact decimal.
+    let out = tempfile::tempdir().unwrap();
+    let table = out.path().join("decimals");
+    run(&substitute(
+        &[
+            "sweep",
+            "--set",
+            "solver.method=linear",
+            "--axis",
+            "command.max_velocity=0.3:0.6:0.01",
+            "--axis",
+            "command.distance=2:2.1:0.05",
+            "--out",
+            table.to_str().unwrap(),
+        ],
+        out.path(),
+    ));
+    let csv = std::fs::read_to_string(table.join("sweep.csv")).unwrap();
+    let v = column_values(&csv, "command.max_velocity");
+    assert_eq!(v, decimal_literals(30..=60));
+    assert!(v.contains(&"0.33".to_string()));
+    assert_eq!(
+        column_values(&csv, "command.distance"),
+        ["2.0", "2.05", "2.1"]
+    );
+    for text in &v {
+        assert_eq!(format!("{:?}", text.parse::<f64>().unwrap()), *text);
+    }
+    // The reproduction's axis columns: Fig. 65's grid (distance 2–3.5 m by 0.01, speed
+    // 0.3–0.6 m/s by 0.01), the cable frequency grid x/L = 0.2–0.8 by 0.01 (Fig. 22) and the
+    // frequency-error grid −0.2–0.2 by 0.01.
+    let dir = out.path().join("reproduction");
+    run(&substitute(
+        &[
+            "reproduce",
+            "--only",
+            "fig65",
+            "--out",
+            dir.to_str().unwrap(),
+        ],
+        out.path(),
+    ));
+    let fig65 = std::fs::read_to_string(dir.join("fig65.csv")).unwrap();
+    assert_eq!(
+        column_values(&fig65, "distance_m"),
+        decimal_literals(200..=350)
+    );
+    assert_eq!(
+        column_values(&fig65, "max_velocity_m_per_s"),
+        decimal_literals(30..=60)
+    );
+    run(&substitute(
+        &[
+            "reproduce",
+            "--only",
+            "fig22",
+            "--out",
+            dir.to_str().unwrap(),
+        ],
+        out.path(),
+    ));
+    let fig22 = std::fs::read_to_string(dir.join("fig22.csv")).unwrap();
+    assert_eq!(
+        column_values(&fig22, "x_over_span"),
+        decimal_literals(20..=80)
+    );
+    run(&substitute(
+        &[
+            "reproduce",
+            "--only",
+            "frequency-error",
+            "--out",
+            dir.to_str().unwrap(),
+        ],
+        out.path(),
+    ));
+    let errors = std::fs::read_to_string(dir.join("frequency-error.csv")).unwrap();
+    assert_eq!(
+        column_values(&errors, "frequency_error"),
+        decimal_literals(-20..=20)
+    );
+}

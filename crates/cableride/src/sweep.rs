@@ -87,8 +87,9 @@ impl Axis {
         if count > MAX_AXIS_VALUES as f64 {
             return Err(empty(key, EmptyAxis::TooManyValues { count }));
         }
-        let values = (0..count as usize)
-            .map(|i| AxisValue::Number(from + i as f64 * step))
+        let values = decimal_grid(from, step, count as usize)
+            .into_iter()
+            .map(AxisValue::Number)
             .collect();
         Self::values(key, values)
     }
@@ -101,21 +102,28 @@ impl Axis {
         if !ok {
             return Err(empty(key, EmptyAxis::BadPoints { points }));
         }
-        let values = (0..points)
+        let raw: Vec<f64> = (0..points)
             .map(|i| {
                 let t = if points == 1 {
                     0.0
                 } else {
                     i as f64 / (points - 1) as f64
                 };
-                AxisValue::Number(if i + 1 == points {
+                if i + 1 == points {
                     to
                 } else {
                     from + t * (to - from)
-                })
+                }
             })
             .collect();
-        Self::values(key, values)
+        // The spacing (to − from)/(points − 1) may need a few more decimals than the ends
+        // (0:1 in 5 points: 0.25); one that is no short decimal (1/3) leaves the values as
+        // computed.
+        let ends = written_decimals(from).max(written_decimals(to));
+        let values = (ends..=(ends + 6).min(MAX_GRID_DECIMALS))
+            .find_map(|d| rounded_if_round_off(&raw, d))
+            .unwrap_or(raw);
+        Self::values(key, values.into_iter().map(AxisValue::Number).collect())
     }
 
     /// The values as numbers, if every value is a number.
@@ -175,6 +183,46 @@ impl Axis {
             }),
         }
     }
+}
+
+/// Most decimals an axis value is rounded to (beyond ~15 significant digits a decimal no
+/// longer names one double).
+const MAX_GRID_DECIMALS: usize = 15;
+
+/// Decimals of `x` as Rust writes it shortest (`0.01` → 2, `3` → 0, `1e-20` → 20).
+fn written_decimals(x: f64) -> usize {
+    let text = format!("{}", x.abs());
+    text.split_once('.').map_or(0, |(_, frac)| frac.len())
+}
+
+/// `values` rounded to `decimals` decimals, if that moves none of them by more than f64
+/// round-off (8 ulp of the largest magnitude): the rounding removes the error of computing
+/// `from + i·step`, never changes a value.
+fn rounded_if_round_off(values: &[f64], decimals: usize) -> Option<Vec<f64>> {
+    let scale = values.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    let tolerance = 8.0 * f64::EPSILON * scale.max(f64::MIN_POSITIVE);
+    values
+        .iter()
+        .map(|&v| {
+            // `+ 0.0` turns a rounded −0 (from −1e-17) into 0.
+            let r = format!("{v:.decimals$}").parse::<f64>().ok()? + 0.0;
+            ((r - v).abs() <= tolerance).then_some(r)
+        })
+        .collect()
+}
+
+/// `count` values `from + i·step` (i = 0, 1, …), each the double nearest to the exact decimal
+/// the definition implies: computed as from + i·step, then rounded to the decimals `from` and
+/// `step` are written with (0.3 + 3 × 0.01 gives 0.33, not 0.32999999999999996), so a filter
+/// `df[df[key] == 0.33]` finds its rows. Definitions written with more than 15 decimals, or
+/// whose rounding would move a value by more than round-off, keep the computed values.
+pub fn decimal_grid(from: f64, step: f64, count: usize) -> Vec<f64> {
+    let raw: Vec<f64> = (0..count).map(|i| from + i as f64 * step).collect();
+    let decimals = written_decimals(from).max(written_decimals(step));
+    if decimals > MAX_GRID_DECIMALS {
+        return raw;
+    }
+    rounded_if_round_off(&raw, decimals).unwrap_or(raw)
 }
 
 fn check_ends(key: &str, from: f64, to: f64) -> Result<(), Error> {
@@ -618,6 +666,49 @@ mod tests {
         );
         let e = Sweep::new(&Toy, base(), vec![Axis::parse("y=1,2").unwrap()]).unwrap_err();
         assert!(e.to_string().contains("axis y: unknown key `y`"), "{e}");
+    }
+
+    #[test]
+    fn range_values_are_the_decimals_of_their_definition() {
+        // Reference: the decimal literals themselves, parsed by Rust (the double nearest to
+        // each decimal), e.g. 0.33 where 0.3 + 3 × 0.01 computes 0.32999999999999996.
+        let literal = |text: String| text.parse::<f64>().unwrap();
+        let a = Axis::parse("v=0.3:0.6:0.01").unwrap().numbers().unwrap();
+        let expected: Vec<f64> = (30..=60).map(|c| literal(format!("0.{c:02}"))).collect();
+        assert_eq!(a, expected);
+        assert!(a.contains(&0.33) && a.contains(&0.57));
+        assert_ne!(0.3 + 3.0 * 0.01, 0.33, "the case this rounding exists for");
+        let e = Axis::parse("e=-0.2:0.2:0.01").unwrap().numbers().unwrap();
+        let expected: Vec<f64> = (-20..=20_i32)
+            .map(|c| literal(format!("{}0.{:02}", if c < 0 { "-" } else { "" }, c.abs())))
+            .collect();
+        assert_eq!(e, expected);
+        assert!(
+            e.iter().all(|x| !(*x == 0.0 && x.is_sign_negative())),
+            "no −0"
+        );
+        let d = Axis::parse("d=2:3.5:0.01").unwrap().numbers().unwrap();
+        let expected: Vec<f64> = (200..=350)
+            .map(|c| literal(format!("{}.{:02}", c / 100, c % 100)))
+            .collect();
+        assert_eq!(d, expected);
+        // A spacing that is a short decimal (0.3 to 0.6 in 31 points: 0.01) gets it too; one that
+        // is not (0 to 1 in 4 points: 1/3) keeps the computed values.
+        let p = Axis::range_points("p", 0.3, 0.6, 31)
+            .unwrap()
+            .numbers()
+            .unwrap();
+        assert_eq!(p, Axis::parse("v=0.3:0.6:0.01").unwrap().numbers().unwrap());
+        let thirds = Axis::range_points("t", 0.0, 1.0, 4)
+            .unwrap()
+            .numbers()
+            .unwrap();
+        assert_eq!(thirds, vec![0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0]);
+        // Explicit values are their literals already.
+        assert_eq!(
+            Axis::parse("x=0.1,0.33").unwrap().numbers().unwrap(),
+            vec![0.1, 0.33]
+        );
     }
 
     #[test]

@@ -243,6 +243,54 @@ mod tests {
     use super::*;
 
     #[test]
+    fn axis_values_are_stored_as_the_decimals_of_their_definition() {
+        // Issue 14, item 6: a sweep's axis values reach the Float64 column as the doubles of
+        // their decimal literals (reference: Rust's parse of "0.30", "0.31", …, "0.60").
+        let axis = cableride::sweep::Axis::parse("command.max_velocity=0.3:0.6:0.01").unwrap();
+        let values = axis.numbers().unwrap();
+        let header = vec!["point".to_string(), "command.max_velocity".to_string()];
+        let rows: Vec<Vec<String>> = values
+            .iter()
+            .enumerate()
+            .map(|(i, v)| vec![i.to_string(), format_float(*v)])
+            .collect();
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("axis.parquet");
+        let mut types = ColumnTypes::new(&header);
+        for row in &rows {
+            types.observe(row);
+        }
+        write_parquet_streaming(&path, &types, |sink| {
+            for row in &rows {
+                sink.push(row.clone())?;
+            }
+            Ok(())
+        })
+        .unwrap();
+        use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
+        let file = std::fs::File::open(&path).unwrap();
+        let mut stored = Vec::new();
+        for batch in ParquetRecordBatchReaderBuilder::try_new(file)
+            .unwrap()
+            .build()
+            .unwrap()
+        {
+            let batch = batch.unwrap();
+            let column = batch
+                .column(1)
+                .as_any()
+                .downcast_ref::<Float64Array>()
+                .unwrap();
+            stored.extend((0..column.len()).map(|i| column.value(i)));
+        }
+        let literals: Vec<f64> = (30..=60)
+            .map(|c| format!("0.{c:02}").parse().unwrap())
+            .collect();
+        assert_eq!(stored, literals);
+        assert!(stored.contains(&0.33));
+    }
+
+    #[test]
     fn tables_longer_than_a_batch_round_trip_cell_for_cell() {
         // 70 000 rows: two record batches. Numbers written as the CSV writes them, some empty
         // (→ null), a text column and the point index.

@@ -81,7 +81,8 @@ fn run_model(
 }
 
 fn x_grid() -> Vec<f64> {
-    (0..=60).map(|i| 0.2 + 0.01 * f64::from(i)).collect()
+    // Exact decimals 0.20, 0.21, … (issue 14, item 6).
+    cableride::sweep::decimal_grid(0.2, 0.01, 61)
 }
 
 fn frequency_series(preset: &str, model: StiffnessModel) -> anyhow::Result<(Vec<f64>, Vec<f64>)> {

@@ -102,7 +102,7 @@ fn frequency_error() -> anyhow::Result<Figure> {
     let (f0, shapers) = shapers()?;
     let (s, _) = scenario(TABLE7_RIDE, &[("solver.sample_interval", "0")])?;
     let resolved = s.resolve()?;
-    let errors: Vec<f64> = (0..=40).map(|i| -0.2 + 0.01 * f64::from(i)).collect();
+    let errors = cableride::sweep::decimal_grid(-0.2, 0.01, 41);
     let unshaped = simulate_ride(&resolved.ride(resolved.command.clone())?, &resolved.options)?
         .metrics
         .residual_amplitude

@@ -15,6 +15,7 @@
 //! | [`sections`] | the raw sections ([`Scenario`], [`CableSection`], …) |
 //! | this one | the resolved and simulated forms ([`ResolvedScenario`], [`RideResult`]) |
 //! | [`keys`] | TOML text in and out, [`Scenario::set`] by dotted key |
+//! | [`key_table`] | every key's unit, default, range and meaning ([`key_table::scenario_keys`]) |
 //! | [`resolve`] | one resolve per section ([`Scenario::resolve`]) |
 //! | [`ride_sweep`] | the ride as a [`crate::sweep`] model ([`RideSweep`], [`RideRecord`]) |
 //! | [`sweep_file`] | a scenario plus a `[sweep]` table of axes ([`SweepFile`]) |
@@ -34,13 +35,14 @@
 //!                  # residual_window_periods, sample_interval
 //! ```
 
+pub mod key_table;
 pub mod keys;
 pub mod resolve;
 pub mod ride_sweep;
 pub mod sections;
 pub mod sweep_file;
 
-pub use resolve::design_shaper;
+pub use resolve::{CABLE_COMPLETION_RULE, design_shaper};
 pub use ride_sweep::{RideRecord, RideSweep};
 pub use sections::{
     CableKind, CableSection, CommandSection, CounterweightSection, PlacementKind, Scenario,
@@ -67,6 +69,48 @@ impl Scenario {
     }
 }
 
+/// Where a resolved cable value came from (the completion rule of [`CableSection`]: give
+/// two of span, length, sag; a missing one is Table 7's if fewer than two are given — sag
+/// 9.7 m first, then length 274 m — and the rest is derived by the catenary).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CableValueSource {
+    /// Given in the scenario (file or `--set`).
+    Given,
+    /// Not given: taken from the thesis's Table 7 cable.
+    Table7,
+    /// Computed from the other two by the catenary (or, for a straight path, by its geometry).
+    Derived,
+}
+
+impl CableValueSource {
+    /// `given`, `table7` or `derived`, as the CLI's JSON writes it.
+    pub fn name(self) -> &'static str {
+        match self {
+            CableValueSource::Given => "given",
+            CableValueSource::Table7 => "table7",
+            CableValueSource::Derived => "derived",
+        }
+    }
+}
+
+/// The cable a scenario resolved to: span, arc length and sag (m), each with its source.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CableValues {
+    /// Horizontal span, m.
+    pub span_m: f64,
+    /// Arc length, m.
+    pub length_m: f64,
+    /// Sag, m (mid-span for a level span; largest chord-to-cable distance if inclined; 0 for a
+    /// straight path).
+    pub sag_m: f64,
+    /// Where `span_m` came from.
+    pub span: CableValueSource,
+    /// Where `length_m` came from.
+    pub length: CableValueSource,
+    /// Where `sag_m` came from.
+    pub sag: CableValueSource,
+}
+
 /// A validated scenario, ready to simulate.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ResolvedScenario {
@@ -77,6 +121,8 @@ pub struct ResolvedScenario {
     pub robot: RobotParameters,
     /// The path and direction.
     pub path: TravelPath,
+    /// The cable's span, length and sag, each marked given, Table 7 or derived.
+    pub cable: CableValues,
     /// Start of the ride, travel coordinates, m.
     pub start: f64,
     /// The unshaped ride command (absolute time).

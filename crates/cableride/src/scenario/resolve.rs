@@ -4,9 +4,9 @@
 //! are prefixed here, at the scenario edge, and nowhere else.
 
 use super::{
-    CableKind, CableSection, CommandSection, CounterweightSection, PlacementKind, ResolvedScenario,
-    Scenario, ShaperChoice, ShaperName, ShaperSection, SolverMethod, SolverSection,
-    TABLE7_CABLE_LENGTH, TABLE7_CABLE_SAG,
+    CableKind, CableSection, CableValueSource, CableValues, CommandSection, CounterweightSection,
+    PlacementKind, ResolvedScenario, Scenario, ShaperChoice, ShaperName, ShaperSection,
+    SolverMethod, SolverSection, TABLE7_CABLE_LENGTH, TABLE7_CABLE_SAG,
 };
 use crate::cable::Catenary;
 use crate::error::{
@@ -131,8 +131,23 @@ fn resolve_robot(robot: &RobotParameters) -> Result<RobotParameters, Error> {
     Ok(*robot)
 }
 
-/// `[cable]`: the path's shape. Fills the keys actually used into `filled`.
-fn resolve_cable(c: &CableSection, filled: &mut CableSection) -> Result<PathModel, Error> {
+/// How a partial `[cable]` is completed (docs/scenario.md quotes it).
+pub const CABLE_COMPLETION_RULE: &str = "A catenary cable is fixed by two of cable.span, \
+cable.length and cable.sag (all three is an error). When fewer than two are given, the missing \
+ones are taken from the thesis's Table 7 cable in this order until two are known: sag 9.7 m \
+first, then length 274 m. The third value is derived by the catenary. So `--set cable.span=200` \
+keeps Table 7's 9.7 m sag and derives the length (200.35 m); `--set cable.length=300` keeps the \
+sag and derives the span; `--set cable.sag=5` keeps the 274 m length and derives the span. A \
+straight path uses cable.length (or cable.span if only it is given; default 274 m) at \
+cable.slope_deg; its span is derived as length × cos(slope) and its sag is 0. `simulate` shows \
+each value's source: given, table7 or derived (JSON: cable.sources).";
+
+/// `[cable]`: the path's shape and its values with their sources. Fills the keys actually
+/// used into `filled`.
+fn resolve_cable(
+    c: &CableSection,
+    filled: &mut CableSection,
+) -> Result<(PathModel, CableValues), Error> {
     // Checked whatever the kind: a value given is a value used or refused, never ignored.
     let slope = require_finite("cable.slope_deg", c.slope_deg, "deg")?;
     if slope.abs() >= 90.0 {
@@ -158,6 +173,16 @@ fn resolve_cable(c: &CableSection, filled: &mut CableSection) -> Result<PathMode
             }
             filled.sag = sag;
             filled.length = length;
+            let source = |given: Option<f64>, used: Option<f64>| match (given, used) {
+                (Some(_), _) => CableValueSource::Given,
+                (None, Some(_)) => CableValueSource::Table7,
+                (None, None) => CableValueSource::Derived,
+            };
+            let sources = (
+                source(c.span, c.span),
+                source(c.length, length),
+                source(c.sag, sag),
+            );
             let cat = match (c.span, length, sag) {
                 (Some(span), None, Some(sag)) => Catenary::inclined_from_span_sag(span, h, sag),
                 (Some(span), Some(length), None) => {
@@ -178,7 +203,15 @@ fn resolve_cable(c: &CableSection, filled: &mut CableSection) -> Result<PathMode
                 _ => unreachable!("exactly two of span, length, sag are set here"),
             }
             .map_err(cable_error)?;
-            Ok(PathModel::Catenary(cat))
+            let values = CableValues {
+                span_m: cat.span(),
+                length_m: cat.length(),
+                sag_m: cat.sag(),
+                span: sources.0,
+                length: sources.1,
+                sag: sources.2,
+            };
+            Ok((PathModel::Catenary(cat), values))
         }
         CableKind::Straight => {
             let length = c.length.or(c.span).unwrap_or(TABLE7_CABLE_LENGTH);
@@ -192,12 +225,27 @@ fn resolve_cable(c: &CableSection, filled: &mut CableSection) -> Result<PathMode
             filled.length = Some(length);
             filled.span = None;
             filled.sag = None;
-            Ok(PathModel::Straight(StraightPath {
-                x0: 0.0,
-                y0: 0.0,
-                slope: slope.to_radians(),
-                length,
-            }))
+            let values = CableValues {
+                span_m: length * slope.to_radians().cos(),
+                length_m: length,
+                sag_m: 0.0,
+                span: CableValueSource::Derived,
+                length: if c.length.is_some() || c.span.is_some() {
+                    CableValueSource::Given
+                } else {
+                    CableValueSource::Table7
+                },
+                sag: CableValueSource::Derived,
+            };
+            Ok((
+                PathModel::Straight(StraightPath {
+                    x0: 0.0,
+                    y0: 0.0,
+                    slope: slope.to_radians(),
+                    length,
+                }),
+                values,
+            ))
         }
     }
 }
@@ -840,7 +888,7 @@ fn check_time_scale(
 pub(super) fn resolve(raw: &Scenario) -> Result<ResolvedScenario, Error> {
     let mut filled = raw.clone();
     let robot = resolve_robot(&raw.robot)?;
-    let model = resolve_cable(&raw.cable, &mut filled.cable)?;
+    let (model, cable) = resolve_cable(&raw.cable, &mut filled.cable)?;
     let path = TravelPath::new(model, raw.command.direction);
     let (start, command) = resolve_command(&raw.command, &path)?;
     let counterweight = resolve_counterweight(&raw.counterweight, &robot)?;
@@ -859,6 +907,7 @@ pub(super) fn resolve(raw: &Scenario) -> Result<ResolvedScenario, Error> {
         filled,
         robot,
         path,
+        cable,
         start,
         command,
         shaper: shaper.shaper,
