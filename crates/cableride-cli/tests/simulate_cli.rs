@@ -79,8 +79,14 @@ fn scenario_file_and_dump_round_trip() {
     // The dump is itself a scenario giving the same results.
     let file2 = dir.path().join("dumped.toml");
     std::fs::write(&file2, &dumped).unwrap();
-    let a = json(&["simulate", f, "--json"]);
-    let b = json(&["simulate", file2.to_str().unwrap(), "--json"]);
+    let mut a = json(&["simulate", f, "--json"]);
+    let mut b = json(&["simulate", file2.to_str().unwrap(), "--json"]);
+    // Only the cable values' sources differ: the dump writes the Table 7 defaults out, so
+    // there they are given.
+    assert_eq!(a["cable"]["sources"]["length"], "table7");
+    assert_eq!(b["cable"]["sources"]["length"], "given");
+    a["cable"]["sources"] = serde_json::Value::Null;
+    b["cable"]["sources"] = serde_json::Value::Null;
     assert_eq!(a, b);
 }
 

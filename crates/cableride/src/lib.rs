@@ -17,6 +17,9 @@
 //! | one ride of the robot on a path, integrated | [`robot::Ride`], [`robot::simulate_ride`] with [`robot::SimulationOptions`] |
 //! | the linear closed form of a ride's residual | [`robot::linear`] |
 //! | a whole scenario (TOML or defaults + dotted keys), unshaped vs shaped | [`scenario::Scenario`], [`scenario::simulate`] |
+//! | a scenario's shaper: a standard kind, SI for a band, custom impulses inline or from a `shaper --json` file | [`scenario::ShaperSection`] (`kind`, `band_hz`, `impulses`, `from_file`), [`scenario::ShaperName`], [`scenario::Scenario::relative_to`] |
+//! | every scenario key's unit, default, range and meaning; how a partial cable is completed | [`scenario::key_table::scenario_keys`], [`scenario::CABLE_COMPLETION_RULE`], [`scenario::CableValues`] |
+//! | axis values that are the exact decimals of their definition | [`sweep::decimal_grid`], [`sweep::Axis::range_step`] |
 //! | a grid of scenario keys, in parallel, typed records | [`sweep::Sweep`], [`scenario::RideSweep`], [`scenario::SweepFile`] |
 //! | check a stored sweep point against its model (its scenario, its row count) | [`sweep::Sweep::scenario_at`], [`sweep::SweepModel::expected_records`] |
 //! | the fastest move whose residual rocking stays below a tolerance over an uncertain band, with the candidates (shapers, SI, tuned speed) and their nonlinear check | [`plan::plan`], [`plan::plan_for_scenario`] with a [`plan::BandMap`] ([`plan::ConstantBand`], [`plan::BandTable`], a closure) |

@@ -5,6 +5,7 @@ pub mod cable_args;
 pub mod cable_reference;
 pub mod catenary;
 pub mod identify;
+pub mod keys;
 pub mod plan;
 pub mod reproduce;
 pub mod shaper;

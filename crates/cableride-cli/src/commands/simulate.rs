@@ -99,12 +99,12 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     }
     let result = resolved.simulate()?;
     if args.json {
-        emit_json(&summary_json(&result))?;
+        emit_json(&summary_json(&resolved, &result))?;
     } else {
         emit(&summary_text(&resolved, &result))?;
     }
     if let Some(dir) = &args.out {
-        write_outputs(dir, &result)?;
+        write_outputs(dir, &resolved, &result)?;
     }
     if let Some(path) = &args.record {
         write_record(path, &result, &args.imu)?;
@@ -265,8 +265,44 @@ fn run_json(run: &Run) -> serde_json::Value {
     })
 }
 
-fn summary_json(result: &RideResult) -> serde_json::Value {
+/// The resolved cable with each value's source (issue 14, item 7: a partial cable spec shows
+/// what was derived).
+fn cable_json(resolved: &ResolvedScenario) -> serde_json::Value {
+    let c = &resolved.cable;
     json!({
+        "span_m": json_number(c.span_m),
+        "length_m": json_number(c.length_m),
+        "sag_m": json_number(c.sag_m),
+        "sources": {
+            "span": c.span.name(),
+            "length": c.length.name(),
+            "sag": c.sag.name(),
+        },
+    })
+}
+
+/// The cable line of the readable summary: `cable: span 200 m (given), …`.
+fn cable_text(resolved: &ResolvedScenario) -> String {
+    let c = &resolved.cable;
+    let part = |name: &str, value: f64, source: cableride::scenario::CableValueSource| {
+        let source = match source {
+            cableride::scenario::CableValueSource::Given => "given",
+            cableride::scenario::CableValueSource::Table7 => "Table 7 default",
+            cableride::scenario::CableValueSource::Derived => "derived",
+        };
+        format!("{name} {} m ({source})", crate::output::human_number(value))
+    };
+    format!(
+        "  cable: {}, {}, {}\n",
+        part("span", c.span_m, c.span),
+        part("length", c.length_m, c.length),
+        part("sag", c.sag_m, c.sag)
+    )
+}
+
+fn summary_json(resolved: &ResolvedScenario, result: &RideResult) -> serde_json::Value {
+    json!({
+        "cable": cable_json(resolved),
         "natural_frequency_hz": json_number(result.natural_frequency_hz),
         "equilibrium_angle_deg": json_number(result.equilibrium_angle.to_degrees()),
         "shaper_frequency_hz": json_number(result.shaper_mode.frequency_hz()),
@@ -290,6 +326,7 @@ fn summary_text(resolved: &ResolvedScenario, result: &RideResult) -> String {
         },
         result.start_arc_length
     );
+    s += &cable_text(resolved);
     s += &format!(
         "  natural frequency {:.6} Hz, equilibrium θ_eq = {:.4}° (l_act = {} m)\n",
         result.natural_frequency_hz,
@@ -354,7 +391,11 @@ fn series_table(run: &Run) -> Option<Table> {
     )
 }
 
-fn write_outputs(dir: &Path, result: &RideResult) -> anyhow::Result<()> {
+fn write_outputs(
+    dir: &Path,
+    resolved: &ResolvedScenario,
+    result: &RideResult,
+) -> anyhow::Result<()> {
     std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
     let mut theta = Vec::new();
     let mut accel = Vec::new();
@@ -409,7 +450,7 @@ fn write_outputs(dir: &Path, result: &RideResult) -> anyhow::Result<()> {
         }
         .render(&dir.join("command_velocity.png"))?;
     }
-    let summary = serde_json::to_string_pretty(&summary_json(result))?;
+    let summary = serde_json::to_string_pretty(&summary_json(resolved, result))?;
     crate::output::atomic::write_atomic(&dir.join("summary.json"), |w| {
         w.write_all(summary.as_bytes())?;
         w.write_all(b"\n")?;

@@ -10,6 +10,54 @@ pub mod table;
 
 use std::io::Write;
 
+/// A number as human-readable output shows it (issue 14, item 5): at most `4` significant
+/// decimals beyond the integer part for ordinary magnitudes, trailing zeros dropped
+/// (`30.2`, `0.4747`, `274`, `-1.5`), scientific notation only outside [1e-4, 1e9)
+/// (`3.2e-7`). Every readable printer uses it; JSON and tables keep full precision.
+pub fn human_number(x: f64) -> String {
+    human_number_digits(x, 4)
+}
+
+/// [`human_number`] with `significant` significant digits for numbers below 1 in magnitude and
+/// `significant` decimals (at least) for larger ones, trailing zeros dropped.
+pub fn human_number_digits(x: f64, significant: usize) -> String {
+    if !x.is_finite() {
+        return format!("{x}");
+    }
+    if x == 0.0 {
+        return "0".into();
+    }
+    let magnitude = x.abs();
+    if !(1e-4..1e9).contains(&magnitude) {
+        let text = format!("{x:.prec$e}", prec = significant.saturating_sub(1));
+        // 3.200e-7 → 3.2e-7
+        return match text.split_once('e') {
+            Some((mantissa, exponent)) if mantissa.contains('.') => {
+                let m = mantissa.trim_end_matches('0').trim_end_matches('.');
+                format!("{m}e{exponent}")
+            }
+            _ => text,
+        };
+    }
+    // Decimals: enough for `significant` significant digits below 1, and 4 at most above
+    // (30.2 m, 274.05 m, 0.4747 Hz, 0.00123).
+    let leading = magnitude.log10().floor() as i32;
+    let decimals = if leading < 0 {
+        (significant as i32 - 1 - leading).max(0) as usize
+    } else {
+        significant
+            .saturating_sub(usize::try_from(leading).unwrap_or(0) + 1)
+            .clamp(2, 4)
+    };
+    let text = format!("{x:.decimals$}");
+    let text = if text.contains('.') {
+        text.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        text
+    };
+    if text == "-0" { "0".into() } else { text }
+}
+
 /// Writes `text` (plus a newline) to stdout. A closed pipe surfaces as an
 /// [`std::io::ErrorKind::BrokenPipe`] error, which `main` treats as a normal exit.
 pub fn emit(text: &str) -> anyhow::Result<()> {

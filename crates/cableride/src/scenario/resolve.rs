@@ -136,7 +136,7 @@ pub const CABLE_COMPLETION_RULE: &str = "A catenary cable is fixed by two of cab
 cable.length and cable.sag (all three is an error). When fewer than two are given, the missing \
 ones are taken from the thesis's Table 7 cable in this order until two are known: sag 9.7 m \
 first, then length 274 m. The third value is derived by the catenary. So `--set cable.span=200` \
-keeps Table 7's 9.7 m sag and derives the length (200.35 m); `--set cable.length=300` keeps the \
+keeps Table 7's 9.7 m sag and derives the length (201.25 m); `--set cable.length=300` keeps the \
 sag and derives the span; `--set cable.sag=5` keeps the 274 m length and derives the span. A \
 straight path uses cable.length (or cable.span if only it is given; default 274 m) at \
 cable.slope_deg; its span is derived as length × cos(slope) and its sag is 0. `simulate` shows \
@@ -203,10 +203,11 @@ fn resolve_cable(
                 _ => unreachable!("exactly two of span, length, sag are set here"),
             }
             .map_err(cable_error)?;
+            // Values given or defaulted are reported as written; only the third is computed.
             let values = CableValues {
-                span_m: cat.span(),
-                length_m: cat.length(),
-                sag_m: cat.sag(),
+                span_m: c.span.unwrap_or_else(|| cat.span()),
+                length_m: length.unwrap_or_else(|| cat.length()),
+                sag_m: sag.unwrap_or_else(|| cat.sag()),
                 span: sources.0,
                 length: sources.1,
                 sag: sources.2,

@@ -589,3 +589,124 @@ fn a_custom_shaper_from_a_json_file_equals_its_impulses_given_inline() {
     }
     assert_eq!(a.runs[1].shaper, Some(ShaperName::Custom));
 }
+
+#[test]
+fn a_partial_cable_is_completed_by_the_stated_rule_and_marks_its_sources() {
+    // `--set cable.span=200`: sag stays Table 7's 9.7 m, the length is derived. Reference: the
+    // level catenary in closed form, y = a(cosh(x/a) − 1): sag = a(cosh(S/2a) − 1) solved for a
+    // by bisection here (independently of the library's solver), then L = 2a sinh(S/2a).
+    let mut s = linear();
+    s.set("cable.span", "200").unwrap();
+    let r = s.resolve().unwrap();
+    let (span, sag) = (200.0_f64, 9.7_f64);
+    let (mut lo, mut hi) = (1.0_f64, 1e6_f64);
+    for _ in 0..200 {
+        let a = 0.5 * (lo + hi);
+        if a * ((span / (2.0 * a)).cosh() - 1.0) > sag {
+            lo = a;
+        } else {
+            hi = a;
+        }
+    }
+    let a = 0.5 * (lo + hi);
+    let length = 2.0 * a * (span / (2.0 * a)).sinh();
+    let c = r.cable;
+    assert_eq!((c.span_m, c.sag_m), (200.0, 9.7));
+    assert!(
+        (c.length_m - length).abs() < 1e-9,
+        "{} vs {length}",
+        c.length_m
+    );
+    assert_eq!(
+        (c.span, c.length, c.sag),
+        (
+            CableValueSource::Given,
+            CableValueSource::Derived,
+            CableValueSource::Table7
+        )
+    );
+    // Nothing given: Table 7's length and sag, the span derived; sag given alone: the length
+    // from Table 7; two given: no default.
+    let d = linear().resolve().unwrap().cable;
+    assert_eq!(
+        (d.span, d.length, d.sag),
+        (
+            CableValueSource::Derived,
+            CableValueSource::Table7,
+            CableValueSource::Table7
+        )
+    );
+    assert_eq!(
+        (d.length_m, d.sag_m),
+        (TABLE7_CABLE_LENGTH, TABLE7_CABLE_SAG)
+    );
+    let mut s = linear();
+    s.set("cable.sag", "5").unwrap();
+    let c = s.resolve().unwrap().cable;
+    assert_eq!(
+        (c.span, c.length, c.sag),
+        (
+            CableValueSource::Derived,
+            CableValueSource::Table7,
+            CableValueSource::Given
+        )
+    );
+    let mut s = linear();
+    s.set("cable.span", "200").unwrap();
+    s.set("cable.length", "202").unwrap();
+    let c = s.resolve().unwrap().cable;
+    assert_eq!(
+        (c.span, c.length, c.sag),
+        (
+            CableValueSource::Given,
+            CableValueSource::Given,
+            CableValueSource::Derived
+        )
+    );
+}
+
+#[test]
+fn the_key_table_lists_every_scenario_key_once() {
+    // The reference is the scenario type itself: every key a fully populated scenario writes
+    // (optional keys set) must be in the table, and every table key must be settable.
+    let mut full = Scenario::default();
+    full.cable.span = Some(1.0);
+    full.cable.length = Some(1.0);
+    full.cable.sag = Some(1.0);
+    full.command.start_arc_length = Some(1.0);
+    full.shaper.frequency_hz = Some(1.0);
+    full.shaper.damping = Some(0.0);
+    full.shaper.band_hz = Some([1.0, 2.0]);
+    full.shaper.impulses = Some(vec![[0.0, 1.0]]);
+    full.shaper.from_file = Some("x".into());
+    let table = toml::Table::try_from(&full).unwrap();
+    let mut written: Vec<String> = table
+        .iter()
+        .flat_map(|(section, fields)| {
+            fields
+                .as_table()
+                .unwrap()
+                .keys()
+                .map(move |f| format!("{section}.{f}"))
+        })
+        .collect();
+    written.sort();
+    let mut listed: Vec<String> = key_table::scenario_keys()
+        .iter()
+        .map(|k| k.key.to_string())
+        .collect();
+    listed.sort();
+    assert_eq!(written, listed);
+    for k in key_table::scenario_keys() {
+        assert!(
+            !k.meaning.is_empty() && !k.allowed.is_empty() && !k.default.is_empty(),
+            "{}",
+            k.key
+        );
+    }
+    // Defaults come from Scenario::default(): Table 7's 0.3 m/s, the zv shaper.
+    let keys = key_table::scenario_keys();
+    let find = |key: &str| keys.iter().find(|k| k.key == key).unwrap().default.clone();
+    assert_eq!(find("command.max_velocity"), "0.3");
+    assert_eq!(find("shaper.kind"), "\"zv\"");
+}
