@@ -20,6 +20,7 @@ pub use crate::commands::cable_args::{
 use crate::output::plot::{Format, LinePlot, Series};
 use crate::output::table::{Table, json_number};
 use crate::output::{emit, emit_json};
+use crate::output::{human_number, human_number_digits};
 use anyhow::bail;
 use cableride::cable::compare::LoadTrajectory;
 use cableride::cable::conductor::{Conductor, preset};
@@ -142,8 +143,10 @@ fn frequency(args: FrequencyArgs) -> anyhow::Result<()> {
         );
         for p in &points {
             s += &format!(
-                "  {:<8.3} {:<14.6e} {:.6}\n",
-                p.x_over_span, p.stiffness, p.frequency_hz
+                "  {:<8.3} {:<14} {}\n",
+                p.x_over_span,
+                human_number_digits(p.stiffness, 6),
+                human_number(p.frequency_hz)
             );
         }
         emit(&s)?;
@@ -294,15 +297,31 @@ fn response(args: ResponseArgs) -> anyhow::Result<()> {
             case.conductor.span
         );
         s += &format!(
-            "  max deflection under the load   {:.6e} m (down)\n",
-            t.max_deflection_down()
+            "  max deflection under the load   {} m (down)\n",
+            human_number(t.max_deflection_down())
         );
+        let at = match details
+            .get("residual_reference_x_m")
+            .and_then(Value::as_f64)
+        {
+            Some(x) if details.get("left_span") == Some(&Value::Bool(true)) => {
+                format!(
+                    " at x = {} m (mid-span: the ride ended at the support)",
+                    human_number(x)
+                )
+            }
+            Some(x) => format!(
+                " at x = {} m (under the load's final position)",
+                human_number(x)
+            ),
+            None => String::new(),
+        };
         s += &format!(
-            "  residual semi-amplitude         {:.6e} m\n",
-            run.residual_amplitude
+            "  residual semi-amplitude         {} m{at}\n",
+            human_number(run.residual_amplitude)
         );
         for (k, v) in &details {
-            s += &format!("  {k:<31} {v}\n");
+            s += &format!("  {k:<31} {}\n", crate::output::human_json(v));
         }
         emit(&s)?;
     }
@@ -430,18 +449,18 @@ fn compare_command(args: CompareArgs) -> anyhow::Result<()> {
             emit_json(&Value::Object(report))?;
         } else {
             emit(&format!(
-                "{} vs {} (reference), span {} m, {} m/s, x = {:.4} → {:.4} m\n  RMSE {:.6e} m\n  RMSE / span (as published, eq. 20) {:.6} %\n  RMSE / reference peak {:.6}\n  peaks: reference {:.6e} m, other {:.6e} m\n",
+                "{} vs {} (reference), span {} m, {} m/s, x = {} → {} m\n  RMSE {} m\n  RMSE / span (as published, eq. 20) {} %\n  RMSE / reference peak {}\n  peaks: reference {} m, other {} m\n",
                 args.other.name(),
                 args.reference.name(),
-                row.span,
-                row.speed,
-                row.grid_start_x,
-                row.grid_end_x,
-                row.rmse,
-                row.rmse_over_span_percent_as_published,
-                row.rmse_over_reference_peak,
-                row.reference_peak,
-                row.other_peak
+                human_number(row.span),
+                human_number(row.speed),
+                human_number(row.grid_start_x),
+                human_number(row.grid_end_x),
+                human_number(row.rmse),
+                human_number(row.rmse_over_span_percent_as_published),
+                human_number(row.rmse_over_reference_peak),
+                human_number(row.reference_peak),
+                human_number(row.other_peak)
             ))?;
         }
         if let Some(path) = &args.out {
@@ -572,13 +591,13 @@ fn compare_command(args: CompareArgs) -> anyhow::Result<()> {
         );
         for (r, d) in &rows {
             s += &format!(
-                "  {:<9.2} {:<10.3} {:<8} {:<13.5e} {:<19.6} {:.5}\n",
-                r.span,
-                r.speed,
-                d.map_or("-".to_string(), |d| format!("{d}")),
-                r.rmse,
-                r.rmse_over_span_percent_as_published,
-                r.rmse_over_reference_peak
+                "  {:<9} {:<10} {:<8} {:<13} {:<19} {}\n",
+                human_number(r.span),
+                human_number(r.speed),
+                d.map_or("-".to_string(), human_number),
+                human_number(r.rmse),
+                human_number(r.rmse_over_span_percent_as_published),
+                human_number(r.rmse_over_reference_peak)
             );
         }
         emit(&s)?;

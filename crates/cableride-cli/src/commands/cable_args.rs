@@ -17,10 +17,35 @@ use cableride::cable::two_spring::SegmentRule;
 use serde_json::{Map, Value, json};
 use std::path::PathBuf;
 
-/// Conductor and load flags shared by every `cable` subcommand. Start from `--preset`
-/// (default `table1`) and override any value.
+/// Conductor and load flags of the moving-load subcommands (`frequency`, `response`,
+/// `compare`): the conductor ([`ConductorArgs`]) plus the ride (speed, start, distance,
+/// damping). Start from `--preset` (default `table1`) and override any value.
 #[derive(clap::Args, Debug, Clone)]
 pub struct CaseArgs {
+    /// The conductor and the load's mass.
+    #[command(flatten)]
+    pub conductor: ConductorArgs,
+    /// Viscous damping ratio ζ in [0, 1) (two spring-mass: local ratio; beam/string: mode 1).
+    #[arg(long)]
+    pub damping_ratio: Option<f64>,
+    /// Horizontal speed of the load, m/s.
+    #[arg(long)]
+    pub speed: Option<f64>,
+    /// Start position from the left support, m.
+    #[arg(long)]
+    pub start_x: Option<f64>,
+    /// Distance travelled toward the right support, m (default: up to the right support; the
+    /// two spring-mass models stop one step short of it, where their springs are infinitely
+    /// stiff).
+    #[arg(long)]
+    pub distance: Option<f64>,
+}
+
+/// Conductor and standing-load flags of the static subcommands (`static`, `modes`), which
+/// have no ride: no speed, start, distance or damping flags (issue 14, item 5: a subcommand
+/// shows only the flags that mean something there). Start from `--preset` and override.
+#[derive(clap::Args, Debug, Clone)]
+pub struct ConductorArgs {
     /// Named input set, e.g. table1, table2-set1 … table2-set7, table4 (thesis Tables 1, 2, 4),
     /// aster570, drake (real conductors); an unknown name lists them all. `--conductor NAME`
     /// is the same flag.
@@ -56,23 +81,9 @@ pub struct CaseArgs {
     /// Axial stiffness EA, N (sets Young's modulus to EA/A for the current area).
     #[arg(long, conflicts_with = "youngs_modulus")]
     pub axial_stiffness: Option<f64>,
-    /// Viscous damping ratio ζ in [0, 1) (two spring-mass: local ratio; beam/string: mode 1).
-    #[arg(long)]
-    pub damping_ratio: Option<f64>,
     /// Load (robot) mass, kg.
     #[arg(long)]
     pub load_mass: Option<f64>,
-    /// Horizontal speed of the load, m/s.
-    #[arg(long)]
-    pub speed: Option<f64>,
-    /// Start position from the left support, m.
-    #[arg(long)]
-    pub start_x: Option<f64>,
-    /// Distance travelled toward the right support, m (default: up to the right support; the
-    /// two spring-mass models stop one step short of it, where their springs are infinitely
-    /// stiff).
-    #[arg(long)]
-    pub distance: Option<f64>,
     /// Gravitational acceleration, m/s².
     #[arg(long)]
     pub gravity: Option<f64>,
@@ -116,6 +127,32 @@ impl CaseArgs {
     /// The flags as library overrides of the preset.
     pub fn overrides(&self) -> CaseOverrides {
         CaseOverrides {
+            damping_ratio: self.damping_ratio,
+            speed: self.speed,
+            start_x: self.start_x,
+            distance: self.distance,
+            ..self.conductor.overrides()
+        }
+    }
+
+    /// Resolves the flags over the preset and validates them.
+    pub fn resolve(&self) -> anyhow::Result<Case> {
+        resolve_case(&self.conductor.preset, &self.overrides())
+    }
+}
+
+/// [`Case::from_preset`] with errors in flag terms.
+fn resolve_case(preset: &str, overrides: &CaseOverrides) -> anyhow::Result<Case> {
+    Case::from_preset(preset, overrides).map_err(|e| match e {
+        e @ cableride::Error::UnknownPreset { .. } => anyhow::anyhow!("--preset: {e}"),
+        other => cable_error(other),
+    })
+}
+
+impl ConductorArgs {
+    /// The flags as library overrides of the preset (the ride's keep the preset's values).
+    pub fn overrides(&self) -> CaseOverrides {
+        CaseOverrides {
             span: self.span,
             sag: self.sag,
             radius: self.radius,
@@ -126,21 +163,15 @@ impl CaseArgs {
             weight_density: self.weight_density,
             mass_per_length: self.mass_per_length,
             axial_stiffness: self.axial_stiffness,
-            damping_ratio: self.damping_ratio,
             load_mass: self.load_mass,
-            speed: self.speed,
-            start_x: self.start_x,
-            distance: self.distance,
             gravity: self.gravity,
+            ..CaseOverrides::default()
         }
     }
 
     /// Resolves the flags over the preset and validates them.
     pub fn resolve(&self) -> anyhow::Result<Case> {
-        Case::from_preset(&self.preset, &self.overrides()).map_err(|e| match e {
-            e @ cableride::Error::UnknownPreset { .. } => anyhow::anyhow!("--preset: {e}"),
-            other => cable_error(other),
-        })
+        resolve_case(&self.preset, &self.overrides())
     }
 }
 
@@ -348,6 +379,13 @@ pub fn details_json(details: &ResponseDetails) -> Map<String, Value> {
                 "node_passing_frequency_hz".into(),
                 json_number(d.node_passing_frequency_hz),
             );
+            // Where residual_amplitude_m is measured (issue 14, item 8): under the load's
+            // final position, or the node nearest mid-span when the ride ended at the support.
+            m.insert(
+                "residual_reference_x_m".into(),
+                json_number(d.residual_reference_x),
+            );
+            m.insert("left_span".into(), json!(d.left_span));
         }
     }
     m

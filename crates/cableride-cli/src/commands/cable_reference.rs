@@ -4,7 +4,7 @@
 //! `cableride::cable::study`, written as a table and plots).
 
 use crate::args::check_count;
-use crate::commands::cable_args::{CaseArgs, cable_error};
+use crate::commands::cable_args::{ConductorArgs, cable_error};
 use crate::output::plot::{Format, LinePlot, Series};
 use crate::output::table::{Table, json_number};
 use crate::output::{emit, emit_json};
@@ -41,7 +41,7 @@ fn check_json(c: &LinearTheoryCheck) -> Value {
 #[derive(clap::Args, Debug)]
 pub struct StaticArgs {
     #[command(flatten)]
-    case: CaseArgs,
+    case: ConductorArgs,
     /// Where the load stands, as a fraction x/L of the span (horizontal position of the
     /// loaded point).
     #[arg(long, default_value_t = 0.5)]
@@ -213,7 +213,7 @@ pub fn run_static(args: StaticArgs) -> anyhow::Result<()> {
 #[derive(clap::Args, Debug)]
 pub struct ModesArgs {
     #[command(flatten)]
-    case: CaseArgs,
+    case: ConductorArgs,
     /// Number of frequencies of each family.
     #[arg(long, default_value_t = 3)]
     count: usize,
@@ -385,10 +385,11 @@ pub struct StudyArgs {
     /// Lumped-mass largest time step, s.
     #[arg(long, default_value_t = 0.02)]
     max_step: f64,
-    /// Directory for study_summary.csv and the plots of the first set.
-    #[arg(long, value_name = "DIR")]
+    /// Directory for study_summary.csv and the plots of the first set (`--out` is a directory
+    /// wherever a command writes several files; `--out-dir`, its old name, still works).
+    #[arg(long = "out", visible_alias = "out-dir", value_name = "DIR")]
     out_dir: Option<PathBuf>,
-    /// Plot format for the plots in --out-dir.
+    /// Plot format for the plots in --out.
     #[arg(long, default_value = "png")]
     plot_format: String,
     /// Print JSON rows instead of a Markdown table.

@@ -395,14 +395,11 @@ fn shaper_json(d: &Designed, damping: f64) -> Value {
     })
 }
 
-/// Six decimals for ordinary magnitudes, scientific notation for very small or large ones
-/// (a 1 GHz mode's impulses are nanoseconds apart).
+/// A number of the readable output: [`crate::output::human_number_digits`] with 6 significant
+/// digits (scientific notation only for very small or large ones: a 1 GHz mode's impulses are
+/// nanoseconds apart).
 fn num(x: f64) -> String {
-    if x == 0.0 || (1e-3..1e7).contains(&x.abs()) {
-        format!("{x:.6}")
-    } else {
-        format!("{x:.6e}")
-    }
+    crate::output::human_number_digits(x, 6)
 }
 
 fn shaper_text(d: &Designed, damping: f64) -> String {

@@ -305,7 +305,18 @@ pub fn write_atomic(
         .with_context(|| format!("cannot write {shown}"))?;
     file.sync_all()
         .with_context(|| format!("cannot sync {shown}"))?;
-    fs::rename(&tmp.path, &path).with_context(|| format!("cannot write {}", path.display()))
+    fs::rename(&tmp.path, &path).with_context(|| format!("cannot write {}", path.display()))?;
+    report_written(&path);
+    Ok(())
+}
+
+/// Every command prints each file it wrote, one line `wrote PATH` on stderr (issue 14,
+/// item 5), so stdout stays the command's result (a table or JSON) and a pipe into `jq` keeps
+/// working. Every output file goes through [`write_atomic`] or [`finish_atomic`], which call
+/// this once the file is in place; devices and FIFOs written in place are not files and are not
+/// listed.
+fn report_written(path: &Path) {
+    eprintln!("wrote {}", path.display());
 }
 
 /// Finishes a file that a library wrote to [`temporary_path`] itself (e.g. an image encoder):
@@ -335,7 +346,9 @@ pub fn finish_atomic(
     produce(&tmp.path).map_err(|e| naming_path(e, "cannot write", &final_path))?;
     match target {
         Target::Replace(p) => {
-            fs::rename(&tmp.path, &p).with_context(|| format!("cannot write {}", p.display()))
+            fs::rename(&tmp.path, &p).with_context(|| format!("cannot write {}", p.display()))?;
+            report_written(&p);
+            Ok(())
         }
         Target::WriteThrough(device) => {
             let bytes = fs::read(&tmp.path)

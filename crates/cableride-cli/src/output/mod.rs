@@ -58,6 +58,18 @@ pub fn human_number_digits(x: f64, significant: usize) -> String {
     if text == "-0" { "0".into() } else { text }
 }
 
+/// A JSON value as readable output shows it: numbers by [`human_number`] (integers as they
+/// are), strings without quotes, everything else as JSON.
+pub fn human_json(value: &serde_json::Value) -> String {
+    match value {
+        serde_json::Value::Number(n) if n.is_f64() => {
+            n.as_f64().map_or_else(|| n.to_string(), human_number)
+        }
+        serde_json::Value::String(text) => text.clone(),
+        other => other.to_string(),
+    }
+}
+
 /// Writes `text` (plus a newline) to stdout. A closed pipe surfaces as an
 /// [`std::io::ErrorKind::BrokenPipe`] error, which `main` treats as a normal exit.
 pub fn emit(text: &str) -> anyhow::Result<()> {
@@ -170,5 +182,29 @@ mod tests {
         let refused = json!({ "damping_ratio": f64::NAN });
         assert!(check_json_finite(&refused).is_err());
         assert!(check_json_finite_allowing(&refused, &["damping_ratio"]).is_ok());
+    }
+}
+
+#[cfg(test)]
+mod human_number_tests {
+    use super::{human_number, human_number_digits};
+
+    #[test]
+    fn numbers_read_naturally() {
+        // Reference: the decimals a person writes (issue 14, item 5: 30.2 m, not 3.02331e1).
+        assert_eq!(human_number(30.2331), "30.23");
+        assert_eq!(human_number(30.2), "30.2");
+        assert_eq!(human_number(274.0), "274");
+        assert_eq!(human_number(201.24907331328234), "201.25");
+        assert_eq!(human_number(0.4747127161641703), "0.4747");
+        assert_eq!(human_number(0.0003588987565363174), "0.0003589");
+        assert_eq!(human_number(-1.5), "-1.5");
+        assert_eq!(human_number(0.0), "0");
+        assert_eq!(human_number(-1e-20), "-1e-20");
+        assert_eq!(human_number(3.2e-7), "3.2e-7");
+        assert_eq!(human_number(2.5e12), "2.5e12");
+        assert_eq!(human_number(f64::NAN), "NaN");
+        assert_eq!(human_number_digits(1.0532968190436065, 6), "1.0533");
+        assert_eq!(human_number_digits(1.0532968190436065e-9, 6), "1.0533e-9");
     }
 }

@@ -359,6 +359,57 @@ mod tests {
     use crate::cable::two_spring::StiffnessModel;
 
     #[test]
+    fn a_lumped_mass_ride_to_the_support_reports_a_mid_span_residual_of_the_string_s_order() {
+        // Issue 14, item 8: a ride that ends at the right support has zero deflection under
+        // the load there, so the residual is measured at the node nearest mid-span (the rule of
+        // the modal models). Reference: the taut-string modal series (physics.md §4) on the same
+        // case, measured at mid-span too. The string neglects sag and extensibility (λ² ≈ 53
+        // here), so only the order of magnitude can agree: within a factor 10 either way. On
+        // this case (table1 at 0.43 m/s) the CLI gives 0.20 mm (200 segments) vs 0.36 mm.
+        let case = Case::from_preset(
+            "table1",
+            &CaseOverrides {
+                speed: Some(0.43),
+                ..CaseOverrides::default()
+            },
+        )
+        .unwrap();
+        let options = ResponseOptions {
+            lumped: CrossingSettings {
+                segments: 40,
+                ..CrossingSettings::default()
+            },
+            ..ResponseOptions::default()
+        };
+        let lumped = respond(ResponseModel::LumpedMass, &case, &options).unwrap();
+        let string = respond(ResponseModel::String, &case, &options).unwrap();
+        let ResponseDetails::LumpedMass(d) = &lumped.details else {
+            panic!("lumped-mass details expected");
+        };
+        assert!(d.left_span);
+        assert!(
+            (d.residual_reference_x - 68.5).abs() < 0.5,
+            "{}",
+            d.residual_reference_x
+        );
+        let (a, b) = (lumped.residual_amplitude, string.residual_amplitude);
+        assert!(a > 0.0 && a.is_finite(), "{a}");
+        assert!(
+            (0.1..=10.0).contains(&(a / b)),
+            "lumped {a} m vs string {b} m"
+        );
+        // And it is a vibration about the final static shape, far below the ride's own
+        // deflection under the load.
+        let peak = lumped
+            .trajectory
+            .deflection_down
+            .iter()
+            .copied()
+            .fold(0.0, f64::max);
+        assert!(a < 0.1 * peak, "{a} vs {peak}");
+    }
+
+    #[test]
     fn registry_names_round_trip() {
         for m in ResponseModel::ALL {
             assert_eq!(ResponseModel::from_name(m.name()), Some(m));

@@ -5,7 +5,10 @@
 //! differ by cos φ ≥ 0.99 on these spans). The case's damping ratio ζ becomes mass-proportional
 //! damping α = 2ζω₁ on the unloaded lumped cable's first mode, so the first mode decays at ζ.
 //! The trajectory under the load covers the ride only; the residual semi-amplitude is measured
-//! over the settle time after it.
+//! over the settle time after it, at a stated point (the rule of the beam and string models):
+//! under the load's final position if the ride ends inside the span, at the node nearest
+//! mid-span if it ends at the right support (where the deflection under the load is zero by
+//! construction, so a residual measured there would be a trivial 0).
 
 use super::{LoadMotion, LumpedCable, ShapeSnapshot, SimulationSettings};
 use crate::cable::case::Case;
@@ -43,7 +46,8 @@ impl Default for CrossingSettings {
 pub struct Crossing {
     /// Deflection under the load over the ride (settling samples dropped).
     pub trajectory: LoadTrajectory,
-    /// Residual semi-amplitude after the ride over the settle time, m.
+    /// Residual semi-amplitude after the ride over the settle time, m, at
+    /// [`LumpedDetails::residual_reference_x`] (module docs).
     pub residual_amplitude: f64,
     /// The run's own numbers.
     pub details: LumpedDetails,
@@ -71,6 +75,12 @@ pub struct LumpedDetails {
     pub node_passing_frequency_hz: f64,
     /// Stored cable shapes (when a snapshot interval was asked for).
     pub snapshots: Vec<ShapeSnapshot>,
+    /// Where the residual is measured, m from the left support: the load's final position, or
+    /// the node nearest mid-span when the ride ended at the right support.
+    pub residual_reference_x: f64,
+    /// True if the ride ended at the right support (the residual is then the mid-span
+    /// node's).
+    pub left_span: bool,
 }
 
 /// The lumped-mass cable of `case` with `segments` segments and modal damping α = 2ζω₁ on its
@@ -145,9 +155,21 @@ pub fn simulate_crossing(case: &Case, settings: &CrossingSettings) -> Result<Cro
         load_x: r.load_x[..ride].to_vec(),
         deflection_down: r.deflection_under_load[..ride].to_vec(),
     };
+    let left_span = case.load.end_x() >= case.conductor.span * (1.0 - 1e-12);
+    let (residual_amplitude, residual_reference_x) = if left_span {
+        (
+            r.residual_semi_amplitude_midspan(),
+            r.final_static_midspan[0],
+        )
+    } else {
+        (
+            r.residual_semi_amplitude(),
+            r.load_x.last().copied().unwrap_or(f64::NAN),
+        )
+    };
     Ok(Crossing {
         trajectory,
-        residual_amplitude: r.residual_semi_amplitude(),
+        residual_amplitude,
         details: LumpedDetails {
             settings: *settings,
             steps: r.time.len() - 1,
@@ -158,6 +180,8 @@ pub fn simulate_crossing(case: &Case, settings: &CrossingSettings) -> Result<Cro
             segment_rest_length: cable.segment_rest_length(),
             node_passing_frequency_hz: case.load.speed / cable.segment_rest_length(),
             snapshots: r.snapshots,
+            residual_reference_x,
+            left_span,
         },
     })
 }

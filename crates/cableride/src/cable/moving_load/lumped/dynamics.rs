@@ -333,6 +333,8 @@ impl LumpedCable {
             snapshots: Vec::new(),
             motion_end_time: t_motion,
             final_static_deflection,
+            midspan_y: Vec::new(),
+            final_static_midspan: final_static.positions[self.params.segments / 2],
             newton_iterations: 0,
             final_state: initial.clone(),
         };
@@ -345,6 +347,8 @@ impl LumpedCable {
             out.load_y.push(p[1]);
             out.deflection_under_load
                 .push(unloaded.height_at_x(p[0]) - p[1]);
+            out.midspan_y
+                .push(state.positions[self.params.segments / 2][1]);
         };
         record(&mut out, 0.0, &initial);
         out.snapshots.push(ShapeSnapshot {

@@ -379,6 +379,11 @@ pub struct MovingMassResponse {
     pub motion_end_time: f64,
     /// Static deflection under the load at its final position, m (positive down).
     pub final_static_deflection: f64,
+    /// Height of the node nearest mid-span (node N/2), m, at each recorded time.
+    pub midspan_y: Vec<f64>,
+    /// Height of that node in the static state with the load at its final position, m, and
+    /// its horizontal position there, m.
+    pub final_static_midspan: [f64; 2],
     /// Total Newton iterations over the run.
     pub newton_iterations: usize,
     /// Final state.
@@ -402,6 +407,19 @@ impl MovingMassResponse {
             .zip(&self.deflection_under_load)
             .filter(|(t, _)| **t >= self.motion_end_time)
             .map(|(_, d)| (d - self.final_static_deflection).abs())
+            .fold(0.0, f64::max)
+    }
+
+    /// Residual semi-amplitude at the node nearest mid-span, m: max |y − y_static| of node N/2
+    /// after the motion ended, about its static height with the load at its final position
+    /// (zero when no settle time was simulated). Unlike [`Self::residual_semi_amplitude`] it
+    /// does not vanish when the ride ends at a support.
+    pub fn residual_semi_amplitude_midspan(&self) -> f64 {
+        self.time
+            .iter()
+            .zip(&self.midspan_y)
+            .filter(|(t, _)| **t >= self.motion_end_time)
+            .map(|(_, y)| (y - self.final_static_midspan[1]).abs())
             .fold(0.0, f64::max)
     }
 }
