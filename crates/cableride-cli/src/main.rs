@@ -69,9 +69,20 @@ fn main() -> ExitCode {
         Command::Reproduce(a) => commands::reproduce::run(a),
         Command::Identify(a) => commands::identify::run(*a),
     };
+    let print_written = || {
+        for path in cableride_cli::output::atomic::take_written() {
+            eprintln!("wrote {}", path.display());
+        }
+    };
     match result {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(e) if is_broken_pipe(&e) => ExitCode::SUCCESS,
+        Ok(()) => {
+            print_written();
+            ExitCode::SUCCESS
+        }
+        Err(e) if is_broken_pipe(&e) => {
+            print_written();
+            ExitCode::SUCCESS
+        }
         Err(e) => {
             // The edge defence against unreadable numbers (a 101-digit `{}` of 1e100).
             eprintln!(
@@ -84,6 +95,7 @@ fn main() -> ExitCode {
                     cableride::error::shorten_numbers(&cause.to_string())
                 );
             }
+            print_written();
             ExitCode::from(2)
         }
     }

@@ -310,13 +310,28 @@ pub fn write_atomic(
     Ok(())
 }
 
-/// Every command prints each file it wrote, one line `wrote PATH` on stderr (issue 14,
-/// item 5), so stdout stays the command's result (a table or JSON) and a pipe into `jq` keeps
-/// working. Every output file goes through [`write_atomic`] or [`finish_atomic`], which call
-/// this once the file is in place; devices and FIFOs written in place are not files and are not
-/// listed.
+/// Files written so far by this process, in order (see [`take_written`]).
+static WRITTEN: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+
+/// Records a finished output file. Every output file goes through [`write_atomic`] or
+/// [`finish_atomic`], which call this once the file is in place; devices and FIFOs written in
+/// place are not files and are not listed.
 fn report_written(path: &Path) {
-    eprintln!("wrote {}", path.display());
+    WRITTEN
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner)
+        .push(path.to_path_buf());
+}
+
+/// The files written so far (and forgets them). `main` prints them when the command ends, one
+/// line `wrote PATH` each on stderr (issue 14, item 5): stdout stays the command's result, and
+/// on an error the error stays the first line of stderr, the files finished before it follow.
+pub fn take_written() -> Vec<PathBuf> {
+    std::mem::take(
+        &mut *WRITTEN
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner),
+    )
 }
 
 /// Finishes a file that a library wrote to [`temporary_path`] itself (e.g. an image encoder):
