@@ -368,3 +368,34 @@ fn json_and_csv_exports_hold_the_same_impulses() {
         );
     }
 }
+
+#[test]
+fn a_sweep_file_reads_its_shaper_file_relative_to_itself() {
+    // `sweep FILE.toml` with shaper.from_file = "zv.json" beside it, run from another working
+    // directory: the shaper is found and every point has a custom row.
+    let dir = tempfile::tempdir().unwrap();
+    let o = cableride(&["shaper", "zv", "--frequency-hz", "0.4747", "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    std::fs::write(dir.path().join("zv.json"), &o.stdout).unwrap();
+    let file = dir.path().join("sweep.toml");
+    std::fs::write(
+        &file,
+        "[shaper]\nkind = \"custom\"\nfrom_file = \"zv.json\"\n[solver]\nmethod = \"linear\"\n\
+         [sweep]\naxes = [{ key = \"command.max_velocity\", values = [0.3, 0.4] }]\n",
+    )
+    .unwrap();
+    let out = dir.path().join("out");
+    let o = cableride(&[
+        "sweep",
+        file.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let csv = std::fs::read_to_string(out.join("sweep.csv")).unwrap();
+    assert_eq!(
+        csv.lines().filter(|l| l.contains(",custom,")).count(),
+        2,
+        "{csv}"
+    );
+}
