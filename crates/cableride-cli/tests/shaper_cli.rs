@@ -399,3 +399,30 @@ fn a_sweep_file_reads_its_shaper_file_relative_to_itself() {
         "{csv}"
     );
 }
+
+#[test]
+fn a_shaper_file_given_with_set_is_relative_to_the_working_directory() {
+    // The README's loop: `shaper si … --json > out/si.json`, then
+    // `simulate --set shaper.kind=custom --set shaper.from_file=out/si.json` (no quotes).
+    let dir = tempfile::tempdir().unwrap();
+    let o = cableride(&["shaper", "si", "--band-hz", "0.4", "0.55", "--json"]);
+    std::fs::create_dir(dir.path().join("out")).unwrap();
+    std::fs::write(dir.path().join("out/si.json"), &o.stdout).unwrap();
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_cableride"))
+        .current_dir(dir.path())
+        .args([
+            "simulate",
+            "--set",
+            "shaper.kind=custom",
+            "--set",
+            "shaper.from_file=out/si.json",
+            "--set",
+            "solver.method=linear",
+            "--json",
+        ])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["runs"][1]["shaper"], "custom");
+}

@@ -333,11 +333,29 @@ fn summary_text(resolved: &ResolvedScenario, result: &RideResult) -> String {
         result.equilibrium_angle.to_degrees(),
         resolved.robot.l_act
     );
-    s += &format!(
-        "  shaper designed at {:.6} Hz, ζ = {}\n\n",
-        result.shaper_mode.frequency_hz(),
-        result.shaper_mode.damping()
-    );
+    let sh = &resolved.filled.shaper;
+    s += &match (&resolved.shaper, sh.band_hz, &sh.from_file) {
+        (Some((cableride::scenario::ShaperName::Si, _)), Some([lo, hi]), _) => format!(
+            "  si shaper designed for {}–{} Hz (V ≤ {} over the band), ζ = {}\n\n",
+            crate::output::human_number(lo),
+            crate::output::human_number(hi),
+            sh.v_tol,
+            result.shaper_mode.damping()
+        ),
+        (Some((cableride::scenario::ShaperName::Custom, shaper)), _, source) => format!(
+            "  custom shaper: {} impulses over {} s{}\n\n",
+            shaper.impulses().len(),
+            crate::output::human_number(shaper.duration()),
+            source
+                .as_ref()
+                .map_or_else(String::new, |path| format!(", from {path}"))
+        ),
+        _ => format!(
+            "  shaper designed at {:.6} Hz, ζ = {}\n\n",
+            result.shaper_mode.frequency_hz(),
+            result.shaper_mode.damping()
+        ),
+    };
     s += "  shaper  duration_s  penalty_s  transient_peak_deg  residual_amplitude_deg  residual_p2p_deg  linear_residual_deg\n";
     for run in &result.runs {
         let m = &run.metrics;

@@ -304,10 +304,11 @@ fn parse_value(key: &str, trimmed: &str) -> Result<toml::Value, Error> {
     }
 }
 
-/// Letters, digits, `-`, `_` and `.` only.
+/// Letters, digits, `-`, `_`, `.` and `/` only (`/` so that a path such as
+/// `shaper.from_file=out/si.json` needs no quotes).
 fn is_bare_word(text: &str) -> bool {
     !text.is_empty()
         && text
             .chars()
-            .all(|c| c.is_alphanumeric() || matches!(c, '-' | '_' | '.'))
+            .all(|c| c.is_alphanumeric() || matches!(c, '-' | '_' | '.' | '/'))
 }
