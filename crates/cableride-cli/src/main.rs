@@ -35,6 +35,9 @@ enum Command {
     /// Rocking frequency and damping with 95 % intervals from a measured record; the shaper
     /// that follows; calibrating a scenario key.
     Identify(Box<commands::identify::Args>),
+    /// Every scenario key with its unit, default, allowed range and meaning (--markdown:
+    /// docs/scenario.md).
+    Keys(commands::keys::Args),
 }
 
 fn main() -> ExitCode {
@@ -57,6 +60,7 @@ fn main() -> ExitCode {
     }
     let result = match cli.command {
         Command::Catenary(a) => commands::catenary::run(a),
+        Command::Keys(a) => commands::keys::run(&a),
         Command::Cable(a) => commands::cable::run(*a),
         Command::Simulate(a) => commands::simulate::run(a),
         Command::Shaper(a) => commands::shaper::run(a),
@@ -65,9 +69,20 @@ fn main() -> ExitCode {
         Command::Reproduce(a) => commands::reproduce::run(a),
         Command::Identify(a) => commands::identify::run(*a),
     };
+    let print_written = || {
+        for path in cableride_cli::output::atomic::take_written() {
+            eprintln!("wrote {}", path.display());
+        }
+    };
     match result {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(e) if is_broken_pipe(&e) => ExitCode::SUCCESS,
+        Ok(()) => {
+            print_written();
+            ExitCode::SUCCESS
+        }
+        Err(e) if is_broken_pipe(&e) => {
+            print_written();
+            ExitCode::SUCCESS
+        }
         Err(e) => {
             // The edge defence against unreadable numbers (a 101-digit `{}` of 1e100).
             eprintln!(
@@ -80,6 +95,7 @@ fn main() -> ExitCode {
                     cableride::error::shorten_numbers(&cause.to_string())
                 );
             }
+            print_written();
             ExitCode::from(2)
         }
     }

@@ -79,8 +79,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         Some(path) => {
             let text = crate::args::read_input_text(path, "scenario")?;
             // One line: the file, then the key, value, line and reason (issue 13, item 10).
-            Scenario::from_toml_str(&text)
-                .map_err(|e| anyhow::anyhow!("in scenario {}: {e}", path.display()))?
+            let mut scenario = Scenario::from_toml_str(&text)
+                .map_err(|e| anyhow::anyhow!("in scenario {}: {e}", path.display()))?;
+            scenario.relative_to(path.parent().unwrap_or(Path::new("")));
+            scenario
         }
         None => Scenario::default(),
     };
@@ -97,12 +99,12 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     }
     let result = resolved.simulate()?;
     if args.json {
-        emit_json(&summary_json(&result))?;
+        emit_json(&summary_json(&resolved, &result))?;
     } else {
         emit(&summary_text(&resolved, &result))?;
     }
     if let Some(dir) = &args.out {
-        write_outputs(dir, &result)?;
+        write_outputs(dir, &resolved, &result)?;
     }
     if let Some(path) = &args.record {
         write_record(path, &result, &args.imu)?;
@@ -263,8 +265,44 @@ fn run_json(run: &Run) -> serde_json::Value {
     })
 }
 
-fn summary_json(result: &RideResult) -> serde_json::Value {
+/// The resolved cable with each value's source (issue 14, item 7: a partial cable spec shows
+/// what was derived).
+fn cable_json(resolved: &ResolvedScenario) -> serde_json::Value {
+    let c = &resolved.cable;
     json!({
+        "span_m": json_number(c.span_m),
+        "length_m": json_number(c.length_m),
+        "sag_m": json_number(c.sag_m),
+        "sources": {
+            "span": c.span.name(),
+            "length": c.length.name(),
+            "sag": c.sag.name(),
+        },
+    })
+}
+
+/// The cable line of the readable summary: `cable: span 200 m (given), …`.
+fn cable_text(resolved: &ResolvedScenario) -> String {
+    let c = &resolved.cable;
+    let part = |name: &str, value: f64, source: cableride::scenario::CableValueSource| {
+        let source = match source {
+            cableride::scenario::CableValueSource::Given => "given",
+            cableride::scenario::CableValueSource::Table7 => "Table 7 default",
+            cableride::scenario::CableValueSource::Derived => "derived",
+        };
+        format!("{name} {} m ({source})", crate::output::human_number(value))
+    };
+    format!(
+        "  cable: {}, {}, {}\n",
+        part("span", c.span_m, c.span),
+        part("length", c.length_m, c.length),
+        part("sag", c.sag_m, c.sag)
+    )
+}
+
+fn summary_json(resolved: &ResolvedScenario, result: &RideResult) -> serde_json::Value {
+    json!({
+        "cable": cable_json(resolved),
         "natural_frequency_hz": json_number(result.natural_frequency_hz),
         "equilibrium_angle_deg": json_number(result.equilibrium_angle.to_degrees()),
         "shaper_frequency_hz": json_number(result.shaper_mode.frequency_hz()),
@@ -288,17 +326,36 @@ fn summary_text(resolved: &ResolvedScenario, result: &RideResult) -> String {
         },
         result.start_arc_length
     );
+    s += &cable_text(resolved);
     s += &format!(
         "  natural frequency {:.6} Hz, equilibrium θ_eq = {:.4}° (l_act = {} m)\n",
         result.natural_frequency_hz,
         result.equilibrium_angle.to_degrees(),
         resolved.robot.l_act
     );
-    s += &format!(
-        "  shaper designed at {:.6} Hz, ζ = {}\n\n",
-        result.shaper_mode.frequency_hz(),
-        result.shaper_mode.damping()
-    );
+    let sh = &resolved.filled.shaper;
+    s += &match (&resolved.shaper, sh.band_hz, &sh.from_file) {
+        (Some((cableride::scenario::ShaperName::Si, _)), Some([lo, hi]), _) => format!(
+            "  si shaper designed for {}–{} Hz (V ≤ {} over the band), ζ = {}\n\n",
+            crate::output::human_number(lo),
+            crate::output::human_number(hi),
+            sh.v_tol,
+            result.shaper_mode.damping()
+        ),
+        (Some((cableride::scenario::ShaperName::Custom, shaper)), _, source) => format!(
+            "  custom shaper: {} impulses over {} s{}\n\n",
+            shaper.impulses().len(),
+            crate::output::human_number(shaper.duration()),
+            source
+                .as_ref()
+                .map_or_else(String::new, |path| format!(", from {path}"))
+        ),
+        _ => format!(
+            "  shaper designed at {:.6} Hz, ζ = {}\n\n",
+            result.shaper_mode.frequency_hz(),
+            result.shaper_mode.damping()
+        ),
+    };
     s += "  shaper  duration_s  penalty_s  transient_peak_deg  residual_amplitude_deg  residual_p2p_deg  linear_residual_deg\n";
     for run in &result.runs {
         let m = &run.metrics;
@@ -352,7 +409,11 @@ fn series_table(run: &Run) -> Option<Table> {
     )
 }
 
-fn write_outputs(dir: &Path, result: &RideResult) -> anyhow::Result<()> {
+fn write_outputs(
+    dir: &Path,
+    resolved: &ResolvedScenario,
+    result: &RideResult,
+) -> anyhow::Result<()> {
     std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
     let mut theta = Vec::new();
     let mut accel = Vec::new();
@@ -407,7 +468,7 @@ fn write_outputs(dir: &Path, result: &RideResult) -> anyhow::Result<()> {
         }
         .render(&dir.join("command_velocity.png"))?;
     }
-    let summary = serde_json::to_string_pretty(&summary_json(result))?;
+    let summary = serde_json::to_string_pretty(&summary_json(resolved, result))?;
     crate::output::atomic::write_atomic(&dir.join("summary.json"), |w| {
         w.write_all(summary.as_bytes())?;
         w.write_all(b"\n")?;

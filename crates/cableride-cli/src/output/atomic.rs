@@ -305,7 +305,33 @@ pub fn write_atomic(
         .with_context(|| format!("cannot write {shown}"))?;
     file.sync_all()
         .with_context(|| format!("cannot sync {shown}"))?;
-    fs::rename(&tmp.path, &path).with_context(|| format!("cannot write {}", path.display()))
+    fs::rename(&tmp.path, &path).with_context(|| format!("cannot write {}", path.display()))?;
+    report_written(&path);
+    Ok(())
+}
+
+/// Files written so far by this process, in order (see [`take_written`]).
+static WRITTEN: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+
+/// Records a finished output file. Every output file goes through [`write_atomic`] or
+/// [`finish_atomic`], which call this once the file is in place; devices and FIFOs written in
+/// place are not files and are not listed.
+fn report_written(path: &Path) {
+    WRITTEN
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner)
+        .push(path.to_path_buf());
+}
+
+/// The files written so far (and forgets them). `main` prints them when the command ends, one
+/// line `wrote PATH` each on stderr (issue 14, item 5): stdout stays the command's result, and
+/// on an error the error stays the first line of stderr, the files finished before it follow.
+pub fn take_written() -> Vec<PathBuf> {
+    std::mem::take(
+        &mut *WRITTEN
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner),
+    )
 }
 
 /// Finishes a file that a library wrote to [`temporary_path`] itself (e.g. an image encoder):
@@ -335,7 +361,9 @@ pub fn finish_atomic(
     produce(&tmp.path).map_err(|e| naming_path(e, "cannot write", &final_path))?;
     match target {
         Target::Replace(p) => {
-            fs::rename(&tmp.path, &p).with_context(|| format!("cannot write {}", p.display()))
+            fs::rename(&tmp.path, &p).with_context(|| format!("cannot write {}", p.display()))?;
+            report_written(&p);
+            Ok(())
         }
         Target::WriteThrough(device) => {
             let bytes = fs::read(&tmp.path)

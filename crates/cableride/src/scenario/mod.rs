@@ -15,6 +15,7 @@
 //! | [`sections`] | the raw sections ([`Scenario`], [`CableSection`], …) |
 //! | this one | the resolved and simulated forms ([`ResolvedScenario`], [`RideResult`]) |
 //! | [`keys`] | TOML text in and out, [`Scenario::set`] by dotted key |
+//! | [`key_table`] | every key's unit, default, range and meaning ([`key_table::scenario_keys`]) |
 //! | [`resolve`] | one resolve per section ([`Scenario::resolve`]) |
 //! | [`ride_sweep`] | the ride as a [`crate::sweep`] model ([`RideSweep`], [`RideRecord`]) |
 //! | [`sweep_file`] | a scenario plus a `[sweep]` table of axes ([`SweepFile`]) |
@@ -28,22 +29,24 @@
 //!                  # direction, start_time
 //! [counterweight]  # transition, initial_l_act, transition_start_time, max_velocity,
 //!                  # max_acceleration, lowering, lowering_delay, final_l_act, shaped
-//! [shaper]         # kind ("none" or a shaper), frequency_hz, damping, v_tol, compare_unshaped
+//! [shaper]         # kind ("none", a shaper, "si" or "custom"), frequency_hz, damping, v_tol,
+//!                  # compare_unshaped, band_hz (si), impulses or from_file (custom)
 //! [solver]         # method, relative_tolerance, absolute_tolerance, fixed_step, max_steps,
 //!                  # residual_window_periods, sample_interval
 //! ```
 
+pub mod key_table;
 pub mod keys;
 pub mod resolve;
 pub mod ride_sweep;
 pub mod sections;
 pub mod sweep_file;
 
-pub use resolve::design_shaper;
+pub use resolve::{CABLE_COMPLETION_RULE, design_shaper};
 pub use ride_sweep::{RideRecord, RideSweep};
 pub use sections::{
     CableKind, CableSection, CommandSection, CounterweightSection, PlacementKind, Scenario,
-    ShaperChoice, ShaperSection, SolverMethod, SolverSection, TABLE7_CABLE_LENGTH,
+    ShaperChoice, ShaperName, ShaperSection, SolverMethod, SolverSection, TABLE7_CABLE_LENGTH,
     TABLE7_CABLE_SAG, shaper_kind_names,
 };
 pub use sweep_file::{AxisSpec, AxisSpecValue, SweepFile};
@@ -54,7 +57,7 @@ use crate::robot::{
     Ride, RobotParameters, RunMetrics, SimulationOptions, TimeSeries, TravelPath, linear_residual,
     simulate_ride,
 };
-use cableride_shaping::{Command, Mode, Shaper, ShaperKind};
+use cableride_shaping::{Command, Mode, Shaper};
 
 impl Scenario {
     /// Checks every key and builds the validated scenario.
@@ -64,6 +67,48 @@ impl Scenario {
     pub fn resolve(&self) -> Result<ResolvedScenario, Error> {
         resolve::resolve(self)
     }
+}
+
+/// Where a resolved cable value came from (the completion rule of [`CableSection`]: give
+/// two of span, length, sag; a missing one is Table 7's if fewer than two are given — sag
+/// 9.7 m first, then length 274 m — and the rest is derived by the catenary).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CableValueSource {
+    /// Given in the scenario (file or `--set`).
+    Given,
+    /// Not given: taken from the thesis's Table 7 cable.
+    Table7,
+    /// Computed from the other two by the catenary (or, for a straight path, by its geometry).
+    Derived,
+}
+
+impl CableValueSource {
+    /// `given`, `table7` or `derived`, as the CLI's JSON writes it.
+    pub fn name(self) -> &'static str {
+        match self {
+            CableValueSource::Given => "given",
+            CableValueSource::Table7 => "table7",
+            CableValueSource::Derived => "derived",
+        }
+    }
+}
+
+/// The cable a scenario resolved to: span, arc length and sag (m), each with its source.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CableValues {
+    /// Horizontal span, m.
+    pub span_m: f64,
+    /// Arc length, m.
+    pub length_m: f64,
+    /// Sag, m (mid-span for a level span; largest chord-to-cable distance if inclined; 0 for a
+    /// straight path).
+    pub sag_m: f64,
+    /// Where `span_m` came from.
+    pub span: CableValueSource,
+    /// Where `length_m` came from.
+    pub length: CableValueSource,
+    /// Where `sag_m` came from.
+    pub sag: CableValueSource,
 }
 
 /// A validated scenario, ready to simulate.
@@ -76,12 +121,14 @@ pub struct ResolvedScenario {
     pub robot: RobotParameters,
     /// The path and direction.
     pub path: TravelPath,
+    /// The cable's span, length and sag, each marked given, Table 7 or derived.
+    pub cable: CableValues,
     /// Start of the ride, travel coordinates, m.
     pub start: f64,
     /// The unshaped ride command (absolute time).
     pub command: Command,
     /// The shaper and its kind, if `shaper.kind` is not `none`.
-    pub shaper: Option<(ShaperKind, Shaper)>,
+    pub shaper: Option<(ShaperName, Shaper)>,
     /// Design mode of the shaper (frequency Hz, damping).
     pub shaper_mode: Mode,
     /// Run the unshaped command as well.
@@ -105,7 +152,7 @@ pub struct ResolvedScenario {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Run {
     /// The shaper of this run's command (`None` for the unshaped command).
-    pub shaper: Option<ShaperKind>,
+    pub shaper: Option<ShaperName>,
     /// The metrics (rad, s). For `solver.method = "linear"` they come from the closed form
     /// and the window cross-checks are NaN.
     pub metrics: RunMetrics,
@@ -124,7 +171,7 @@ pub struct Run {
 impl Run {
     /// The shaper's name as `shaper.kind` spells it, `none` for the unshaped command.
     pub fn shaper_name(&self) -> &'static str {
-        self.shaper.map_or("none", ShaperKind::name)
+        self.shaper.map_or("none", ShaperName::name)
     }
 }
 
@@ -246,7 +293,7 @@ impl ResolvedScenario {
         }
     }
 
-    fn run(&self, shaper: Option<ShaperKind>, ride: &Ride) -> Result<Run, Error> {
+    fn run(&self, shaper: Option<ShaperName>, ride: &Ride) -> Result<Run, Error> {
         let (lin_peak, lin_res) = linear_residual(ride);
         let time_penalty = ride.command_duration() - self.command.end_time()
             + self.command.steps().first().map_or(0.0, |s| s.time_s);

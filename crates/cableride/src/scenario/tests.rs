@@ -2,6 +2,7 @@
 
 use super::*;
 use crate::robot::{Direction, PathModel};
+use cableride_shaping::ShaperKind;
 
 fn linear() -> Scenario {
     let mut s = Scenario::default();
@@ -27,7 +28,10 @@ fn default_is_table7() {
     }
     assert!((r.start - (274.0 - 3.0)).abs() < 1e-9);
     assert!((r.shaper_mode.frequency_hz() - 0.4747).abs() < 1e-4);
-    assert_eq!(r.shaper.as_ref().unwrap().0, ShaperKind::Zv);
+    assert_eq!(
+        r.shaper.as_ref().unwrap().0,
+        ShaperName::Standard(ShaperKind::Zv)
+    );
     assert!((r.command.end_time() - 10.3).abs() < 1e-12);
 }
 
@@ -237,7 +241,7 @@ fn every_shaper_kind_cancels_the_linear_residual() {
         let mut s = linear();
         s.set("shaper.kind", kind.name()).unwrap();
         let r = simulate(&s).unwrap();
-        assert_eq!(r.runs[1].shaper, Some(kind));
+        assert_eq!(r.runs[1].shaper, Some(ShaperName::Standard(kind)));
         let ratio = r.runs[1].metrics.residual_amplitude / r.runs[0].metrics.residual_amplitude;
         let bound = if kind.uses_vtol() { 0.05 + 1e-9 } else { 1e-9 };
         assert!(ratio <= bound, "{kind}: {ratio}");
@@ -517,4 +521,192 @@ fn library_errors_name_parameters_and_scenarios_name_keys() {
         matches!(&e, Error::Parameter(p) if p.name == "command.distance"),
         "{e:?}"
     );
+}
+
+#[test]
+fn an_si_shaper_rides_and_keeps_the_linear_residual_under_v_tol_across_its_band() {
+    // SI over [0.40, 0.55] Hz at V_tol = 0.05 (Singhose et al. 1996): on the linear model the
+    // shaped residual relative to the unshaped one is the shaper's V at the robot's frequency
+    // (physics.md §6), so it must stay ≤ V_tol (+1e-9) for robots anywhere in the band. The
+    // robot's frequency is moved through the band by robot.l_act (0.4747 Hz at Table 7).
+    for l_act in [0.6, 0.75, 0.9] {
+        let mut s = linear();
+        s.set("robot.l_act", &l_act.to_string()).unwrap();
+        s.set("shaper.kind", "si").unwrap();
+        s.set("shaper.band_hz", "[0.40, 0.55]").unwrap();
+        let r = simulate(&s).unwrap();
+        assert!((0.40..=0.55).contains(&r.natural_frequency_hz), "{l_act}");
+        assert_eq!(r.runs[1].shaper, Some(ShaperName::Si));
+        assert_eq!(r.runs[1].shaper_name(), "si");
+        let ratio = r.runs[1].metrics.residual_amplitude / r.runs[0].metrics.residual_amplitude;
+        assert!(ratio <= 0.05 + 1e-9, "l_act {l_act}: {ratio}");
+    }
+}
+
+#[test]
+fn from_file_paths_are_relative_to_the_scenario_file() {
+    let mut s = Scenario::from_toml_str("[shaper]\nkind = \"custom\"\nfrom_file = \"a/zv.json\"\n")
+        .unwrap();
+    s.relative_to(std::path::Path::new("/data/rides"));
+    assert_eq!(s.shaper.from_file.as_deref(), Some("/data/rides/a/zv.json"));
+    s.shaper.from_file = Some("/abs/zv.json".into());
+    s.relative_to(std::path::Path::new("/data/rides"));
+    assert_eq!(s.shaper.from_file.as_deref(), Some("/abs/zv.json"));
+}
+
+#[test]
+fn a_custom_shaper_from_a_json_file_equals_its_impulses_given_inline() {
+    // The file holds what `cableride shaper zv --frequency-hz 0.5 --json` prints (impulses at
+    // 0 and 1/(2 · 0.5) = 1 s, amplitudes 0.5: physics.md §6); the same impulses inline must
+    // give the same ride, bit for bit.
+    let dir = std::env::temp_dir().join(format!("cableride-from-file-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(
+        dir.join("zv.json"),
+        r#"{"kind": "zv", "frequency_hz": 0.5, "damping": 0.0, "duration_s": 1.0,
+            "impulses": [{"time_s": 0.0, "amplitude": 0.5}, {"time_s": 1.0, "amplitude": 0.5}]}"#,
+    )
+    .unwrap();
+    let mut file =
+        Scenario::from_toml_str("[shaper]\nkind = \"custom\"\nfrom_file = \"zv.json\"\n").unwrap();
+    file.relative_to(&dir);
+    file.set("solver.method", "linear").unwrap();
+    let mut inline = linear();
+    inline.set("shaper.kind", "custom").unwrap();
+    inline
+        .set("shaper.impulses", "[[0, 0.5], [1, 0.5]]")
+        .unwrap();
+    let a = simulate(&file).unwrap();
+    let b = simulate(&inline).unwrap();
+    std::fs::remove_dir_all(&dir).unwrap();
+    // (The closed form's window cross-checks are NaN, so compare the numbers, not the runs.)
+    for (x, y) in a.runs.iter().zip(&b.runs) {
+        assert_eq!(
+            x.metrics.residual_amplitude.to_bits(),
+            y.metrics.residual_amplitude.to_bits()
+        );
+        assert_eq!(x.time_penalty.to_bits(), y.time_penalty.to_bits());
+    }
+    assert_eq!(a.runs[1].shaper, Some(ShaperName::Custom));
+}
+
+#[test]
+fn a_partial_cable_is_completed_by_the_stated_rule_and_marks_its_sources() {
+    // `--set cable.span=200`: sag stays Table 7's 9.7 m, the length is derived. Reference: the
+    // level catenary in closed form, y = a(cosh(x/a) − 1): sag = a(cosh(S/2a) − 1) solved for a
+    // by bisection here (independently of the library's solver), then L = 2a sinh(S/2a).
+    let mut s = linear();
+    s.set("cable.span", "200").unwrap();
+    let r = s.resolve().unwrap();
+    let (span, sag) = (200.0_f64, 9.7_f64);
+    let (mut lo, mut hi) = (1.0_f64, 1e6_f64);
+    for _ in 0..200 {
+        let a = 0.5 * (lo + hi);
+        if a * ((span / (2.0 * a)).cosh() - 1.0) > sag {
+            lo = a;
+        } else {
+            hi = a;
+        }
+    }
+    let a = 0.5 * (lo + hi);
+    let length = 2.0 * a * (span / (2.0 * a)).sinh();
+    let c = r.cable;
+    assert_eq!((c.span_m, c.sag_m), (200.0, 9.7));
+    assert!(
+        (c.length_m - length).abs() < 1e-9,
+        "{} vs {length}",
+        c.length_m
+    );
+    assert_eq!(
+        (c.span, c.length, c.sag),
+        (
+            CableValueSource::Given,
+            CableValueSource::Derived,
+            CableValueSource::Table7
+        )
+    );
+    // Nothing given: Table 7's length and sag, the span derived; sag given alone: the length
+    // from Table 7; two given: no default.
+    let d = linear().resolve().unwrap().cable;
+    assert_eq!(
+        (d.span, d.length, d.sag),
+        (
+            CableValueSource::Derived,
+            CableValueSource::Table7,
+            CableValueSource::Table7
+        )
+    );
+    assert_eq!(
+        (d.length_m, d.sag_m),
+        (TABLE7_CABLE_LENGTH, TABLE7_CABLE_SAG)
+    );
+    let mut s = linear();
+    s.set("cable.sag", "5").unwrap();
+    let c = s.resolve().unwrap().cable;
+    assert_eq!(
+        (c.span, c.length, c.sag),
+        (
+            CableValueSource::Derived,
+            CableValueSource::Table7,
+            CableValueSource::Given
+        )
+    );
+    let mut s = linear();
+    s.set("cable.span", "200").unwrap();
+    s.set("cable.length", "202").unwrap();
+    let c = s.resolve().unwrap().cable;
+    assert_eq!(
+        (c.span, c.length, c.sag),
+        (
+            CableValueSource::Given,
+            CableValueSource::Given,
+            CableValueSource::Derived
+        )
+    );
+}
+
+#[test]
+fn the_key_table_lists_every_scenario_key_once() {
+    // The reference is the scenario type itself: every key a fully populated scenario writes
+    // (optional keys set) must be in the table, and every table key must be settable.
+    let mut full = Scenario::default();
+    full.cable.span = Some(1.0);
+    full.cable.length = Some(1.0);
+    full.cable.sag = Some(1.0);
+    full.command.start_arc_length = Some(1.0);
+    full.shaper.frequency_hz = Some(1.0);
+    full.shaper.damping = Some(0.0);
+    full.shaper.band_hz = Some([1.0, 2.0]);
+    full.shaper.impulses = Some(vec![[0.0, 1.0]]);
+    full.shaper.from_file = Some("x".into());
+    let table = toml::Table::try_from(&full).unwrap();
+    let mut written: Vec<String> = table
+        .iter()
+        .flat_map(|(section, fields)| {
+            fields
+                .as_table()
+                .unwrap()
+                .keys()
+                .map(move |f| format!("{section}.{f}"))
+        })
+        .collect();
+    written.sort();
+    let mut listed: Vec<String> = key_table::scenario_keys()
+        .iter()
+        .map(|k| k.key.to_string())
+        .collect();
+    listed.sort();
+    assert_eq!(written, listed);
+    for k in key_table::scenario_keys() {
+        assert!(
+            !k.meaning.is_empty() && !k.allowed.is_empty() && !k.default.is_empty(),
+            "{}",
+            k.key
+        );
+    }
+    // Defaults come from Scenario::default(): Table 7's 0.3 m/s, the zv shaper.
+    let keys = key_table::scenario_keys();
+    let find = |key: &str| keys.iter().find(|k| k.key == key).unwrap().default.clone();
+    assert_eq!(find("command.max_velocity"), "0.3");
+    assert_eq!(find("shaper.kind"), "\"zv\"");
 }
