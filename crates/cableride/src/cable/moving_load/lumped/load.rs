@@ -76,11 +76,20 @@ impl LumpedCable {
         }
     }
 
-    /// Position of a load of weight `force` (N) at material coordinate `s` on `state`, m:
-    /// the spread point Σ w_k r_k lowered by the sub-grid kink it cannot represent,
+    /// Position of a load of weight `force` (N) at material coordinate `s` on `state`, m: the
+    /// state's own load node when it carries one (a standing load, the exact kink), else the
+    /// spread point Σ w_k r_k lowered by the sub-grid kink it cannot represent,
     /// δ = (P / 2H) Σ_a Σ_b w_a w_b |x_a − x_b| (module docs; H from the segment under the
     /// load). With `force` = 0 this is the plain spread point.
     pub fn load_point(&self, state: &CableState, s: f64, force: f64) -> [f64; 2] {
+        match state.load {
+            Some(l) => l.position,
+            None => self.spread_point(state, s, force),
+        }
+    }
+
+    /// The spread load's point: Σ w_k r_k lowered by the sub-grid kink δ (module docs).
+    pub(super) fn spread_point(&self, state: &CableState, s: f64, force: f64) -> [f64; 2] {
         let s = s.clamp(0.0, self.params.unstretched_length);
         let w = self.load_weights(s, self.cell_of(s));
         let mut p = [0.0; 2];

@@ -71,8 +71,10 @@
 //! The load moves along the unstretched cable (its speed is ṡ; the stretched speed is
 //! ṡ(1 + T/EA), a 1e-3 difference for these conductors).
 
+mod chain;
 pub mod crossing;
 mod dynamics;
+mod exact;
 mod load;
 mod modes;
 mod statics;
@@ -140,6 +142,19 @@ pub struct CableState {
     pub positions: Vec<[f64; 2]>,
     /// Node velocities ṙ_i, m/s (zero at the supports).
     pub velocities: Vec<[f64; 2]>,
+    /// The standing point mass as its own node (the exact kink), when the state carries one:
+    /// [`LumpedCable::static_state`] with a load. (`None` in the moving-mass runs, whose load
+    /// is spread over three nodes.)
+    pub load: Option<LoadState>,
+}
+
+/// Position and velocity of a point mass on the cable, m and m/s, (x, y) with y up.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LoadState {
+    /// Position, m.
+    pub position: [f64; 2],
+    /// Velocity, m/s.
+    pub velocity: [f64; 2],
 }
 
 impl CableState {
@@ -548,6 +563,7 @@ impl LumpedCable {
             velocities: (0..self.n_nodes())
                 .map(|i| self.node_velocity(v, i))
                 .collect(),
+            load: None,
         }
     }
 

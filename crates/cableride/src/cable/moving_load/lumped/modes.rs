@@ -8,7 +8,8 @@ use super::{
 
 impl LumpedCable {
     /// Small-oscillation natural frequencies about a static `state` (with the stationary mass
-    /// `load`, if any, adding its inertia): the lowest `count` in-plane modes (with their
+    /// `load`, if any, as its own node: the state from [`LumpedCable::static_state`] with the
+    /// same load): the lowest `count` in-plane modes (with their
     /// symmetry) and the lowest `count` out-of-plane frequencies, Hz. Eigenvalues of
     /// K φ = ω² M φ by Sturm-count bisection (see `banded`), eigenvectors by inverse iteration.
     pub fn natural_modes(
@@ -18,6 +19,10 @@ impl LumpedCable {
         count: usize,
     ) -> Result<(Vec<LumpedMode>, Vec<f64>), Error> {
         let load = self.validate_stationary(load)?;
+        if let Some(l) = load.filter(|l| l.mass > 0.0) {
+            return self.exact_modes(state, l, count);
+        }
+        let load: Option<StationaryMass> = None;
         let (q, _) = self.split_state(state);
         let n = self.n_dofs();
         let mut k = BandedMatrix::zeros(n, LOAD_BANDWIDTH);

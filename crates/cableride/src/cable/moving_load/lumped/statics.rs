@@ -40,7 +40,10 @@ impl LumpedCable {
     }
 
     /// Static equilibrium, optionally with a stationary mass, by Newton's method with a
-    /// backtracking line search, starting from the continuous elastic catenary.
+    /// backtracking line search, starting from the continuous elastic catenary. The mass
+    /// stands as its own node between the grid nodes, splitting its segment in two (the
+    /// exact kink, second order in l_r; module docs); the returned state carries its position
+    /// in [`CableState::load`].
     ///
     /// ```
     /// use cableride::cable::{CableProperties, ElasticCatenary};
@@ -54,7 +57,15 @@ impl LumpedCable {
     /// ```
     pub fn static_state(&self, load: Option<StationaryMass>) -> Result<CableState, Error> {
         let q0 = self.initial_positions();
-        self.static_state_from(q0, load)
+        match self.validate_stationary(load)? {
+            // The standing load as its own node: the exact kink (module docs).
+            Some(l) if l.mass > 0.0 => {
+                let unloaded = self.static_state_from(q0, None)?;
+                let (q, _) = self.split_state(&unloaded);
+                self.exact_static_state(&q, l)
+            }
+            _ => self.static_state_from(q0, None),
+        }
     }
 
     pub(super) fn static_state_from(
@@ -263,7 +274,7 @@ impl LumpedCable {
                 v[0] += wk * state.velocities[k][0];
                 v[1] += wk * state.velocities[k][1];
             }
-            let r = self.load_point(state, s, 0.0);
+            let r = self.spread_point(state, s, 0.0);
             e += 0.5 * l.mass * (v[0] * v[0] + v[1] * v[1]) + l.mass * g * r[1];
         }
         e

@@ -377,3 +377,121 @@ fn bad_inputs_are_rejected_with_names() {
         Error::Parameter(ParameterError::new("segments", 1.0, "", "[2, 1000000]"))
     );
 }
+
+/// Deflection under a standing `mass` (kg) at material coordinate `s` (m) on the lumped cable,
+/// its x, and the lowest two in-plane and the lowest out-of-plane loaded frequencies (Hz).
+fn standing(cable: &LumpedCable, mass: f64, s: f64) -> (f64, f64, [f64; 3]) {
+    let unloaded = cable.static_state(None).unwrap();
+    let load = StationaryMass {
+        mass,
+        material_position: s,
+    };
+    let loaded = cable.static_state(Some(load)).unwrap();
+    let p = cable.load_point(&loaded, s, mass * cable.params.gravity);
+    let (modes, out) = cable.natural_modes(&loaded, Some(load), 2).unwrap();
+    (
+        unloaded.height_at_x(p[0]) - p[1],
+        p[0],
+        [modes[0].frequency_hz, modes[1].frequency_hz, out[0]],
+    )
+}
+
+fn preset_elastic(name: &str) -> ElasticCatenary {
+    crate::cable::case::Case::from_preset(name, &Default::default())
+        .unwrap()
+        .elastic_catenary()
+        .unwrap()
+}
+
+#[test]
+fn standing_robot_converges_at_second_order_on_every_preset() {
+    // The 90 kg robot standing at mid-span (a node for even N, mid-segment for N = 25) and at
+    // s = L₀/3 (never a node for these N) on the thesis rod, ASTER570 and Drake (Table 1
+    // span and sag). References: the deflection under the load from the exact elastic
+    // catenary (elastic.rs, independent of the lumped code) at the lumped load's x; the
+    // loaded frequencies from the point mass on a node (the scheme of MoorDyn/MoorPy/OpenSees)
+    // at N = 600 and 1200 (both positions are nodes there), Richardson-extrapolated (N = 2400
+    // is past the static solver's round-off floor on the rod).
+    // Tolerance: the observed order log₂(e_N / e_2N) within [1.8, 2.2] for the pairs
+    // (100, 200) and (200, 400), for each preset, position and quantity (the deflection
+    // half-way between nodes: over (50, 200) and (100, 400), within [1.75, 2.3]).
+    let mut table = String::new();
+    for name in ["table1", "aster570", "drake"] {
+        let elastic = preset_elastic(name);
+        let l0 = elastic.unstretched_length();
+        let p = 90.0 * elastic.properties().gravity;
+        for (label, frac) in [("mid-span", 0.5), ("s = L0/3", 1.0 / 3.0)] {
+            let s = frac * l0;
+            let reference = |n: usize| {
+                let cable = LumpedCable::from_elastic(&elastic, n, 0.0, 0.0).unwrap();
+                standing(&cable, 90.0, s).2
+            };
+            let (f1, f2) = (reference(600), reference(1200));
+            let f_ref: Vec<f64> = (0..3).map(|k| (4.0 * f2[k] - f1[k]) / 3.0).collect();
+            let mut rows = Vec::new();
+            for n in [25usize, 50, 100, 200, 400, 800] {
+                let cable = LumpedCable::from_elastic(&elastic, n, 0.0, 0.0).unwrap();
+                let (deflection, x, f) = standing(&cable, 90.0, s);
+                let (exact, _) = elastic.point_load_deflection(x, p).unwrap();
+                let mut errors = vec![(deflection - exact).abs()];
+                errors.extend((0..3).map(|k| (f[k] - f_ref[k]).abs()));
+                rows.push((n, deflection, exact, f, errors));
+            }
+            for (i, row) in rows.iter().enumerate() {
+                let order = |q: usize, back: usize| {
+                    i.checked_sub(back).map_or("–".into(), |j| {
+                        format!("{:.2}", (rows[j].4[q] / row.4[q]).log2() / back as f64)
+                    })
+                };
+                table.push_str(&format!(
+                    "| {name} | {label} | {} | {:.6} | {:.3e} | {} | {} | {:.5} | {:.3e} | {} | {:.5} | {:.3e} | {} | {:.5} | {:.3e} | {} |\n",
+                    row.0, row.1, row.4[0], order(0, 1), order(0, 2), row.3[0], row.4[1],
+                    order(1, 1), row.3[1], row.4[2], order(2, 1), row.3[2], row.4[3], order(3, 1)
+                ));
+                if row.0 == 800 {
+                    table.push_str(&format!(
+                        "| {name} | {label} | exact / reference | {:.6} | | | | {:.5} | | | {:.5} | | | {:.5} | | |\n",
+                        row.2, f_ref[0], f_ref[1], f_ref[2]
+                    ));
+                }
+            }
+            // Frequencies: order over each doubling. The deflection half-way between nodes
+            // carries a term that depends on where in its segment the load stands (a third
+            // or two thirds of the way for s = L₀/3 as N doubles): its order is measured
+            // over N → 4N, the same place in the segment.
+            let checks: [(usize, usize, usize); 2] = [(2, 3, 1), (3, 4, 1)];
+            for (a, b, _) in checks {
+                for q in 0..4 {
+                    let (a, b) = if q == 0 && frac != 0.5 {
+                        (a - 1, b)
+                    } else {
+                        (a, b)
+                    };
+                    let back = b - a;
+                    let order = (rows[a].4[q] / rows[b].4[q]).log2() / back as f64;
+                    // Off-node deflection: two h² terms (the polygon and the kink's place in
+                    // its segment) plus visible h³ ones move the 4× order to 1.86–2.24.
+                    let band = if back == 2 { 1.75..=2.3 } else { 1.8..=2.2 };
+                    assert!(
+                        band.contains(&order),
+                        "{name} {label} quantity {q}: order {order} between N = {} and {}\n{table}",
+                        rows[a].0,
+                        rows[b].0
+                    );
+                }
+            }
+        }
+    }
+    eprintln!("{table}");
+}
+
+#[test]
+fn a_vanishing_standing_load_does_not_deflect_the_cable() {
+    // 1e-9 kg on the rod at 40 segments, half-way between nodes: the exact deflection is
+    // 1e-11 × the 90 kg one (about 1e-12 m). Tolerance 1e-9 m (the old spread load read
+    // −1.56 mm here).
+    let (elastic, cable) = rod_cable(40);
+    let s = 0.5 * elastic.unstretched_length() + 0.5 * cable.segment_rest_length();
+    let (deflection, _, _) = standing(&cable, 1e-9, s);
+    assert!(deflection.abs() < 1e-9, "{deflection}");
+}

@@ -1,0 +1,266 @@
+//! The robot standing on the lumped cable as its own node: the exact kink (module docs,
+//! "Standing load"). Static equilibrium by Newton's method and the small-oscillation modes
+//! about it, on the chain of [`super::chain`].
+
+use super::chain::{Layout, LoadSlot};
+use super::{
+    BandedMatrix, CableState, Error, LoadState, LumpedCable, LumpedMode, ModeSymmetry,
+    StationaryMass, eigen_error, inverse_iteration, lowest_eigenvalues,
+};
+
+impl LumpedCable {
+    /// The static state with `load` standing as its own node (or on the grid node it stands
+    /// on), from the unloaded free-node positions `q_grid`.
+    pub(super) fn exact_static_state(
+        &self,
+        q_grid: &[f64],
+        load: StationaryMass,
+    ) -> Result<CableState, Error> {
+        let layout = Layout::at(self, load.material_position, load.mass);
+        let nodes: Vec<[f64; 2]> = (0..=self.params.segments)
+            .map(|i| self.node(q_grid, i))
+            .collect();
+        let start = Self::polygon_point(&nodes, load.material_position / self.rest);
+        let q = self.pack(&layout, &nodes, start);
+        self.solve_chain(&layout, q)
+    }
+
+    /// Newton's method with a backtracking line search for the equilibrium of `layout`.
+    fn solve_chain(&self, layout: &Layout, mut q: Vec<f64>) -> Result<CableState, Error> {
+        let n = self.n_dofs_of(layout);
+        let g = self.params.gravity;
+        let weight_scale =
+            (self.node_mass * g + layout.load_mass() * g).max(self.stiffness * self.rest * 1e-9);
+        // Round-off floor: forces are differences of tensions of size T_max.
+        let tension_scale = self
+            .chain_segments(layout)
+            .map(|seg| {
+                let d = self.seg_vector(layout, &q, seg);
+                let (rest, k) = self.seg_spring(seg);
+                k * (d[0].hypot(d[1]) - rest).abs()
+            })
+            .fold(0.0, f64::max);
+        let tol = 1e-9 * weight_scale + 1e-12 * tension_scale;
+        let bw = self.chain_bandwidth(layout);
+        let mut r = vec![0.0; n];
+        let mut k = BandedMatrix::zeros(n, bw);
+        let residual = |q: &[f64], r: &mut [f64]| -> f64 {
+            r.fill(0.0);
+            self.add_chain_forces(layout, q, r);
+            self.add_weights_of(layout, r);
+            r.iter().fold(0.0, |m, x| m.max(x.abs()))
+        };
+        let mut norm = residual(&q, &mut r);
+        const MAX_ITER: usize = 200;
+        for _ in 0..MAX_ITER {
+            if norm <= tol {
+                return Ok(self.chain_state(layout, &q));
+            }
+            k.clear();
+            self.add_chain_tangent(layout, &q, &mut k);
+            k.factorize()
+                .map_err(|row| Error::LumpedSingular { time_s: 0.0, row })?;
+            let mut dq = r.clone();
+            k.solve_in_place(&mut dq);
+            let mut step = 1.0;
+            let mut trial = vec![0.0; n];
+            let mut accepted = false;
+            for _ in 0..40 {
+                for (t, (qi, di)) in trial.iter_mut().zip(q.iter().zip(&dq)) {
+                    *t = qi + step * di;
+                }
+                let mut rt = vec![0.0; n];
+                let nt = residual(&trial, &mut rt);
+                if nt.is_finite() && nt < norm {
+                    q.copy_from_slice(&trial);
+                    r = rt;
+                    norm = nt;
+                    accepted = true;
+                    break;
+                }
+                step *= 0.5;
+            }
+            if !accepted {
+                break;
+            }
+        }
+        if norm <= 1e3 * tol {
+            return Ok(self.chain_state(layout, &q));
+        }
+        Err(Error::LumpedStaticNotConverged {
+            iterations: MAX_ITER,
+            residual_n: norm,
+        })
+    }
+
+    /// Half-bandwidth of the matrices of `layout`.
+    fn chain_bandwidth(&self, layout: &Layout) -> usize {
+        if layout.split().is_some() {
+            super::chain::CHAIN_BANDWIDTH
+        } else {
+            3
+        }
+    }
+
+    /// Adds the spring forces of the chain at `q` to `r`, N.
+    fn add_chain_forces(&self, layout: &Layout, q: &[f64], r: &mut [f64]) {
+        for seg in self.chain_segments(layout) {
+            let d = self.seg_vector(layout, q, seg);
+            let len = d[0].hypot(d[1]);
+            let (rest, k) = self.seg_spring(seg);
+            let tau = Self::tension_ratio_with(rest, k, len, len);
+            if tau != 0.0 {
+                Self::add_seg_force(&self.seg_terms(layout, seg), [tau * d[0], tau * d[1]], r);
+            }
+        }
+    }
+
+    /// Adds the chain's tangent stiffness at `q` to `m`.
+    fn add_chain_tangent(&self, layout: &Layout, q: &[f64], m: &mut BandedMatrix) {
+        for seg in self.chain_segments(layout) {
+            let d = self.seg_vector(layout, q, seg);
+            let len = d[0].hypot(d[1]);
+            if len.is_nan() || len <= 0.0 {
+                continue;
+            }
+            let (rest, stiffness) = self.seg_spring(seg);
+            let n = [d[0] / len, d[1] / len];
+            // A sub-segment at the load keeps its axial stiffness when a Newton iterate finds
+            // it slack: it is taut in every equilibrium with the load.
+            let sub = !matches!(seg, super::chain::Seg::Plain(_));
+            let taut = len > rest;
+            let tension = if taut { stiffness * (len - rest) } else { 0.0 };
+            let axial = if taut || sub { stiffness } else { 0.0 };
+            let geo = tension / len;
+            let mut block = [[0.0; 2]; 2];
+            for (p, row) in block.iter_mut().enumerate() {
+                for (c, v) in row.iter_mut().enumerate() {
+                    let nn = n[p] * n[c];
+                    let eye = if p == c { 1.0 } else { 0.0 };
+                    *v = axial * nn + geo * (eye - nn);
+                }
+            }
+            Self::add_seg_block(&self.seg_terms(layout, seg), m, &block);
+        }
+    }
+
+    /// The state of `q` in `layout` (at rest), with the load's position.
+    fn chain_state(&self, layout: &Layout, q: &[f64]) -> CableState {
+        let positions: Vec<[f64; 2]> = (0..=self.params.segments)
+            .map(|i| self.node_of(layout, q, i))
+            .collect();
+        let load = match layout.slot {
+            LoadSlot::None => None,
+            LoadSlot::Merged { node, .. } => Some(positions[node]),
+            LoadSlot::Split { .. } => self.load_of(layout, q, false),
+        }
+        .map(|position| LoadState {
+            position,
+            velocity: [0.0; 2],
+        });
+        CableState {
+            velocities: vec![[0.0; 2]; positions.len()],
+            positions,
+            load,
+        }
+    }
+
+    /// The point at t = s / l_r (segments) on the polygon `nodes` (linear along the chord).
+    pub(super) fn polygon_point(nodes: &[[f64; 2]], t: f64) -> [f64; 2] {
+        let last = nodes.len() - 1;
+        let t = t.clamp(0.0, last as f64);
+        let e = (t.floor() as usize).min(last - 1);
+        let f = t - e as f64;
+        let (a, b) = (nodes[e], nodes[e + 1]);
+        [a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])]
+    }
+
+    /// In-plane modes and out-of-plane frequencies about a static `state` carrying the
+    /// standing `load` as its own node (see [`LumpedCable::natural_modes`]).
+    pub(super) fn exact_modes(
+        &self,
+        state: &CableState,
+        load: StationaryMass,
+        count: usize,
+    ) -> Result<(Vec<LumpedMode>, Vec<f64>), Error> {
+        let layout = Layout::at(self, load.material_position, load.mass);
+        let p = state.load.map_or_else(
+            || Self::polygon_point(&state.positions, load.material_position / self.rest),
+            |l| l.position,
+        );
+        let q = self.pack(&layout, &state.positions, p);
+        let n = self.n_dofs_of(&layout);
+        let bw = self.chain_bandwidth(&layout);
+        let mut k = BandedMatrix::zeros(n, bw);
+        self.add_chain_tangent(&layout, &q, &mut k);
+        let mut m = BandedMatrix::zeros(n, bw);
+        self.add_mass_of(&layout, 1.0, &mut m);
+        let count = count.min(self.n_dofs() / 2);
+        let omega2 = lowest_eigenvalues(&k, &m, bw, count, 0.0).map_err(eigen_error)?;
+        let nodes = self.params.segments - 1;
+        let mut modes = Vec::with_capacity(count);
+        for &lam in &omega2 {
+            let vector = inverse_iteration(&k, &m, bw, lam).map_err(eigen_error)?;
+            // Vertical components of the grid nodes: node i ↔ node N − i.
+            let y = |i: usize| self.dof_of(&layout, i + 1).map_or(0.0, |d| vector[d + 1]);
+            let (mut cross, mut norm) = (0.0, 0.0);
+            for i in 0..nodes {
+                cross += y(i) * y(nodes - 1 - i);
+                norm += y(i) * y(i);
+            }
+            let corr = if norm > 0.0 { cross / norm } else { 0.0 };
+            modes.push(LumpedMode {
+                frequency_hz: lam.max(0.0).sqrt() / (2.0 * std::f64::consts::PI),
+                symmetry: if corr >= 0.0 {
+                    ModeSymmetry::Symmetric
+                } else {
+                    ModeSymmetry::Antisymmetric
+                },
+                mirror_correlation: corr,
+            });
+        }
+        // Out of plane: one z per chain node (the load's own node in chain order), stiffness
+        // T/λ between neighbours; chain segment j joins interior chain nodes j − 1 and j.
+        let split = layout.split();
+        let chain_nodes = nodes + usize::from(split.is_some());
+        let mut kz = BandedMatrix::zeros(chain_nodes, 1);
+        let mut mz = BandedMatrix::zeros(chain_nodes, 1);
+        for (j, seg) in self.chain_segments(&layout).enumerate() {
+            let d = self.seg_vector(&layout, &q, seg);
+            let len = d[0].hypot(d[1]);
+            let (rest, stiffness) = self.seg_spring(seg);
+            let kg = stiffness * (len - rest).max(0.0) / len;
+            let (ia, ib) = (j.checked_sub(1), (j < chain_nodes).then_some(j));
+            if let Some(i) = ia {
+                kz.add(i, i, kg);
+            }
+            if let Some(i) = ib {
+                kz.add(i, i, kg);
+            }
+            if let (Some(i), Some(c)) = (ia, ib) {
+                kz.add(i, c, -kg);
+                kz.add(c, i, -kg);
+            }
+        }
+        let load_index = split.map(|(segment, _)| segment);
+        let mut grid = 1;
+        for c in 0..chain_nodes {
+            if Some(c) == load_index {
+                mz.add(c, c, layout.load_mass());
+            } else {
+                let extra = match layout.slot {
+                    LoadSlot::Merged { node, mass } if node == grid => mass,
+                    _ => 0.0,
+                };
+                mz.add(c, c, self.node_mass + extra);
+                grid += 1;
+            }
+        }
+        let out = lowest_eigenvalues(&kz, &mz, 1, count.min(chain_nodes), 0.0)
+            .map_err(eigen_error)?
+            .into_iter()
+            .map(|lam| lam.max(0.0).sqrt() / (2.0 * std::f64::consts::PI))
+            .collect();
+        Ok((modes, out))
+    }
+}
