@@ -46,9 +46,19 @@
 //! the missing part of the load's own deflection is therefore δ = (P/2H) Σ_a Σ_b w_a w_b
 //! |x_a − x_b|, which [`LumpedCable::load_point`] subtracts from the reported height, and
 //! which the moving mass's path includes (a prescribed offset −δ(s) ŷ: ṙ_m gains −ṡ δ'(s) ŷ;
-//! without it the small periodic part of δ still forced the cable at v/l_r). With it
-//! the static deflection under the load converges to the elastic catenary's at second order at
-//! the nodes (≈ order 1.3 half-way between them; 0.08 % at 160 segments on the thesis rod).
+//! without it the small periodic part of δ still forced the cable at v/l_r). With it the
+//! spread load's static deflection converges to the elastic catenary's at second order at the
+//! nodes on the thesis rod (≈ order 1.3 half-way between them); on light conductors the
+//! spread flattens the two inner segments, an error of order l_r (P/H)² that is first order
+//! (physics.md §12). The moving-mass run uses this spread load.
+//!
+//! **Standing load: the exact kink** ([`LumpedCable::static_state`] and
+//! [`LumpedCable::natural_modes`] with a [`StationaryMass`]). The load is a node of its own, P,
+//! splitting the segment it stands in into two springs of rest lengths s − e l_r and
+//! (e + 1) l_r − s; P carries the load's weight and mass (module `chain`, physics.md §12). The
+//! polygon then kinks at the load exactly as the cable does, and the deflection under the
+//! load and the loaded frequencies converge at second order on every preset (the rod,
+//! ASTER570, Drake; 25–800 segments, `standing_robot_converges_at_second_order_on_every_preset`).
 
 //! # Integrator
 //!
