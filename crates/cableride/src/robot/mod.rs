@@ -44,6 +44,7 @@
 //! | [`linear`] | the linearised closed forms ([`linear_residual`], …) |
 
 pub mod linear;
+pub mod loaded_path;
 pub mod metrics;
 pub mod parameters;
 pub mod path;
@@ -53,6 +54,7 @@ pub mod simulate;
 pub use linear::{
     linear_residual, linear_residual_amplitude, linear_response, linear_transient_peak,
 };
+pub use loaded_path::LoadedPath;
 pub use metrics::{RunMetrics, RunOutput, TimeSeries};
 pub use parameters::RobotParameters;
 pub use path::{Path, PathPoint, StraightPath};

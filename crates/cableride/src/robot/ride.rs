@@ -2,6 +2,7 @@
 //! happens ([`Placement`]) and the fully specified [`Ride`] (robot, path, commands, initial
 //! state). See the [module docs](super) for the travel frame.
 
+use super::loaded_path::LoadedPath;
 use super::parameters::RobotParameters;
 use super::path::{Path, StraightPath};
 use crate::cable::Catenary;
@@ -27,6 +28,9 @@ pub enum PathModel {
     Catenary(Catenary),
     /// A straight line (zero curvature), for tests and rigid rails.
     Straight(StraightPath),
+    /// The locus of the robot's own loaded point on an elastic cable (`cable.model =
+    /// "loaded"`, physics.md §13; arc length from the left support).
+    Loaded(LoadedPath),
 }
 
 impl PathModel {
@@ -35,6 +39,7 @@ impl PathModel {
         match self {
             PathModel::Catenary(c) => c.length(),
             PathModel::Straight(s) => s.length,
+            PathModel::Loaded(p) => p.length(),
         }
     }
 }
@@ -71,7 +76,7 @@ impl TravelPath {
             (PathModel::Catenary(c), Direction::Backward) => {
                 (length / c.a() - c.b().sinh(), -1.0 / c.a(), 1.0 / c.a())
             }
-            (PathModel::Straight(_), _) => (f64::NAN, f64::NAN, f64::NAN),
+            (PathModel::Straight(_) | PathModel::Loaded(_), _) => (f64::NAN, f64::NAN, f64::NAN),
         };
         Self {
             model,
@@ -126,6 +131,10 @@ impl TravelPath {
                 )
             }
             PathModel::Straight(p) => {
+                let q = p.point_at(self.cable_arc_length(s));
+                (q.cos_slope, self.slope_sign * q.sin_slope, q.curvature)
+            }
+            PathModel::Loaded(p) => {
                 let q = p.point_at(self.cable_arc_length(s));
                 (q.cos_slope, self.slope_sign * q.sin_slope, q.curvature)
             }

@@ -42,8 +42,8 @@ pub mod sweep_file;
 pub use resolve::design_shaper;
 pub use ride_sweep::{RideRecord, RideSweep};
 pub use sections::{
-    CableKind, CableSection, CommandSection, CounterweightSection, PlacementKind, Scenario,
-    ShaperChoice, ShaperSection, SolverMethod, SolverSection, TABLE7_CABLE_LENGTH,
+    CableKind, CableModel, CableSection, CommandSection, CounterweightSection, PlacementKind,
+    Scenario, ShaperChoice, ShaperSection, SolverMethod, SolverSection, TABLE7_CABLE_LENGTH,
     TABLE7_CABLE_SAG, shaper_kind_names,
 };
 pub use sweep_file::{AxisSpec, AxisSpecValue, SweepFile};

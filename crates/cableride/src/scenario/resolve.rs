@@ -4,9 +4,9 @@
 //! are prefixed here, at the scenario edge, and nowhere else.
 
 use super::{
-    CableKind, CableSection, CommandSection, CounterweightSection, PlacementKind, ResolvedScenario,
-    Scenario, ShaperChoice, ShaperSection, SolverMethod, SolverSection, TABLE7_CABLE_LENGTH,
-    TABLE7_CABLE_SAG,
+    CableKind, CableModel, CableSection, CommandSection, CounterweightSection, PlacementKind,
+    ResolvedScenario, Scenario, ShaperChoice, ShaperSection, SolverMethod, SolverSection,
+    TABLE7_CABLE_LENGTH, TABLE7_CABLE_SAG,
 };
 use crate::cable::Catenary;
 use crate::error::{
@@ -587,11 +587,135 @@ fn check_time_scale(
     .into())
 }
 
+/// `cable.model` and the conductor keys: the rigid path as it is, or the loaded path of the
+/// elastic cable that has the same span, supports and mid-span sag unloaded (physics.md §13).
+/// A key that the chosen model does not use is refused, not ignored.
+fn resolve_cable_model(
+    c: &CableSection,
+    robot: &RobotParameters,
+    rigid: PathModel,
+) -> Result<PathModel, Error> {
+    let unused = |key: &str, value: String, reason: &str| {
+        Err(Error::InvalidValue {
+            key: key.into(),
+            value,
+            reason: reason.into(),
+        })
+    };
+    let coupled_only = "used by cable.model = \"coupled\" (the two-way lumped-mass model), \
+                        which is not built yet: the models are rigid and loaded";
+    if let Some(n) = c.segments {
+        return unused("cable.segments", n.to_string(), coupled_only);
+    }
+    if let Some(z) = c.damping_ratio {
+        return unused("cable.damping_ratio", format_value(z), coupled_only);
+    }
+    if c.model == CableModel::Rigid {
+        let loaded_only = "used only by cable.model = \"loaded\" (the rigid path has no conductor)";
+        if let Some(name) = &c.conductor {
+            return unused("cable.conductor", name.clone(), loaded_only);
+        }
+        if let Some(v) = c.mass_per_length {
+            return unused("cable.mass_per_length", format_value(v), loaded_only);
+        }
+        if let Some(v) = c.axial_stiffness {
+            return unused("cable.axial_stiffness", format_value(v), loaded_only);
+        }
+        return Ok(rigid);
+    }
+    let PathModel::Catenary(cat) = rigid else {
+        return unused(
+            "cable.model",
+            "loaded".into(),
+            "needs cable.kind = \"catenary\" (a straight path has no sag to load)",
+        );
+    };
+    let name = c.conductor.as_deref().unwrap_or("rod");
+    let preset_name = if name == "rod" { "table1" } else { name };
+    let conductor = match preset_name {
+        "table1" | "table4" | "aster570" | "drake" => {
+            crate::cable::conductor::preset(preset_name).map(|p| p.conductor)
+        }
+        _ => Err(Error::UnknownPreset {
+            name: name.into(),
+            known: String::new(),
+        }),
+    }
+    .map_err(|_| Error::InvalidValue {
+        key: "cable.conductor".into(),
+        value: name.into(),
+        reason: "unknown conductor; known: rod, table4, aster570, drake".into(),
+    })?;
+    let mass_per_length = match c.mass_per_length {
+        Some(v) => require_positive("cable.mass_per_length", v, "kg/m")?,
+        None => conductor.mass_per_length(),
+    };
+    let axial_stiffness = match c.axial_stiffness {
+        Some(v) => require_positive("cable.axial_stiffness", v, "N")?,
+        None => conductor.axial_stiffness(),
+    };
+    let properties = crate::cable::CableProperties {
+        mass_per_length,
+        axial_stiffness,
+        gravity: robot.gravity,
+    };
+    let elastic = matching_elastic_cable(&properties, &cat)?;
+    let weight = (robot.m_t + robot.m_act) * robot.gravity;
+    let path =
+        crate::robot::LoadedPath::new(&elastic, weight).map_err(|e| Error::InvalidValue {
+            key: "cable.model".into(),
+            value: "loaded".into(),
+            reason: format!(
+                "the elastic cable (μ = {} kg/m, EA = {} N) has no equilibrium under the robot's \
+             {} N somewhere on the span: {e}",
+                format_value(mass_per_length),
+                format_value(axial_stiffness),
+                format_value(weight)
+            ),
+        })?;
+    Ok(PathModel::Loaded(path))
+}
+
+/// The elastic cable of `properties` on the supports of `cat` whose unloaded mid-span sag is
+/// `cat`'s: the unstretched length by Brent's method (the sag grows with it).
+fn matching_elastic_cable(
+    properties: &crate::cable::CableProperties,
+    cat: &Catenary,
+) -> Result<crate::cable::ElasticCatenary, Error> {
+    use crate::cable::ElasticCatenary;
+    let (span, h, sag) = (cat.span(), cat.height_difference(), cat.midspan_sag());
+    let no_shape = |reason: String| Error::InvalidValue {
+        key: "cable.model".into(),
+        value: "loaded".into(),
+        reason,
+    };
+    if h == 0.0 {
+        return ElasticCatenary::from_span_sag(properties, span, sag)
+            .map_err(|e| no_shape(format!("no elastic cable with this span and sag: {e}")));
+    }
+    let sag_of = |l0: f64| {
+        ElasticCatenary::from_unstretched_length(properties, span, h, l0)
+            .map(|c| 0.5 * h - c.height_at_x(0.5 * span) - sag)
+    };
+    let (lo, hi) = (span.hypot(h), cat.length());
+    let l0 = crate::numerics::brent(|l0| sag_of(l0).unwrap_or(f64::NAN), lo, hi, 1e-12 * hi, 200)
+        .ok_or_else(|| {
+        no_shape(format!(
+            "no elastic cable of length in [{}, {}] m has this sag",
+            format_value(lo),
+            format_value(hi)
+        ))
+    })?;
+    ElasticCatenary::from_unstretched_length(properties, span, h, l0)
+        .map_err(|e| no_shape(e.to_string()))
+}
+
 /// Checks every section and builds the validated scenario (see [`Scenario::resolve`]).
 pub(super) fn resolve(raw: &Scenario) -> Result<ResolvedScenario, Error> {
     let mut filled = raw.clone();
     let robot = resolve_robot(&raw.robot)?;
     let model = resolve_cable(&raw.cable, &mut filled.cable)?;
+    let model = resolve_cable_model(&raw.cable, &robot, model)?;
     let path = TravelPath::new(model, raw.command.direction);
     let (start, command) = resolve_command(&raw.command, &path)?;
     let counterweight = resolve_counterweight(&raw.counterweight, &robot)?;

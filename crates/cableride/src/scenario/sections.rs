@@ -42,6 +42,47 @@ pub struct CableSection {
     pub height_difference: f64,
     /// Slope of a straight path, degrees (positive uphill toward increasing arc length).
     pub slope_deg: f64,
+    /// How the cable carries the robot: `rigid` (default: the pivot follows the unloaded
+    /// catenary) or `loaded` (quasi-static: the pivot follows the elastic catenary deflected
+    /// by the robot's weight where it stands, physics.md §13).
+    #[serde(skip_serializing_if = "CableModel::is_rigid")]
+    pub model: CableModel,
+    /// Conductor preset of the elastic cable (`loaded`): `rod` (the thesis's Table 1 steel
+    /// rod, the default), `table4` (its r = 0.05 m rod), `aster570`, `drake`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub conductor: Option<String>,
+    /// Mass per length μ of the elastic cable, kg/m (`loaded`; replaces the preset's).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mass_per_length: Option<f64>,
+    /// Axial stiffness EA of the elastic cable, N (`loaded`; replaces the preset's).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub axial_stiffness: Option<f64>,
+    /// Segments of the lumped-mass cable (the two-way `coupled` model, not built yet).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub segments: Option<usize>,
+    /// Damping ratio of the lumped-mass cable's first mode (the `coupled` model, not built
+    /// yet).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub damping_ratio: Option<f64>,
+}
+
+/// How the cable carries the robot (`cable.model`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum CableModel {
+    /// The unloaded catenary: the thesis's path (default).
+    #[default]
+    Rigid,
+    /// The elastic catenary's locus of the robot's own loaded point (the moving kink).
+    Loaded,
+}
+
+impl CableModel {
+    /// True for the default (kept out of written scenarios).
+    #[allow(clippy::trivially_copy_pass_by_ref)] // serde's skip_serializing_if passes &T
+    pub fn is_rigid(&self) -> bool {
+        *self == Self::Rigid
+    }
 }
 
 /// Where the ride happens on the cable (see [`Placement`](crate::robot::Placement)).

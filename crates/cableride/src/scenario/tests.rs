@@ -23,7 +23,7 @@ fn default_is_table7() {
             assert!((slope - (span / (2.0 * a)).sinh().atan().to_degrees()).abs() < 1e-9);
             assert!((slope - 8.1).abs() < 0.05);
         }
-        other @ PathModel::Straight(_) => panic!("{other:?}"),
+        other @ (PathModel::Straight(_) | PathModel::Loaded(_)) => panic!("{other:?}"),
     }
     assert!((r.start - (274.0 - 3.0)).abs() < 1e-9);
     assert!((r.shaper_mode.frequency_hz() - 0.4747).abs() < 1e-4);
@@ -516,5 +516,98 @@ fn library_errors_name_parameters_and_scenarios_name_keys() {
     assert!(
         matches!(&e, Error::Parameter(p) if p.name == "command.distance"),
         "{e:?}"
+    );
+}
+
+#[test]
+fn the_loaded_path_sinks_by_the_exact_elastic_deflection() {
+    // cable.model = "loaded" on ASTER570 with the Table 7 cable shape (274 m of cable, 9.7 m
+    // sag, level): the resolved path's height at 11 positions against an independently built
+    // elastic catenary of the same span and sag (elastic.rs) under the robot's 35 kg.
+    // Tolerance 0.1 % of the deflection (issue 17).
+    let mut s = Scenario::default();
+    s.apply_overrides(["cable.model=loaded", "cable.conductor=aster570"])
+        .unwrap();
+    let r = s.resolve().unwrap();
+    let PathModel::Loaded(path) = r.path.model() else {
+        panic!("{:?}", r.path.model())
+    };
+    let rigid = Scenario::default().resolve().unwrap();
+    let PathModel::Catenary(cat) = rigid.path.model() else {
+        panic!()
+    };
+    let aster = crate::cable::conductor::aster570();
+    let props = crate::cable::CableProperties {
+        mass_per_length: aster.mass_per_length(),
+        axial_stiffness: aster.axial_stiffness(),
+        gravity: r.robot.gravity,
+    };
+    let elastic =
+        crate::cable::ElasticCatenary::from_span_sag(&props, cat.span(), cat.midspan_sag())
+            .unwrap();
+    let weight = (r.robot.m_t + r.robot.m_act) * r.robot.gravity;
+    for k in 1..12 {
+        let x = cat.span() * k as f64 / 12.0;
+        let (exact, _) = elastic.point_load_deflection(x, weight).unwrap();
+        let ours = elastic.height_at_x(x) - path.height_at_x(x);
+        assert!(
+            (ours / exact - 1.0).abs() < 1e-3,
+            "x {x}: {ours} vs {exact}"
+        );
+    }
+}
+
+#[test]
+fn a_stiff_heavy_loaded_cable_gives_the_rigid_residual() {
+    // μ = 1e4 kg/m and EA = 1e14 N: the robot's 35 kg sinks the cable by ~1e-5 of its sag,
+    // so the loaded path is the rigid catenary and the residual must agree within 1 %.
+    let rigid = simulate(&Scenario::default()).unwrap();
+    let mut s = Scenario::default();
+    s.apply_overrides([
+        "cable.model=loaded",
+        "cable.mass_per_length=1e4",
+        "cable.axial_stiffness=1e14",
+    ])
+    .unwrap();
+    let loaded = simulate(&s).unwrap();
+    for (a, b) in rigid.runs.iter().zip(&loaded.runs) {
+        let (ra, rb) = (a.metrics.residual_amplitude, b.metrics.residual_amplitude);
+        assert!((rb / ra - 1.0).abs() < 0.01, "{ra} vs {rb}");
+    }
+}
+
+#[test]
+fn cable_model_keys_are_refused_where_unused() {
+    for (key, value, expected) in [
+        ("cable.segments", "200", "cable.segments"),
+        ("cable.damping_ratio", "0.01", "cable.damping_ratio"),
+        ("cable.conductor", "aster570", "used only by cable.model"),
+        ("cable.mass_per_length", "1.5", "used only by cable.model"),
+    ] {
+        let mut s = Scenario::default();
+        s.set(key, value).unwrap();
+        let e = s.resolve().unwrap_err().to_string();
+        assert!(e.contains(expected), "{key}={value}: got `{e}`");
+    }
+    let mut s = Scenario::default();
+    s.apply_overrides(["cable.model=loaded", "cable.conductor=copper"])
+        .unwrap();
+    let e = s.resolve().unwrap_err().to_string();
+    assert!(
+        e.contains("cable.conductor") && e.contains("aster570"),
+        "{e}"
+    );
+    let mut s = Scenario::default();
+    s.apply_overrides(["cable.model=loaded", "cable.kind=straight"])
+        .unwrap();
+    assert!(s.resolve().unwrap_err().to_string().contains("cable.model"));
+    let mut s = Scenario::default();
+    s.apply_overrides(["cable.model=loaded", "cable.axial_stiffness=-1"])
+        .unwrap();
+    assert!(
+        s.resolve()
+            .unwrap_err()
+            .to_string()
+            .contains("cable.axial_stiffness")
     );
 }

@@ -495,4 +495,3 @@ fn a_vanishing_standing_load_does_not_deflect_the_cable() {
     let (deflection, _, _) = standing(&cable, 1e-9, s);
     assert!(deflection.abs() < 1e-9, "{deflection}");
 }
-
