@@ -17,6 +17,10 @@ use crate::cable::ElasticCatenary;
 use crate::error::Error;
 use std::f64::consts::PI;
 
+/// Largest strain T/EA the elastic catenary is trusted with (its Lagrangian, linear-elastic
+/// form is a small-strain model; conductors yield at 0.3–0.5 %).
+pub const MAX_LOADED_STRAIN: f64 = 0.01;
+
 /// Number of Chebyshev coefficients of each series of a [`LoadedPath`].
 pub const LOADED_PATH_TERMS: usize = 48;
 
@@ -84,11 +88,30 @@ impl LoadedPath {
     ///
     /// # Errors
     /// The elastic catenary's error when it has no equilibrium with the load somewhere on the
-    /// span ([`crate::Error::ElasticNotConverged`] or a parameter error).
+    /// span ([`crate::Error::ElasticNotConverged`] or a parameter error); a
+    /// [`crate::Error::Parameter`] naming `load` when the loaded cable's strain would exceed
+    /// [`MAX_LOADED_STRAIN`] (the load is too heavy for the model).
     pub fn new(cable: &ElasticCatenary, force: f64) -> Result<Self, Error> {
         let span = cable.span();
+        let ea = cable.properties().axial_stiffness;
         let height = |x: f64| -> Result<f64, Error> {
-            let (deflection, _) = cable.point_load_deflection(x, force)?;
+            let (deflection, loaded) = cable.point_load_deflection(x, force)?;
+            let (left, right) = loaded.support_tensions();
+            let strain = left.max(right) / ea;
+            if strain > MAX_LOADED_STRAIN {
+                return Err(crate::error::ParameterError::new(
+                    "load",
+                    force,
+                    "N",
+                    format!(
+                        "loads that keep the cable's strain within {MAX_LOADED_STRAIN} (this one \
+                         strains it by {} with the load at x = {} m)",
+                        crate::error::format_approx(strain),
+                        crate::error::format_approx(x)
+                    ),
+                )
+                .into());
+            }
             Ok(cable.height_at_x(x) - deflection)
         };
         let y = fit(height, 0.0, span)?;

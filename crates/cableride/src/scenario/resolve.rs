@@ -666,11 +666,11 @@ fn resolve_cable_model(
             key: "cable.model".into(),
             value: "loaded".into(),
             reason: format!(
-                "the elastic cable (μ = {} kg/m, EA = {} N) has no equilibrium under the robot's \
-             {} N somewhere on the span: {e}",
-                format_value(mass_per_length),
-                format_value(axial_stiffness),
-                format_value(weight)
+                "the elastic cable (μ = {} kg/m, EA = {} N) cannot carry the robot's {} N \
+                 within the model: {e}",
+                format_approx(mass_per_length),
+                format_approx(axial_stiffness),
+                format_approx(weight)
             ),
         })?;
     Ok(PathModel::Loaded(path))
