@@ -79,7 +79,9 @@ fn derivative(c: &Series, width: f64) -> Series {
         let next = if k + 1 < n { d[k + 1] } else { 0.0 };
         d[k - 1] = next + 2.0 * k as f64 * c[k];
     }
-    d.iter_mut().for_each(|v| *v *= 2.0 / width);
+    for v in &mut d {
+        *v *= 2.0 / width;
+    }
     d
 }
 
@@ -201,7 +203,7 @@ mod tests {
     use crate::cable::case::Case;
 
     fn preset_cable(name: &str) -> ElasticCatenary {
-        Case::from_preset(name, &Default::default())
+        Case::from_preset(name, &crate::cable::case::CaseOverrides::default())
             .unwrap()
             .elastic_catenary()
             .unwrap()
@@ -218,7 +220,7 @@ mod tests {
             let path = LoadedPath::new(&cable, force).unwrap();
             let mut worst: f64 = 0.0;
             for k in 0..97 {
-                let x = cable.span() * (0.005 + 0.99 * k as f64 / 96.0);
+                let x = cable.span() * (0.005 + 0.99 * f64::from(k) / 96.0);
                 let (exact, _) = cable.point_load_deflection(x, force).unwrap();
                 let ours = cable.height_at_x(x) - path.height_at_x(x);
                 worst = worst.max((ours / exact - 1.0).abs());
@@ -240,7 +242,7 @@ mod tests {
         let force = 90.0 * cable.properties().gravity;
         let path = LoadedPath::new(&cable, force).unwrap();
         for k in 0..=20 {
-            let s = path.length() * k as f64 / 20.0;
+            let s = path.length() * f64::from(k) / 20.0;
             let p = path.point_at(s);
             let t = 2.0 * p.x / cable.span() - 1.0;
             assert!((clenshaw(&path.sigma, t) - s).abs() < 1e-9, "{s}");

@@ -22,6 +22,9 @@ pub enum Direction {
 }
 
 /// The curve the pivot follows.
+// The loaded path's tables (≈ 2 KB) live inline so paths stay `Copy` (a ride copies its
+// path once; the right-hand side reads it by reference): no allocation, no indirection.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum PathModel {
     /// A catenary cable between two supports (arc length from the left support).

@@ -23,6 +23,7 @@ fn flat(length: f64) -> TravelPath {
     )
 }
 
+#[allow(clippy::large_types_passed_by_value)] // a test helper; TravelPath is Copy (ride.rs)
 fn ride_on(path: TravelPath, command: Command, start: f64) -> Ride {
     Ride {
         robot: RobotParameters::table7(),

@@ -593,7 +593,7 @@ fn check_time_scale(
 fn resolve_cable_model(
     c: &CableSection,
     robot: &RobotParameters,
-    rigid: PathModel,
+    rigid: &PathModel,
 ) -> Result<PathModel, Error> {
     let unused = |key: &str, value: String, reason: &str| {
         Err(Error::InvalidValue {
@@ -621,9 +621,9 @@ fn resolve_cable_model(
         if let Some(v) = c.axial_stiffness {
             return unused("cable.axial_stiffness", format_value(v), loaded_only);
         }
-        return Ok(rigid);
+        return Ok(*rigid);
     }
-    let PathModel::Catenary(cat) = rigid else {
+    let PathModel::Catenary(cat) = *rigid else {
         return unused(
             "cable.model",
             "loaded".into(),
@@ -715,7 +715,7 @@ pub(super) fn resolve(raw: &Scenario) -> Result<ResolvedScenario, Error> {
     let mut filled = raw.clone();
     let robot = resolve_robot(&raw.robot)?;
     let model = resolve_cable(&raw.cable, &mut filled.cable)?;
-    let model = resolve_cable_model(&raw.cable, &robot, model)?;
+    let model = resolve_cable_model(&raw.cable, &robot, &model)?;
     let path = TravelPath::new(model, raw.command.direction);
     let (start, command) = resolve_command(&raw.command, &path)?;
     let counterweight = resolve_counterweight(&raw.counterweight, &robot)?;

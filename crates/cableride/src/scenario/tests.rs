@@ -547,7 +547,7 @@ fn the_loaded_path_sinks_by_the_exact_elastic_deflection() {
             .unwrap();
     let weight = (r.robot.m_t + r.robot.m_act) * r.robot.gravity;
     for k in 1..12 {
-        let x = cat.span() * k as f64 / 12.0;
+        let x = cat.span() * f64::from(k) / 12.0;
         let (exact, _) = elastic.point_load_deflection(x, weight).unwrap();
         let ours = elastic.height_at_x(x) - path.height_at_x(x);
         assert!(

@@ -41,7 +41,7 @@ impl LumpedCable {
             })
             .fold(0.0, f64::max);
         let tol = 1e-9 * weight_scale + 1e-12 * tension_scale;
-        let bw = self.chain_bandwidth(layout);
+        let bw = Self::chain_bandwidth(layout);
         let mut r = vec![0.0; n];
         let mut k = BandedMatrix::zeros(n, bw);
         let residual = |q: &[f64], r: &mut [f64]| -> f64 {
@@ -94,7 +94,7 @@ impl LumpedCable {
     }
 
     /// Half-bandwidth of the matrices of `layout`.
-    fn chain_bandwidth(&self, layout: &Layout) -> usize {
+    fn chain_bandwidth(layout: &Layout) -> usize {
         if layout.split().is_some() {
             super::chain::CHAIN_BANDWIDTH
         } else {
@@ -190,7 +190,7 @@ impl LumpedCable {
         );
         let q = self.pack(&layout, &state.positions, p);
         let n = self.n_dofs_of(&layout);
-        let bw = self.chain_bandwidth(&layout);
+        let bw = Self::chain_bandwidth(&layout);
         let mut k = BandedMatrix::zeros(n, bw);
         self.add_chain_tangent(&layout, &q, &mut k);
         let mut m = BandedMatrix::zeros(n, bw);

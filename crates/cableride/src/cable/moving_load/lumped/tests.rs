@@ -397,7 +397,7 @@ fn standing(cable: &LumpedCable, mass: f64, s: f64) -> (f64, f64, [f64; 3]) {
 }
 
 fn preset_elastic(name: &str) -> ElasticCatenary {
-    crate::cable::case::Case::from_preset(name, &Default::default())
+    crate::cable::case::Case::from_preset(name, &crate::cable::case::CaseOverrides::default())
         .unwrap()
         .elastic_catenary()
         .unwrap()
@@ -482,7 +482,6 @@ fn standing_robot_converges_at_second_order_on_every_preset() {
             }
         }
     }
-    eprintln!("{table}");
 }
 
 #[test]
