@@ -12,6 +12,7 @@
 //! | the moving-load response of any cable model | [`cable::response::respond`] with a [`cable::ResponseModel`] (two spring-mass published/corrected, beam, taut string, lumped mass) |
 //! | a nonlinear lumped-mass crossing with modal damping | [`cable::lumped::crossing::simulate_crossing`] |
 //! | the robot standing on the lumped cable (its own node, second order): static state and loaded modes | [`cable::lumped::LumpedCable::static_state`], [`cable::lumped::LumpedCable::natural_modes`] with a [`cable::lumped::StationaryMass`] |
+//! | the robot rocking on the loaded lumped cable, linearised: coupled in-plane frequencies and each mode's robot share | [`cable::lumped::LumpedCable::coupled_in_plane_modes`] with a [`cable::lumped::RockingBody`] |
 //! | the pivot's path on a cable that sinks under the robot (`cable.model = "loaded"`) | [`robot::LoadedPath`] in [`robot::PathModel::Loaded`] |
 //! | RMSE between two models' trajectories | [`cable::compare::compare`] |
 //! | the `cable compare` / `cable study` comparisons | [`cable::study::compare_models`], [`cable::study::compare_sweep`], [`cable::study::reference_study`] |

@@ -264,3 +264,107 @@ impl LumpedCable {
         Ok((modes, out))
     }
 }
+
+/// A rigid body rocking about its pivot, the pivot riding the cable (physics.md §8, §14):
+/// what the coupled linear analysis needs of the robot.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RockingBody {
+    /// Total mass carried by the pivot, kg (it loads the cable).
+    pub mass: f64,
+    /// Gravity moment per unit g, D = √(B² + C²), kg m (physics.md §8).
+    pub moment: f64,
+    /// Moment of inertia about the pivot I_P, kg m².
+    pub inertia: f64,
+}
+
+/// One small-oscillation mode of the robot rocking on the loaded cable, in plane.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CoupledMode {
+    /// Natural frequency, Hz.
+    pub frequency_hz: f64,
+    /// Fraction of the mode's kinetic energy in the robot (its translation with the pivot and
+    /// its rocking), in [0, 1]; the rest is in the cable.
+    pub robot_energy_fraction: f64,
+}
+
+impl LumpedCable {
+    /// The lowest `count` in-plane modes of `body` rocking on this cable with its pivot at
+    /// material coordinate `s` (m), linearised about the static equilibrium with the body's
+    /// weight on the cable (its own node, physics.md §12, §14). Dense generalised eigen
+    /// solve (Cholesky of M, symmetric eigenvalues): meant for a few hundred segments.
+    ///
+    /// # Errors
+    /// The static solve's errors; [`Error::LumpedSingular`] if the mass matrix is not
+    /// positive definite.
+    pub fn coupled_in_plane_modes(
+        &self,
+        body: &RockingBody,
+        s: f64,
+        count: usize,
+    ) -> Result<Vec<CoupledMode>, Error> {
+        use nalgebra::DMatrix;
+        let load = StationaryMass {
+            mass: body.mass,
+            material_position: s,
+        };
+        let state = self.static_state(Some(load))?;
+        let layout = Layout::at(self, s, body.mass);
+        let p = state.load.map_or([0.0; 2], |l| l.position);
+        let q = self.pack(&layout, &state.positions, p);
+        let n = self.n_dofs_of(&layout);
+        let bw = Self::chain_bandwidth(&layout);
+        let mut kb = BandedMatrix::zeros(n, bw);
+        self.add_chain_tangent(&layout, &q, &mut kb);
+        let mut mb = BandedMatrix::zeros(n, bw);
+        self.add_mass_of(&layout, 1.0, &mut mb);
+        // The rocking angle δ is unknown n: K_δδ = g D, M_δδ = I_P, and the pivot's
+        // horizontal velocity couples with δ̇ through D (its x is near_x + d_x).
+        let mut k = DMatrix::<f64>::from_fn(n + 1, n + 1, |i, j| {
+            if i < n && j < n { kb.get(i, j) } else { 0.0 }
+        });
+        let mut m = DMatrix::<f64>::from_fn(n + 1, n + 1, |i, j| {
+            if i < n && j < n { mb.get(i, j) } else { 0.0 }
+        });
+        k[(n, n)] = self.params.gravity * body.moment;
+        m[(n, n)] = body.inertia;
+        let blocks = self.load_blocks(&layout);
+        for b in blocks.iter().flatten() {
+            m[(*b, n)] += body.moment;
+            m[(n, *b)] += body.moment;
+        }
+        let chol = nalgebra::Cholesky::new(m.clone()).ok_or(Error::LumpedSingular {
+            time_s: 0.0,
+            row: n,
+        })?;
+        let l = chol.l();
+        let l_inv = l.clone().try_inverse().ok_or(Error::LumpedSingular {
+            time_s: 0.0,
+            row: n,
+        })?;
+        let a = &l_inv * &k * l_inv.transpose();
+        let a = 0.5 * (&a + a.transpose());
+        let eigen = nalgebra::SymmetricEigen::new(a);
+        let mut order: Vec<usize> = (0..=n).collect();
+        order.sort_by(|&i, &j| eigen.eigenvalues[i].total_cmp(&eigen.eigenvalues[j]));
+        let mut out = Vec::with_capacity(count);
+        for &i in order.iter().take(count) {
+            let y = eigen.eigenvectors.column(i);
+            // φ = L⁻ᵀ y has φᵀ M φ = 1: the robot's share is its own quadratic form.
+            let phi = l_inv.transpose() * y;
+            let mut vp = [0.0; 2];
+            for b in blocks.iter().flatten() {
+                vp[0] += phi[*b];
+                vp[1] += phi[b + 1];
+            }
+            let delta = phi[n];
+            let robot = body.mass * (vp[0] * vp[0] + vp[1] * vp[1])
+                + 2.0 * body.moment * vp[0] * delta
+                + body.inertia * delta * delta;
+            out.push(CoupledMode {
+                frequency_hz: eigen.eigenvalues[i].max(0.0).sqrt() / (2.0 * std::f64::consts::PI),
+                robot_energy_fraction: (robot / phi.dot(&(&m * &phi))).clamp(0.0, 1.0),
+            });
+        }
+        Ok(out)
+    }
+}

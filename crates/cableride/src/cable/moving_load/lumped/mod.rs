@@ -90,6 +90,7 @@ mod modes;
 mod statics;
 
 pub use crossing::{Crossing, CrossingSettings, LumpedDetails, simulate_crossing};
+pub use exact::{CoupledMode, RockingBody};
 
 use crate::cable::ElasticCatenary;
 use crate::cable::elastic::CableProperties;

@@ -494,3 +494,43 @@ fn a_vanishing_standing_load_does_not_deflect_the_cable() {
     let (deflection, _, _) = standing(&cable, 1e-9, s);
     assert!(deflection.abs() < 1e-9, "{deflection}");
 }
+
+#[test]
+fn weakly_coupled_rocking_splits_into_the_rigid_path_and_cable_frequencies() {
+    // The Table 7 robot scaled down 1000× in mass (its rocking frequency √(gD/I_P) unchanged,
+    // 0.4747 Hz) at s = L₀/3 on the thesis rod (40 segments). References: the rigid-path
+    // rocking frequency (closed form, physics.md §8) and the loaded cable's own modes
+    // (`natural_modes` with the body's mass). Tolerance 1e-4 relative; the rocking mode's
+    // energy is in the robot (> 0.99), the cable modes' in the cable (< 0.01).
+    let (elastic, cable) = rod_cable(40);
+    let robot = crate::robot::RobotParameters::table7();
+    let scale = 1e-3;
+    let body = RockingBody {
+        mass: scale * (robot.m_t + robot.m_act),
+        moment: scale * robot.restoring_moment(robot.l_act),
+        inertia: scale * robot.inertia(robot.l_act),
+    };
+    let s = elastic.unstretched_length() / 3.0;
+    let coupled = cable.coupled_in_plane_modes(&body, s, 4).unwrap();
+    let f_rock = robot.natural_frequency_hz(robot.l_act);
+    let load = StationaryMass {
+        mass: body.mass,
+        material_position: s,
+    };
+    let state = cable.static_state(Some(load)).unwrap();
+    let (own, _) = cable.natural_modes(&state, Some(load), 3).unwrap();
+    let mut expected: Vec<(f64, bool)> = own.iter().map(|m| (m.frequency_hz, false)).collect();
+    expected.push((f_rock, true));
+    expected.sort_by(|a, b| a.0.total_cmp(&b.0));
+    for (mode, (f, is_robot)) in coupled.iter().zip(&expected) {
+        assert!(
+            (mode.frequency_hz / f - 1.0).abs() < 1e-4,
+            "{coupled:?} vs {expected:?}"
+        );
+        if *is_robot {
+            assert!(mode.robot_energy_fraction > 0.99, "{mode:?}");
+        } else {
+            assert!(mode.robot_energy_fraction < 0.01, "{mode:?}");
+        }
+    }
+}
