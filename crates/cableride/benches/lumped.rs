@@ -69,5 +69,39 @@ fn lumped(c: &mut Criterion) {
     );
 }
 
-criterion_group!(benches, lumped);
+/// Issue 17: the robot (Table 7, 35 kg) standing on ASTER570 — its exact-kink static state and
+/// loaded modes, and the coupled in-plane rocking modes at one position (the map of 100
+/// positions costs 100 of these).
+fn standing_robot(c: &mut Criterion) {
+    use cableride::cable::lumped::{RockingBody, StationaryMass};
+    let elastic = ElasticCatenary::from_span_sag(&aster570(), 137.0, 2.5).unwrap();
+    let robot = cableride::robot::RobotParameters::table7();
+    let body = RockingBody {
+        mass: robot.m_t + robot.m_act,
+        moment: robot.restoring_moment(robot.l_act),
+        inertia: robot.inertia(robot.l_act),
+    };
+    let s = elastic.unstretched_length() / 3.0;
+    let load = StationaryMass {
+        mass: body.mass,
+        material_position: s,
+    };
+    let mut group = c.benchmark_group("standing robot (ASTER570, s = L0/3)");
+    group.sample_size(10);
+    for n in [100usize, 200] {
+        let cable = LumpedCable::from_elastic(&elastic, n, 0.0, 0.0).unwrap();
+        group.bench_function(format!("static_state + natural_modes 3+3, {n} segments"), |b| {
+            b.iter(|| {
+                let st = cable.static_state(Some(black_box(load))).unwrap();
+                cable.natural_modes(&st, Some(load), 3).unwrap()
+            });
+        });
+        group.bench_function(format!("coupled_in_plane_modes 4, {n} segments"), |b| {
+            b.iter(|| cable.coupled_in_plane_modes(black_box(&body), s, 4).unwrap());
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, lumped, standing_robot);
 criterion_main!(benches);
