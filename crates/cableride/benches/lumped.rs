@@ -90,14 +90,21 @@ fn standing_robot(c: &mut Criterion) {
     group.sample_size(10);
     for n in [100usize, 200] {
         let cable = LumpedCable::from_elastic(&elastic, n, 0.0, 0.0).unwrap();
-        group.bench_function(format!("static_state + natural_modes 3+3, {n} segments"), |b| {
-            b.iter(|| {
-                let st = cable.static_state(Some(black_box(load))).unwrap();
-                cable.natural_modes(&st, Some(load), 3).unwrap()
-            });
-        });
+        group.bench_function(
+            format!("static_state + natural_modes 3+3, {n} segments"),
+            |b| {
+                b.iter(|| {
+                    let st = cable.static_state(Some(black_box(load))).unwrap();
+                    cable.natural_modes(&st, Some(load), 3).unwrap()
+                });
+            },
+        );
         group.bench_function(format!("coupled_in_plane_modes 4, {n} segments"), |b| {
-            b.iter(|| cable.coupled_in_plane_modes(black_box(&body), s, 4).unwrap());
+            b.iter(|| {
+                cable
+                    .coupled_in_plane_modes(black_box(&body), s, 4)
+                    .unwrap()
+            });
         });
     }
     group.finish();

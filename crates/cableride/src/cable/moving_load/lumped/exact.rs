@@ -290,13 +290,88 @@ pub struct CoupledMode {
 impl LumpedCable {
     /// The lowest `count` in-plane modes of `body` rocking on this cable with its pivot at
     /// material coordinate `s` (m), linearised about the static equilibrium with the body's
-    /// weight on the cable (its own node, physics.md §12, §14). Dense generalised eigen
-    /// solve (Cholesky of M, symmetric eigenvalues): meant for a few hundred segments.
+    /// weight on the cable (its own node, physics.md §12, §14). The rocking angle is one more
+    /// unknown placed right after the pivot's own, so the matrices stay banded: Sturm-count
+    /// bisection and inverse iteration as in [`LumpedCable::natural_modes`].
     ///
     /// # Errors
-    /// The static solve's errors; [`Error::LumpedSingular`] if the mass matrix is not
-    /// positive definite.
+    /// The static solve's errors; [`Error::LumpedSingular`] / [`Error::LumpedNonFinite`] from
+    /// the eigen solve.
     pub fn coupled_in_plane_modes(
+        &self,
+        body: &RockingBody,
+        s: f64,
+        count: usize,
+    ) -> Result<Vec<CoupledMode>, Error> {
+        let load = StationaryMass {
+            mass: body.mass,
+            material_position: s,
+        };
+        let state = self.static_state(Some(load))?;
+        let layout = Layout::at(self, s, body.mass);
+        let p = state.load.map_or([0.0; 2], |l| l.position);
+        let q = self.pack(&layout, &state.positions, p);
+        let n = self.n_dofs_of(&layout);
+        let bw = Self::chain_bandwidth(&layout);
+        let mut kb = BandedMatrix::zeros(n, bw);
+        self.add_chain_tangent(&layout, &q, &mut kb);
+        let mut mb = BandedMatrix::zeros(n, bw);
+        self.add_mass_of(&layout, 1.0, &mut mb);
+        // δ goes right after the block that carries the pivot (d when split, else the node).
+        let blocks = self.load_blocks(&layout);
+        let pivot = blocks[1].or(blocks[0]).unwrap_or(0);
+        let slot = pivot + 2;
+        let at = |i: usize| if i < slot { i } else { i + 1 };
+        let bw2 = bw + 1;
+        let (mut k, mut m) = (
+            BandedMatrix::zeros(n + 1, bw2),
+            BandedMatrix::zeros(n + 1, bw2),
+        );
+        for i in 0..n {
+            for j in i.saturating_sub(bw)..=(i + bw).min(n - 1) {
+                let (kv, mv) = (kb.get(i, j), mb.get(i, j));
+                if kv != 0.0 {
+                    k.add(at(i), at(j), kv);
+                }
+                if mv != 0.0 {
+                    m.add(at(i), at(j), mv);
+                }
+            }
+        }
+        k.add(slot, slot, self.params.gravity * body.moment);
+        m.add(slot, slot, body.inertia);
+        for b in blocks.iter().flatten() {
+            m.add(at(*b), slot, body.moment);
+            m.add(slot, at(*b), body.moment);
+        }
+        let omega2 = lowest_eigenvalues(&k, &m, bw2, count.min(n + 1), 0.0).map_err(eigen_error)?;
+        let mut out = Vec::with_capacity(omega2.len());
+        let mut mphi = vec![0.0; n + 1];
+        for &lam in &omega2 {
+            let phi = inverse_iteration(&k, &m, bw2, lam).map_err(eigen_error)?;
+            m.mul_vec(&phi, &mut mphi);
+            let total: f64 = phi.iter().zip(&mphi).map(|(a, b)| a * b).sum();
+            let mut vp = [0.0; 2];
+            for b in blocks.iter().flatten() {
+                vp[0] += phi[at(*b)];
+                vp[1] += phi[at(*b) + 1];
+            }
+            let delta = phi[slot];
+            let robot = body.mass * (vp[0] * vp[0] + vp[1] * vp[1])
+                + 2.0 * body.moment * vp[0] * delta
+                + body.inertia * delta * delta;
+            out.push(CoupledMode {
+                frequency_hz: lam.max(0.0).sqrt() / (2.0 * std::f64::consts::PI),
+                robot_energy_fraction: (robot / total).clamp(0.0, 1.0),
+            });
+        }
+        Ok(out)
+    }
+
+    /// [`LumpedCable::coupled_in_plane_modes`] by a dense generalised eigen solve (Cholesky
+    /// of M, symmetric eigenvalues): the independent check of the banded one in the tests.
+    #[cfg(test)]
+    pub(super) fn coupled_in_plane_modes_dense(
         &self,
         body: &RockingBody,
         s: f64,

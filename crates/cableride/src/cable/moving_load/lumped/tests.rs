@@ -534,3 +534,34 @@ fn weakly_coupled_rocking_splits_into_the_rigid_path_and_cable_frequencies() {
         }
     }
 }
+
+#[test]
+fn banded_coupled_modes_match_a_dense_eigen_solve() {
+    // The full Table 7 robot on ASTER570 (60 segments) at mid-span (on a node) and at
+    // s = L₀/3 (its own node): the banded Sturm bisection against nalgebra's dense
+    // Cholesky + symmetric eigen solve of the same matrices. Tolerances 1e-9 relative in
+    // frequency, 1e-6 in the robot's energy share.
+    let robot = crate::robot::RobotParameters::table7();
+    let body = RockingBody {
+        mass: robot.m_t + robot.m_act,
+        moment: robot.restoring_moment(robot.l_act),
+        inertia: robot.inertia(robot.l_act),
+    };
+    let elastic = preset_elastic("aster570");
+    let cable = LumpedCable::from_elastic(&elastic, 60, 0.0, 0.0).unwrap();
+    for frac in [0.5, 1.0 / 3.0] {
+        let s = frac * elastic.unstretched_length();
+        let banded = cable.coupled_in_plane_modes(&body, s, 5).unwrap();
+        let dense = cable.coupled_in_plane_modes_dense(&body, s, 5).unwrap();
+        for (a, b) in banded.iter().zip(&dense) {
+            assert!(
+                (a.frequency_hz / b.frequency_hz - 1.0).abs() < 1e-9,
+                "{banded:?} {dense:?}"
+            );
+            assert!(
+                (a.robot_energy_fraction - b.robot_energy_fraction).abs() < 1e-6,
+                "{banded:?} {dense:?}"
+            );
+        }
+    }
+}
