@@ -228,6 +228,15 @@ fn dump(resolved: &ResolvedScenario) -> anyhow::Result<String> {
             c.support_slope_angles().1.to_degrees()
         );
     }
+    if let cableride::robot::PathModel::Loaded(p) = resolved.path.model() {
+        s += &format!(
+            "# cable: loaded path (the locus of the robot's own kink under {:.6} N), span {:.6} m, \
+             arc length {:.6} m\n",
+            p.force(),
+            p.span(),
+            cableride::robot::Path::length(p)
+        );
+    }
     s += &format!(
         "# robot: θ_eq = {:.4}°, f = {:.6} Hz at l_act = {} m\n",
         r.equilibrium_angle(r.l_act).to_degrees(),

@@ -162,6 +162,11 @@ impl LoadedPath {
         self.force
     }
 
+    /// Horizontal span, m.
+    pub fn span(&self) -> f64 {
+        self.span
+    }
+
     /// Height of the loaded point when the load stands at horizontal position `x` (m), m.
     pub fn height_at_x(&self, x: f64) -> f64 {
         clenshaw(&self.y, 2.0 * x / self.span - 1.0)
