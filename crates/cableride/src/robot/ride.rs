@@ -2,6 +2,7 @@
 //! happens ([`Placement`]) and the fully specified [`Ride`] (robot, path, commands, initial
 //! state). See the [module docs](super) for the travel frame.
 
+use super::loaded_path::LoadedPath;
 use super::parameters::RobotParameters;
 use super::path::{Path, StraightPath};
 use crate::cable::Catenary;
@@ -21,12 +22,18 @@ pub enum Direction {
 }
 
 /// The curve the pivot follows.
+// The loaded path's tables (≈ 2 KB) live inline so paths stay `Copy` (a ride copies its
+// path once; the right-hand side reads it by reference): no allocation, no indirection.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum PathModel {
     /// A catenary cable between two supports (arc length from the left support).
     Catenary(Catenary),
     /// A straight line (zero curvature), for tests and rigid rails.
     Straight(StraightPath),
+    /// The locus of the robot's own loaded point on an elastic cable (`cable.model =
+    /// "loaded"`, physics.md §13; arc length from the left support).
+    Loaded(LoadedPath),
 }
 
 impl PathModel {
@@ -35,6 +42,7 @@ impl PathModel {
         match self {
             PathModel::Catenary(c) => c.length(),
             PathModel::Straight(s) => s.length,
+            PathModel::Loaded(p) => p.length(),
         }
     }
 }
@@ -71,7 +79,7 @@ impl TravelPath {
             (PathModel::Catenary(c), Direction::Backward) => {
                 (length / c.a() - c.b().sinh(), -1.0 / c.a(), 1.0 / c.a())
             }
-            (PathModel::Straight(_), _) => (f64::NAN, f64::NAN, f64::NAN),
+            (PathModel::Straight(_) | PathModel::Loaded(_), _) => (f64::NAN, f64::NAN, f64::NAN),
         };
         Self {
             model,
@@ -126,6 +134,10 @@ impl TravelPath {
                 )
             }
             PathModel::Straight(p) => {
+                let q = p.point_at(self.cable_arc_length(s));
+                (q.cos_slope, self.slope_sign * q.sin_slope, q.curvature)
+            }
+            PathModel::Loaded(p) => {
                 let q = p.point_at(self.cable_arc_length(s));
                 (q.cos_slope, self.slope_sign * q.sin_slope, q.curvature)
             }

@@ -72,6 +72,48 @@ const ROWS: &[Row] = &[
         None,
     ),
     (
+        "cable.model",
+        "text",
+        "rigid, loaded",
+        "how the cable carries the robot: the unloaded catenary, or the elastic catenary sunk by the robot where it stands",
+        Some("\"rigid\""),
+    ),
+    (
+        "cable.conductor",
+        "text",
+        "rod, table4, aster570, drake; loaded only",
+        "conductor preset of the elastic cable",
+        Some("rod (with cable.model = \"loaded\")"),
+    ),
+    (
+        "cable.mass_per_length",
+        "kg/m",
+        "(0, ∞); loaded only",
+        "mass per length μ of the elastic cable (replaces the preset's)",
+        Some("the conductor's"),
+    ),
+    (
+        "cable.axial_stiffness",
+        "N",
+        "(0, ∞); loaded only",
+        "axial stiffness EA of the elastic cable (replaces the preset's)",
+        Some("the conductor's"),
+    ),
+    (
+        "cable.segments",
+        "",
+        "refused until the coupled model exists",
+        "segments of the lumped-mass cable of the two-way coupled model",
+        Some("unset"),
+    ),
+    (
+        "cable.damping_ratio",
+        "",
+        "refused until the coupled model exists",
+        "damping ratio of the coupled model's lumped-mass cable",
+        Some("unset"),
+    ),
+    (
         "robot.m_t",
         "kg",
         "(0, 1e6]",
@@ -366,4 +408,48 @@ pub fn scenario_keys() -> Vec<KeyDoc> {
 /// A TOML value as a scenario file writes it (`0.3`, `"zv"`, `true`).
 fn toml_value_text(value: &toml::Value) -> String {
     value.to_string()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_key_table_lists_every_scenario_key_once() {
+        // Every optional key set, so the TOML form of the scenario holds every field.
+        let mut full = Scenario::default();
+        full.cable.span = Some(1.0);
+        full.cable.length = Some(1.0);
+        full.cable.sag = Some(1.0);
+        full.cable.model = super::super::CableModel::Loaded;
+        full.cable.conductor = Some("rod".into());
+        full.cable.mass_per_length = Some(1.0);
+        full.cable.axial_stiffness = Some(1.0);
+        full.cable.segments = Some(1);
+        full.cable.damping_ratio = Some(0.01);
+        full.command.start_arc_length = Some(1.0);
+        full.shaper.frequency_hz = Some(1.0);
+        full.shaper.damping = Some(0.0);
+        full.shaper.band_hz = Some([1.0, 2.0]);
+        full.shaper.impulses = Some(vec![[0.0, 1.0]]);
+        full.shaper.from_file = Some("x.json".into());
+        let root = toml::Table::try_from(&full).expect("a scenario serialises");
+        let mut fields: Vec<String> = root
+            .iter()
+            .flat_map(|(section, table)| {
+                table
+                    .as_table()
+                    .into_iter()
+                    .flat_map(|t| t.keys())
+                    .map(move |field| format!("{section}.{field}"))
+            })
+            .collect();
+        fields.sort();
+        let mut listed: Vec<String> = ROWS.iter().map(|row| row.0.to_string()).collect();
+        let count = listed.len();
+        listed.sort();
+        listed.dedup();
+        assert_eq!(listed.len(), count, "a key is listed twice");
+        assert_eq!(listed, fields);
+    }
 }

@@ -45,9 +45,9 @@ pub mod sweep_file;
 pub use resolve::{CABLE_COMPLETION_RULE, design_shaper};
 pub use ride_sweep::{RideRecord, RideSweep};
 pub use sections::{
-    CableKind, CableSection, CommandSection, CounterweightSection, PlacementKind, Scenario,
-    ShaperChoice, ShaperName, ShaperSection, SolverMethod, SolverSection, TABLE7_CABLE_LENGTH,
-    TABLE7_CABLE_SAG, shaper_kind_names,
+    CableKind, CableModel, CableSection, CommandSection, CounterweightSection, PlacementKind,
+    Scenario, ShaperChoice, ShaperName, ShaperSection, SolverMethod, SolverSection,
+    TABLE7_CABLE_LENGTH, TABLE7_CABLE_SAG, shaper_kind_names,
 };
 pub use sweep_file::{AxisSpec, AxisSpecValue, SweepFile};
 
