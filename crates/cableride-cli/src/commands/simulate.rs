@@ -30,6 +30,11 @@ pub struct Args {
     /// summary.json into this directory (created if missing).
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
+    /// Write an animation of the ride: `.html` a self-contained page (robot on its cable,
+    /// unshaped and shaped side by side, θ(t) with a time cursor, play/pause and a scrubber;
+    /// `#t=SECONDS` opens it paused there), `.svg` an animated SVG of the same.
+    #[arg(long, value_name = "RIDE.html|RIDE.svg")]
+    animate: Option<PathBuf>,
     /// Print the resolved scenario (every key, defaults filled in) as TOML and exit.
     #[arg(long)]
     dump_scenario: bool,
@@ -85,7 +90,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         None => Scenario::default(),
     };
     scenario.apply_overrides(args.set.iter().map(String::as_str))?;
-    if args.out.is_some() && scenario.solver.sample_interval == 0.0 {
+    if let Some(path) = &args.animate {
+        // Refuse a wrong extension before simulating.
+        crate::output::animation::check_extension(path)?;
+    }
+    if (args.out.is_some() || args.animate.is_some()) && scenario.solver.sample_interval == 0.0 {
         scenario.solver.sample_interval = DEFAULT_SAMPLE_INTERVAL_S;
     }
     if args.record.is_some() {
@@ -106,6 +115,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     }
     if let Some(path) = &args.record {
         write_record(path, &result, &args.imu)?;
+    }
+    if let Some(path) = &args.animate {
+        crate::output::animation::Animation::of_ride(&resolved, &result)?.write(path)?;
     }
     Ok(())
 }

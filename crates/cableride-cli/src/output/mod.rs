@@ -1,5 +1,6 @@
 //! Output plumbing shared by every subcommand: atomic files, tables, plots, stdout.
 
+pub mod animation;
 pub mod atomic;
 pub mod lock;
 #[cfg(feature = "parquet")]

@@ -40,6 +40,40 @@ const PALETTE: [RGBColor; 10] = [
     RGBColor(23, 190, 207),
 ];
 
+/// The one colour of a shaper across every figure and the animation: the series label's
+/// shaper (`"zv"`, `"ZVD-shaped"`, `"EI (V_tol 5 %)"`, `"unshaped"`, `"none"`) mapped to a
+/// fixed Tableau-10 colour; `None` when the label names no shaper (the series then takes the
+/// plot's running palette).
+pub fn shaper_colour(label: &str) -> Option<RGBColor> {
+    let lower = label.to_ascii_lowercase();
+    let word = lower
+        .split(|c: char| !(c.is_ascii_alphanumeric() || c == '-' || c == '_'))
+        .find(|w| !w.is_empty())?;
+    let word = word.trim_end_matches("-shaped").replace(['-', '_'], "");
+    let index = match word.as_str() {
+        "unshaped" | "none" => 7,
+        "zv" => 0,
+        "zvd" => 1,
+        "zvdd" => 2,
+        "zvddd" => 9,
+        "mzv" => 4,
+        "ei" => 3,
+        "ei2" => 5,
+        "ei3" => 6,
+        "umzv" => 8,
+        // Beyond Tableau-10: SI and custom impulse sets in black and dark olive.
+        "si" => return Some(RGBColor(0, 0, 0)),
+        "custom" => return Some(RGBColor(110, 110, 0)),
+        _ => return None,
+    };
+    Some(PALETTE[index])
+}
+
+/// CSS form `#rrggbb` of a colour (for the HTML/SVG animation).
+pub fn css_colour(c: RGBColor) -> String {
+    format!("#{:02x}{:02x}{:02x}", c.0, c.1, c.2)
+}
+
 /// Pixel size of rendered plots.
 pub const SIZE: (u32, u32) = (1000, 640);
 

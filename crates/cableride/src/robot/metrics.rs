@@ -49,6 +49,10 @@ pub struct TimeSeries {
     pub pivot_acceleration_y: Vec<f64>,
     /// Counterweight offset l_act, m.
     pub l_act: Vec<f64>,
+    /// Commanded pivot position, travel coordinates (arc length from the end the ride starts
+    /// toward, see [`super::TravelPath`]), m; [`super::TravelPath::world_point`] turns it into
+    /// a point of the cable.
+    pub travel_position: Vec<f64>,
 }
 
 /// Result of one simulated ride.

@@ -191,6 +191,16 @@ impl RobotParameters {
             + self.m_act * (self.l_low * self.l_low + l_act * l_act)
     }
 
+    /// Positions of the two masses relative to the pivot P in the robot's frame (x forward,
+    /// y up), m, at rotation `theta` (rad) and counterweight offset `l_act` (m): m_t at the
+    /// body point (0, l_up) and m_act at (−l_act, −l_low), both rotated by θ counter-clockwise
+    /// (the module's body frame). For drawing the robot to scale.
+    pub fn mass_positions(&self, theta: f64, l_act: f64) -> ([f64; 2], [f64; 2]) {
+        let (s, c) = theta.sin_cos();
+        let rotate = |x: f64, y: f64| [x * c - y * s, x * s + y * c];
+        (rotate(0.0, self.l_up), rotate(-l_act, -self.l_low))
+    }
+
     /// Equilibrium angle θ_eq = atan2(m_act l_act, B), rad, for counterweight offset `l_act`.
     pub fn equilibrium_angle(&self, l_act: f64) -> f64 {
         (self.m_act * l_act).atan2(self.moment_b())

@@ -3,7 +3,7 @@
 //! state). See the [module docs](super) for the travel frame.
 
 use super::parameters::RobotParameters;
-use super::path::{Path, StraightPath};
+use super::path::{Path, PathPoint, StraightPath};
 use crate::cable::Catenary;
 use crate::error::ParameterError;
 use cableride_shaping::Command;
@@ -129,6 +129,17 @@ impl TravelPath {
                 let q = p.point_at(self.cable_arc_length(s));
                 (q.cos_slope, self.slope_sign * q.sin_slope, q.curvature)
             }
+        }
+    }
+
+    /// The point of the path (cable coordinates: x from the left support, y up, slope toward
+    /// increasing cable arc length) at travel coordinate `s`, m. For drawing the robot on its
+    /// cable; the dynamics use [`Self::slope_and_curvature`].
+    pub fn world_point(&self, s: f64) -> PathPoint {
+        let sigma = self.cable_arc_length(s);
+        match &self.model {
+            PathModel::Catenary(c) => c.point_at_arc_length(sigma).into(),
+            PathModel::Straight(p) => p.point_at(sigma),
         }
     }
 

@@ -384,5 +384,6 @@ impl Sampler {
         ts.pivot_acceleration_x.push(ax + 0.0);
         ts.pivot_acceleration_y.push(ay + 0.0);
         ts.l_act.push(l);
+        ts.travel_position.push(s);
     }
 }

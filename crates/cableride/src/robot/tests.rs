@@ -567,3 +567,47 @@ fn backward_travel_keeps_the_curvature_sign_of_a_sagging_cable() {
         assert!(path.slope_and_curvature(quarter).2 > 0.0, "{direction:?}");
     }
 }
+
+/// At the equilibrium θ_eq the combined centre of mass hangs straight below the pivot (zero
+/// gravity torque, and stable): an independent check of `mass_positions`' body frame against
+/// the module's θ_eq = atan2(C, B), for Table 7 and for a robot with l_low < R l_up.
+#[test]
+fn mass_positions_put_the_centre_of_mass_below_the_pivot_at_equilibrium() {
+    for robot in [
+        RobotParameters::table7(),
+        RobotParameters {
+            l_low: 0.02,
+            ..RobotParameters::table7()
+        },
+    ] {
+        for l_act in [0.0, 0.3, 0.75] {
+            let theta = robot.equilibrium_angle(l_act);
+            let (upper, weight) = robot.mass_positions(theta, l_act);
+            let total = robot.m_t + robot.m_act;
+            let com_x = (robot.m_t * upper[0] + robot.m_act * weight[0]) / total;
+            let com_y = (robot.m_t * upper[1] + robot.m_act * weight[1]) / total;
+            assert!(com_x.abs() < 1e-12, "l_act {l_act}: x_com = {com_x}");
+            assert!(com_y < 0.0, "l_act {l_act}: y_com = {com_y}");
+            // Rigid body: the link lengths do not change with θ.
+            assert!((upper[0].hypot(upper[1]) - robot.l_up).abs() < 1e-12);
+            assert!((weight[0].hypot(weight[1]) - robot.l_low.hypot(l_act)).abs() < 1e-12);
+        }
+    }
+}
+
+/// `world_point` walks the cable from the end the ride starts toward: forward it is the
+/// catenary's point at σ = s, backward at σ = S − s.
+#[test]
+fn world_point_is_the_cable_point_in_either_direction() {
+    let cable = Catenary::from_span_sag(200.0, 9.7).unwrap();
+    let length = cable.length();
+    for (direction, sigma) in [
+        (Direction::Forward, 30.0),
+        (Direction::Backward, length - 30.0),
+    ] {
+        let path = TravelPath::new(PathModel::Catenary(cable), direction);
+        let p = path.world_point(30.0);
+        let q = cable.point_at_arc_length(sigma);
+        assert!((p.x - q.x).abs() < 1e-12 && (p.y - q.y).abs() < 1e-12);
+    }
+}
