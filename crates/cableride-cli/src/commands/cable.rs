@@ -216,6 +216,7 @@ fn frequency(args: FrequencyArgs) -> anyhow::Result<()> {
             )
         };
         LinePlot {
+            decor: crate::output::plot::Decor::default(),
             title,
             x_label: "X = x / L".into(),
             y_label: "frequency (Hz)".into(),
@@ -313,6 +314,7 @@ fn response(args: ResponseArgs) -> anyhow::Result<()> {
     }
     if let Some(path) = &args.plot {
         LinePlot {
+            decor: crate::output::plot::Decor::default(),
             title: format!(
                 "{}: {} kg at {} m/s, span {} m",
                 model_name, case.load.mass, case.load.speed, case.conductor.span
@@ -461,6 +463,7 @@ fn compare_command(args: CompareArgs) -> anyhow::Result<()> {
         }
         if let Some(path) = &args.plot {
             LinePlot {
+                decor: crate::output::plot::Decor::default(),
                 title: format!(
                     "{} vs {}: span {} m, {} m/s (RMSE {:.3e} m)",
                     args.other.name(),

@@ -182,7 +182,47 @@ pub fn run_static(args: StaticArgs) -> anyhow::Result<()> {
             Some(crate::output::table::ColumnData::F64(v)) => v.clone(),
             _ => Vec::new(),
         };
-        LinePlot {
+        // The loaded cable (as promised by --plot's help) above the moving-load profile.
+        let samples = 400;
+        let shape = |cable: &cableride::cable::ElasticCatenary| -> (Vec<f64>, Vec<f64>) {
+            (0..=samples)
+                .map(|k| {
+                    cable.position(cable.unstretched_length() * f64::from(k) / f64::from(samples))
+                })
+                .unzip()
+        };
+        let (ux, uy) = shape(&elastic);
+        let (lx, ly) = shape(&loaded);
+        let load_x = xi * span;
+        let unloaded_y = elastic.height_at_x(load_x);
+        let shape_plot = LinePlot {
+            decor: crate::output::plot::Decor::default(),
+            title: format!(
+                "Cable under {} kg at x/L = {xi} (span {span} m, sag {} m)",
+                case.load.mass, case.conductor.sag
+            ),
+            x_label: "x (m)".into(),
+            y_label: "height y (m, up)".into(),
+            series: vec![
+                Series {
+                    label: "unloaded".into(),
+                    x: ux,
+                    y: uy,
+                },
+                Series {
+                    label: "loaded".into(),
+                    x: lx,
+                    y: ly,
+                },
+                Series {
+                    label: format!("load: {deflection:.4} m down"),
+                    x: vec![load_x, load_x],
+                    y: vec![unloaded_y, unloaded_y - deflection],
+                },
+            ],
+        };
+        let profile_plot = LinePlot {
+            decor: crate::output::plot::Decor::default(),
             title: format!(
                 "Static deflection under {} kg moving along the span ({span} m, sag {} m)",
                 case.load.mass, case.conductor.sag
@@ -201,6 +241,9 @@ pub fn run_static(args: StaticArgs) -> anyhow::Result<()> {
                     y: col("linear_deflection_down_m"),
                 },
             ],
+        };
+        crate::output::plot::LinePanels {
+            panels: vec![shape_plot, profile_plot],
         }
         .render(path)?;
     }
@@ -435,6 +478,7 @@ pub fn run_study(args: StudyArgs) -> anyhow::Result<()> {
             if let (Some(dir), 0) = (&args.out_dir, k) {
                 let xs = &study.static_x;
                 LinePlot {
+                    decor: crate::output::plot::Decor::default(),
                     title: format!(
                         "{name}: static deflection under {mass} kg, span {span} m, sag {sag} m"
                     ),
@@ -465,6 +509,7 @@ pub fn run_study(args: StudyArgs) -> anyhow::Result<()> {
                     y: t.deflection_down.clone(),
                 };
                 LinePlot {
+                    decor: crate::output::plot::Decor::default(),
                     title: format!(
                         "{name}: crossing at {speed} m/s, span {span} m (lumped mass: {} segments)",
                         args.segments

@@ -261,6 +261,7 @@ fn shape_plot(c: &Catenary, table: &Table) -> LinePlot {
         _ => Vec::new(),
     };
     LinePlot {
+        decor: crate::output::plot::Decor::default(),
         title: format!(
             "Catenary: span {:.1} m, sag {:.3} m, arc length {:.3} m",
             c.span(),

@@ -929,6 +929,7 @@ fn plot_fit(r: &Identified, args: &Args, path: &Path) -> anyhow::Result<()> {
     let id = &r.id;
     let residual: Vec<f64> = id.data.iter().zip(&id.fitted).map(|(d, f)| d - f).collect();
     LinePlot {
+        decor: crate::output::plot::Decor::default(),
         title: format!(
             "{}: f = {:.4} Hz, ζ = {:.4} (data, fit, residual)",
             r.file

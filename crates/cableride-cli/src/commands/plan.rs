@@ -503,12 +503,14 @@ fn plots(plan: &ScenarioPlan, band: &dyn BandMap, plant: LinearRocking) -> PlanP
     });
     PlanPlots {
         commands: LinePlot {
+            decor: crate::output::plot::Decor::default(),
             title: "Acceleration commands".into(),
             x_label: "time (s)".into(),
             y_label: "acceleration (m/s²)".into(),
             series: commands,
         },
         residuals: LinePlot {
+            decor: crate::output::plot::Decor::default(),
             title: format!(
                 "Residual over the band (tolerance {:.4}°)",
                 p.tolerance_rad.to_degrees()

@@ -341,7 +341,12 @@ fn sensitivity(designed: &[Designed], band: Option<(f64, f64)>, args: &Args) -> 
         table.write_csv(path)?;
     }
     if let Some(path) = &args.plot {
+        let uses_vtol = designed.iter().any(|d| {
+            let l = d.label.to_ascii_lowercase();
+            l.starts_with("ei") || l.starts_with("si")
+        });
         LinePlot {
+            decor: sensitivity_decor(band, (band.is_some() || uses_vtol).then_some(args.vtol)),
             title: format!(
                 "Sensitivity curves, damping {} (V = 1: as unshaped)",
                 args.damping
@@ -389,9 +394,59 @@ fn candidate_json(c: &Candidate, rank: usize) -> Value {
     })
 }
 
+/// The band LO–HI shaded and V_tol dashed on a sensitivity plot.
+fn sensitivity_decor(band: Option<(f64, f64)>, vtol: Option<f64>) -> crate::output::plot::Decor {
+    crate::output::plot::Decor {
+        x_bands: band
+            .map(|(lo, hi)| (lo, hi, format!("band {lo} – {hi} Hz")))
+            .into_iter()
+            .collect(),
+        y_lines: vtol
+            .map(|v| (v, format!("V_tol = {v}")))
+            .into_iter()
+            .collect(),
+        ..crate::output::plot::Decor::default()
+    }
+}
+
 fn recommend(lo: f64, hi: f64, args: &Args) -> anyhow::Result<()> {
     let ranking =
         cableride_shaping::recommend(lo, hi, args.damping, args.vtol).map_err(flag_error)?;
+    if let Some(path) = &args.plot {
+        // Every ranked candidate's sensitivity over the band and half of it again each side.
+        let (from, to) = (
+            args.from_hz.unwrap_or(0.5 * lo),
+            args.to_hz.unwrap_or(1.5 * hi),
+        );
+        if !(from.is_finite() && from > 0.0 && to.is_finite() && to > from) {
+            bail!("--from-hz = {from} Hz and --to-hz = {to} Hz must satisfy 0 < from < to");
+        }
+        let points = check_count("--points", args.points, 2, 1_000_000)?;
+        let mut series = Vec::new();
+        for c in &ranking {
+            let curve =
+                sensitivity_curve(&c.shaper, args.damping, from, to, points).map_err(flag_error)?;
+            series.push(Series {
+                label: format!("{} ({} s)", c.kind, num(c.duration_s)),
+                x: curve.frequency_hz,
+                y: curve.residual_vibration,
+            });
+        }
+        LinePlot {
+            decor: sensitivity_decor(Some((lo, hi)), Some(args.vtol)),
+            title: format!(
+                "Candidates for {} – {} Hz, damping {}, V_tol {}",
+                num(lo),
+                num(hi),
+                args.damping,
+                args.vtol
+            ),
+            x_label: "mode frequency (Hz)".into(),
+            y_label: "residual vibration V (fraction of unshaped)".into(),
+            series,
+        }
+        .render(path)?;
+    }
     if args.json {
         let list: Vec<Value> = ranking
             .iter()

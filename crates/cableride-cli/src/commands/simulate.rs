@@ -398,6 +398,7 @@ fn write_outputs(dir: &Path, result: &RideResult) -> anyhow::Result<()> {
     }
     if !theta.is_empty() {
         LinePlot {
+            decor: crate::output::plot::Decor::default(),
             title: "Rocking angle θ(t), unshaped vs shaped".into(),
             x_label: "time (s)".into(),
             y_label: "θ (deg)".into(),
@@ -405,6 +406,7 @@ fn write_outputs(dir: &Path, result: &RideResult) -> anyhow::Result<()> {
         }
         .render(&dir.join("theta.png"))?;
         LinePlot {
+            decor: crate::output::plot::Decor::default(),
             title: "Path acceleration command".into(),
             x_label: "time (s)".into(),
             y_label: "acceleration (m/s²)".into(),
@@ -412,6 +414,7 @@ fn write_outputs(dir: &Path, result: &RideResult) -> anyhow::Result<()> {
         }
         .render(&dir.join("command_acceleration.png"))?;
         LinePlot {
+            decor: crate::output::plot::Decor::default(),
             title: "Path velocity command".into(),
             x_label: "time (s)".into(),
             y_label: "velocity (m/s)".into(),

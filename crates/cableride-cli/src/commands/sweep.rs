@@ -15,7 +15,7 @@
 //!
 //! Axes may also be given as `--axis KEY=FROM:TO:STEP` or `--axis KEY=V1,V2,...`.
 
-use crate::output::plot::{Format, Heatmap, LinePlot, Series};
+use crate::output::plot::{Format, Heatmap, HeatmapPanels, LinePlot, Series};
 use crate::output::sweep_journal::{RunOptions, TableFormat, merge, run_to_disk};
 use crate::output::{emit, emit_json};
 use anyhow::{Context, bail};
@@ -54,8 +54,8 @@ pub struct Args {
     /// Run only part K of N (1-based), e.g. --shard 2/8 for a cluster job array.
     #[arg(long, value_name = "K/N")]
     shard: Option<String>,
-    /// Plot a metric of the table: one axis → one line per shaper; two axes → one heatmap per
-    /// shaper (FILE's stem gets `-SHAPER`).
+    /// Plot a metric of the table into FILE: one axis → one line per shaper; two axes → one
+    /// heatmap panel per shaper, side by side in FILE on one colour scale.
     #[arg(long, value_name = "FILE.png|svg")]
     plot: Option<PathBuf>,
     /// The column to plot.
@@ -216,6 +216,9 @@ pub fn read_sweep_file(path: &Path) -> anyhow::Result<(Scenario, Vec<Axis>)> {
 
 /// An axis label with the unit of a scenario key (keys are SI; see docs/conventions.md).
 fn key_label(key: &str) -> String {
+    if let Some(label) = cableride::scenario::ride_sweep::key_label(key) {
+        return label.to_owned();
+    }
     let field = key.rsplit('.').next().unwrap_or(key);
     let unit = if field.ends_with("_hz") {
         "Hz"
@@ -243,6 +246,12 @@ fn key_label(key: &str) -> String {
 
 /// A metric column's label with the unit its suffix names.
 fn metric_label(metric: &str) -> String {
+    if let Some(label) = cableride::scenario::ride_sweep::metric_label(metric) {
+        return label.to_owned();
+    }
+    if let Some(label) = cableride::scenario::ride_sweep::key_label(metric) {
+        return label.to_owned();
+    }
     for (suffix, unit) in [("_deg", "deg"), ("_hz", "Hz"), ("_s", "s"), ("_m", "m")] {
         if metric.ends_with(suffix) {
             return format!("{metric} ({unit})");
@@ -274,6 +283,24 @@ fn check_metric(sweep: &Sweep<Scenario>, metric: &str) -> anyhow::Result<()> {
             "--metric = {metric:?} is not a numeric column of the sweep table; expected one of: {}",
             numeric.join(", ")
         )
+    }
+}
+
+/// The quantity of `metric`'s label without its unit, for titles.
+fn metric_name(metric: &str) -> String {
+    let label = metric_label(metric);
+    match label.rfind(" (") {
+        Some(at) if label.ends_with(')') => label[..at].to_owned(),
+        _ => label,
+    }
+}
+
+/// A shaper column value for a legend or panel title: `none` → `unshaped`, `zv` → `ZV`.
+fn shaper_caption(shaper: &str) -> String {
+    if shaper == "none" {
+        "unshaped".to_owned()
+    } else {
+        shaper.to_uppercase()
     }
 }
 
@@ -316,7 +343,8 @@ fn plot_table(
     let numeric = |a: &Axis| a.numbers().is_some();
     match axes {
         [a] if numeric(a) => LinePlot {
-            title: format!("{metric} over {}", a.key),
+            decor: crate::output::plot::Decor::default(),
+            title: format!("{} over {}", metric_name(metric), key_label(&a.key)),
             x_label: key_label(&a.key),
             y_label: metric_label(metric),
             series: shapers
@@ -327,7 +355,7 @@ fn plot_table(
                         .filter(|r| r.get(shaper) == Some(s))
                         .collect();
                     Series {
-                        label: s.clone(),
+                        label: shaper_caption(s),
                         x: rows.iter().map(|r| num(r, ax[0])).collect(),
                         y: rows.iter().map(|r| num(r, m)).collect(),
                     }
@@ -338,6 +366,8 @@ fn plot_table(
         [a, b] if numeric(a) && numeric(b) => {
             let xs = a.numbers().unwrap_or_default();
             let ys = b.numbers().unwrap_or_default();
+            // One figure, one panel per shaper on a shared colour scale: --plot writes FILE.
+            let mut panels = Vec::new();
             for s in &shapers {
                 let mut z = vec![vec![f64::NAN; xs.len()]; ys.len()];
                 for r in records.iter().filter(|r| r.get(shaper) == Some(s)) {
@@ -351,27 +381,18 @@ fn plot_table(
                         z[j][i] = num(r, m);
                     }
                 }
-                let stem = plot
-                    .file_stem()
-                    .map(|s| s.to_string_lossy().into_owned())
-                    .unwrap_or_default();
-                let ext = plot
-                    .extension()
-                    .map(|e| e.to_string_lossy().into_owned())
-                    .unwrap_or_default();
-                let path = plot.with_file_name(format!("{stem}-{s}.{ext}"));
-                Heatmap {
-                    title: format!("{metric}, shaper {s}"),
+                panels.push(Heatmap {
+                    z_limits: None,
+                    title: format!("{}, {}", metric_name(metric), shaper_caption(s)),
                     x_label: key_label(&a.key),
                     y_label: key_label(&b.key),
                     z_label: metric_label(metric),
                     x: xs.clone(),
                     y: ys.clone(),
                     z,
-                }
-                .render(&path)?;
+                });
             }
-            Ok(())
+            HeatmapPanels { panels }.render(plot)
         }
         _ => bail!(
             "--plot needs one or two numeric axes (this sweep has {})",

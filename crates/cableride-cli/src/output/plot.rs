@@ -4,9 +4,10 @@
 //! redistribute) is compiled into the binary and registered with plotters once, so text
 //! renders identically on any machine. Plots are written atomically.
 
-use crate::output::atomic::{finish_atomic, naming_path, write_atomic};
+use crate::output::atomic::{naming_path, write_atomic};
 use anyhow::bail;
 use plotters::coord::Shift;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use std::path::Path;
 use std::sync::Once;
@@ -99,6 +100,26 @@ pub struct LinePlot {
     pub y_label: String,
     /// The series, drawn in order.
     pub series: Vec<Series>,
+    /// Markers, log axis, bands, reference lines and notes (none by default).
+    pub decor: Decor,
+}
+
+/// What a line plot adds to its lines (all off by default).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Decor {
+    /// Hollow markers of a different shape per series at (up to 40 of) each series' points, so
+    /// that curves lying on top of each other stay visible.
+    pub markers: bool,
+    /// Logarithmic y axis (decades); non-positive values are left out of the lines.
+    pub log_y: bool,
+    /// Shaded x ranges with a label, e.g. the design band f ± Δ: (from, to, label).
+    pub x_bands: Vec<(f64, f64, String)>,
+    /// Dashed horizontal reference lines with a label, e.g. V_tol: (y, label).
+    pub y_lines: Vec<(f64, String)>,
+    /// Dashed vertical reference lines with a label, e.g. the design frequency: (x, label).
+    pub x_lines: Vec<(f64, String)>,
+    /// A warning drawn in red inside the plot (e.g. a model used outside its validity).
+    pub note: Option<String>,
 }
 
 /// The output format, chosen by the file extension.
@@ -137,25 +158,148 @@ pub trait Drawable {
 
 /// Renders `plot` for `path`'s format (SVG or PNG by extension) and writes it atomically.
 pub fn render_to_file(plot: &impl Drawable, path: &Path) -> anyhow::Result<()> {
+    render_sized(plot, path, SIZE)
+}
+
+/// [`render_to_file`] on a canvas of `size` pixels.
+pub fn render_sized(plot: &impl Drawable, path: &Path, size: (u32, u32)) -> anyhow::Result<()> {
     register_font();
     match Format::of(path)? {
         Format::Svg => {
             let mut svg = String::new();
             {
-                let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
+                let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
                 plot.draw(&root)?;
                 root.present().map_err(|e| anyhow::anyhow!("{e}"))?;
             }
             write_atomic(path, |w| Ok(w.write_all(svg.as_bytes())?))
         }
-        Format::Png => finish_atomic(path, |tmp| {
-            let root = BitMapBackend::new(tmp, SIZE).into_drawing_area();
-            plot.draw(&root)?;
-            root.present().map_err(|e| anyhow::anyhow!("{e}"))?;
-            Ok(())
-        }),
+        Format::Png => {
+            let png = antialiased_png(plot, size)?;
+            write_atomic(path, |w| Ok(w.write_all(&png)?))
+        }
     }
     .map_err(|e| naming_path(e, "writing plot", path))
+}
+
+/// Linear supersampling factor of PNG plots: drawn at 3× the size with every length scaled
+/// (see [`px`]), then averaged over 3 × 3 pixel blocks. plotters' bitmap backend draws lines
+/// and shapes without antialiasing; the average gives their edges 10 grey levels.
+pub const SUPERSAMPLE: u32 = 3;
+
+thread_local! {
+    /// The drawing scale of the plot being drawn on this thread (1 for SVG).
+    static SCALE: std::cell::Cell<u32> = const { std::cell::Cell::new(1) };
+}
+
+/// `length` (pixels of the final image) in pixels of the surface being drawn.
+pub fn px(length: i32) -> i32 {
+    length * SCALE.with(std::cell::Cell::get) as i32
+}
+
+/// [`px`] for unsigned lengths.
+pub fn upx(length: u32) -> u32 {
+    length * SCALE.with(std::cell::Cell::get)
+}
+
+/// Resets the thread's drawing scale when dropped (also on an error or a panic).
+struct ScaleGuard;
+
+impl Drop for ScaleGuard {
+    fn drop(&mut self) {
+        SCALE.with(|s| s.set(1));
+    }
+}
+
+/// The PNG bytes of `plot`, drawn at [`SUPERSAMPLE`]× and box-filtered down to `size`.
+fn antialiased_png(plot: &impl Drawable, size: (u32, u32)) -> anyhow::Result<Vec<u8>> {
+    use image::ImageEncoder as _;
+    let k = SUPERSAMPLE;
+    let (w, h) = (size.0 * k, size.1 * k);
+    let mut big = vec![255u8; (w * h * 3) as usize];
+    {
+        SCALE.with(|s| s.set(k));
+        let _guard = ScaleGuard;
+        let root = BitMapBackend::with_buffer(&mut big, (w, h)).into_drawing_area();
+        plot.draw(&root)?;
+        root.present().map_err(|e| anyhow::anyhow!("{e}"))?;
+    }
+    let (sw, sh) = (size.0 as usize, size.1 as usize);
+    let (k, w) = (k as usize, w as usize);
+    let mut small = vec![0u8; sw * sh * 3];
+    for y in 0..sh {
+        for x in 0..sw {
+            for c in 0..3 {
+                let mut sum = 0u32;
+                for dy in 0..k {
+                    let row = (y * k + dy) * w;
+                    for dx in 0..k {
+                        sum += u32::from(big[(row + x * k + dx) * 3 + c]);
+                    }
+                }
+                small[(y * sw + x) * 3 + c] = ((sum + (k * k / 2) as u32) / (k * k) as u32) as u8;
+            }
+        }
+    }
+    let mut png = Vec::new();
+    image::codecs::png::PngEncoder::new(&mut png)
+        .write_image(&small, size.0, size.1, image::ColorType::Rgb8)
+        .map_err(|e| anyhow::anyhow!("encoding PNG: {e}"))?;
+    Ok(png)
+}
+
+/// Draws `title` centred at the top of `area`, shrinking the font (24 px down to 16 px) and
+/// breaking it into two lines at a space if it does not fit the width; returns the area
+/// below it.
+pub fn draw_title<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    title: &str,
+) -> anyhow::Result<DrawingArea<DB, Shift>> {
+    let err = drawing_error::<DB::ErrorType>;
+    let width = area.dim_in_pixel().0;
+    let room = width.saturating_sub(upx(24));
+    let fits = |text: &str, size: i32| {
+        area.estimate_text_size(text, &TextStyle::from((FAMILY, px(size)).into_font()))
+            .is_ok_and(|(w, _)| w <= room)
+    };
+    let mut lines = vec![title.to_string()];
+    let mut size = 24;
+    while size > 16 && !fits(title, size) {
+        size -= 2;
+    }
+    if !fits(title, size) {
+        // Two lines, broken at the space nearest the middle.
+        let middle = title.len() / 2;
+        if let Some(at) = title
+            .char_indices()
+            .filter(|(_, c)| *c == ' ')
+            .map(|(i, _)| i)
+            .min_by_key(|i| i.abs_diff(middle))
+        {
+            lines = vec![title[..at].to_string(), title[at + 1..].to_string()];
+        }
+        size = 20;
+        while size > 14 && !lines.iter().all(|l| fits(l, size)) {
+            size -= 2;
+        }
+    }
+    let line_h = px(size) * 5 / 4;
+    let style = TextStyle::from((FAMILY, px(size)).into_font())
+        .color(&BLACK)
+        .pos(plotters::style::text_anchor::Pos::new(
+            plotters::style::text_anchor::HPos::Center,
+            plotters::style::text_anchor::VPos::Top,
+        ));
+    for (i, line) in lines.iter().enumerate() {
+        area.draw(&Text::new(
+            line.clone(),
+            (width as i32 / 2, px(10) + line_h * i as i32),
+            style.clone(),
+        ))
+        .map_err(err)?;
+    }
+    let used = px(10) + line_h * lines.len() as i32 + px(4);
+    Ok(area.split_vertically(used as u32).1)
 }
 
 /// Maps a plotters drawing error into an `anyhow` error.
@@ -168,6 +312,12 @@ pub fn drawing_error<E: std::error::Error + Send + Sync>(
 impl LinePlot {
     /// Renders the plot to `path` (`.svg` or `.png`), atomically.
     pub fn render(&self, path: &Path) -> anyhow::Result<()> {
+        self.check(path)?;
+        render_to_file(self, path)
+    }
+
+    /// Refuses infinite values and plots without a finite point (nothing is drawn).
+    fn check(&self, path: &Path) -> anyhow::Result<()> {
         // No plot of infinite values, and no empty plot: NaN points are gaps (a series
         // shorter than the others), but a plot needs at least one finite point (issue 13).
         for s in &self.series {
@@ -190,15 +340,50 @@ impl LinePlot {
                 path.display()
             );
         }
-        render_to_file(self, path)
+        Ok(())
     }
 
     /// Axis ranges covering every finite point, padded by 5 %; a flat series gets ±1 (or
     /// ±10 %) so the axis is never empty.
     fn ranges(&self) -> (std::ops::Range<f64>, std::ops::Range<f64>) {
         let xs = self.series.iter().flat_map(|s| s.x.iter().copied());
-        let ys = self.series.iter().flat_map(|s| s.y.iter().copied());
+        let ys = self
+            .series
+            .iter()
+            .flat_map(|s| s.y.iter().map(|&y| self.shown_y(y)))
+            .chain(self.decor.y_lines.iter().map(|(y, _)| self.shown_y(*y)));
         (padded_range(xs), padded_range(ys))
+    }
+}
+
+impl LinePlot {
+    /// The colour of each series: its shaper's (see [`shaper_colour`]) when its label names
+    /// one, else the next palette colour that no shaper of this plot uses.
+    fn colours(&self) -> Vec<RGBColor> {
+        let fixed: Vec<Option<RGBColor>> = self
+            .series
+            .iter()
+            .map(|s| shaper_colour(&s.label))
+            .collect();
+        let taken: Vec<RGBColor> = fixed.iter().flatten().copied().collect();
+        let mut free = PALETTE
+            .iter()
+            .copied()
+            .filter(|c| !taken.contains(c))
+            .cycle();
+        fixed
+            .into_iter()
+            .map(|c| c.unwrap_or_else(|| free.next().unwrap_or(PALETTE[0])))
+            .collect()
+    }
+
+    /// y as drawn: log10(y) on a log axis (NaN for y ≤ 0, a gap), else y.
+    fn shown_y(&self, y: f64) -> f64 {
+        if self.decor.log_y {
+            if y > 0.0 { y.log10() } else { f64::NAN }
+        } else {
+            y
+        }
     }
 }
 
@@ -209,43 +394,159 @@ impl Drawable for LinePlot {
         let (x_range, y_range) = self.ranges();
         let (x_span, y_span) = (x_range.end - x_range.start, y_range.end - y_range.start);
         let placement = self.legend_placement();
+        let mut body = draw_title(root, &self.title)?;
+        if let Some(note) = &self.decor.note {
+            // In red under the title, where no line or legend can hide it.
+            let style = TextStyle::from((FAMILY, px(16)).into_font())
+                .color(&RGBColor(190, 0, 0))
+                .pos(plotters::style::text_anchor::Pos::new(
+                    plotters::style::text_anchor::HPos::Center,
+                    plotters::style::text_anchor::VPos::Top,
+                ));
+            let width = body.dim_in_pixel().0 as i32;
+            body.draw(&Text::new(note.clone(), (width / 2, 0), style))
+                .map_err(err)?;
+            body = body.split_vertically(upx(24)).1;
+        }
         // An outside legend gets a panel on the right; the chart takes the rest.
         let (chart_area, legend_area) = match placement {
             LegendPlacement::Outside => {
-                let (a, b) = root.split_horizontally(SIZE.0 - self.legend_width_px());
+                let width = body.dim_in_pixel().0;
+                let (a, b) = body.split_horizontally(width - upx(self.legend_width_px()));
                 (a, Some(b))
             }
-            LegendPlacement::Inside(_) => (root.clone(), None),
+            LegendPlacement::Inside(_) => (body.clone(), None),
         };
         let mut chart = ChartBuilder::on(&chart_area)
-            .caption(&self.title, (FAMILY, 24))
-            .margin(16)
-            .x_label_area_size(56)
-            .y_label_area_size(84)
-            .build_cartesian_2d(x_range, y_range)
+            .margin(px(16))
+            .margin_top(px(4))
+            .x_label_area_size(px(56))
+            .y_label_area_size(px(84))
+            .build_cartesian_2d(x_range.clone(), y_range.clone())
             .map_err(err)?;
-        chart
-            .configure_mesh()
-            .x_desc(&self.x_label)
+        let log_y = self.decor.log_y;
+        let y_tick = |v: &f64| {
+            if log_y {
+                tick_label(10f64.powf(*v), 10f64.powf(*v))
+            } else {
+                tick_label(*v, y_span)
+            }
+        };
+        let x_tick = |v: &f64| tick_label(*v, x_span);
+        let mut mesh = chart.configure_mesh();
+        mesh.x_desc(&self.x_label)
             .y_desc(&self.y_label)
-            .x_label_formatter(&|v| tick_label(*v, x_span))
-            .y_label_formatter(&|v| tick_label(*v, y_span))
-            .label_style((FAMILY, 15))
-            .axis_desc_style((FAMILY, 18))
-            .light_line_style(RGBColor(235, 235, 235))
-            .draw()
-            .map_err(err)?;
+            .x_label_formatter(&x_tick)
+            .y_label_formatter(&y_tick)
+            .label_style((FAMILY, px(15)))
+            .axis_desc_style((FAMILY, px(18)))
+            .light_line_style(RGBColor(238, 238, 238).stroke_width(upx(1)))
+            .bold_line_style(RGBColor(220, 220, 220).stroke_width(upx(1)))
+            .axis_style(RGBColor(60, 60, 60).stroke_width(upx(1)));
+        if log_y {
+            // One tick per decade (at most 12).
+            let decades = ((y_range.end.floor() - y_range.start.ceil()) as usize + 1).clamp(2, 12);
+            mesh.y_labels(decades);
+        }
+        mesh.draw().map_err(err)?;
+        // Bands under the lines.
+        for (k, (lo, hi, label)) in self.decor.x_bands.iter().enumerate() {
+            let shade = RGBColor(255, 200, 120).mix(0.25);
+            chart
+                .draw_series(std::iter::once(Rectangle::new(
+                    [(*lo, y_range.start), (*hi, y_range.end)],
+                    shade.filled(),
+                )))
+                .map_err(err)?;
+            chart
+                .draw_series(std::iter::once(Text::new(
+                    label.clone(),
+                    (
+                        *lo,
+                        y_range.end - (0.04 + 0.05 * k as f64) * (y_range.end - y_range.start),
+                    ),
+                    (FAMILY, px(14)).into_font().color(&RGBColor(150, 80, 0)),
+                )))
+                .map_err(err)?;
+        }
+        let grey = RGBColor(90, 90, 90);
+        let dashed = |from: (f64, f64), to: (f64, f64)| {
+            // 40 dashes along the line.
+            (0..40).map(move |i| {
+                let (a, b) = (f64::from(i) / 40.0, (f64::from(i) + 0.55) / 40.0);
+                PathElement::new(
+                    vec![
+                        (from.0 + a * (to.0 - from.0), from.1 + a * (to.1 - from.1)),
+                        (from.0 + b * (to.0 - from.0), from.1 + b * (to.1 - from.1)),
+                    ],
+                    grey.stroke_width(upx(2)),
+                )
+            })
+        };
+        for (y, label) in &self.decor.y_lines {
+            let y = self.shown_y(*y);
+            if !y.is_finite() {
+                continue;
+            }
+            chart
+                .draw_series(dashed((x_range.start, y), (x_range.end, y)))
+                .map_err(err)?;
+            chart
+                .draw_series(std::iter::once(Text::new(
+                    label.clone(),
+                    (x_range.start + 0.01 * x_span, y + 0.015 * y_span),
+                    (FAMILY, px(14)).into_font().color(&grey),
+                )))
+                .map_err(err)?;
+        }
+        for (x, label) in &self.decor.x_lines {
+            chart
+                .draw_series(dashed((*x, y_range.start), (*x, y_range.end)))
+                .map_err(err)?;
+            chart
+                .draw_series(std::iter::once(Text::new(
+                    label.clone(),
+                    (*x + 0.005 * x_span, y_range.start + 0.03 * y_span),
+                    (FAMILY, px(14)).into_font().color(&grey),
+                )))
+                .map_err(err)?;
+        }
+        let colours = self.colours();
         for (k, s) in self.series.iter().enumerate() {
-            let color = PALETTE[k % PALETTE.len()];
-            let style = ShapeStyle::from(&color).stroke_width(2);
+            let color = colours[k];
+            let style = ShapeStyle::from(&color).stroke_width(upx(2));
+            let ys: Vec<f64> = s.y.iter().map(|&y| self.shown_y(y)).collect();
             let mut first = true;
-            for run in finite_runs(&s.x, &s.y) {
+            let marker = self.decor.markers.then_some(k % 4);
+            for run in finite_runs(&s.x, &ys) {
+                if let Some(shape) = marker {
+                    let every = run.len().div_ceil(40).max(1);
+                    // Stagger the markers of successive series so equal curves show each one.
+                    let offset = (k * every / 4) % every;
+                    let size = px(5 + (k % 3) as i32);
+                    let points: Vec<(f64, f64)> =
+                        run.iter().skip(offset).step_by(every).copied().collect();
+                    draw_markers(&mut chart, &points, shape, size, color).map_err(err)?;
+                }
                 let drawn = chart
                     .draw_series(LineSeries::new(run, style))
                     .map_err(err)?;
                 if first && !s.label.is_empty() {
+                    let outline =
+                        marker.map_or_else(Vec::new, |shape| marker_outline(shape, px(5)));
                     drawn.label(&s.label).legend(move |(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(3))
+                        EmptyElement::at((x, y))
+                            + PathElement::new(
+                                vec![(0, 0), (px(24), 0)],
+                                color.stroke_width(upx(3)),
+                            )
+                            + PathElement::new(
+                                outline
+                                    .iter()
+                                    .map(|&(a, b)| (a + px(12), b))
+                                    .collect::<Vec<_>>(),
+                                color.stroke_width(upx(2)),
+                            )
                     });
                     first = false;
                 }
@@ -255,7 +556,9 @@ impl Drawable for LinePlot {
             (LegendPlacement::Inside(corner), _) if self.has_labels() => {
                 chart
                     .configure_series_labels()
-                    .label_font((FAMILY, 15))
+                    .label_font((FAMILY, px(15)))
+                    .legend_area_size(px(30))
+                    .margin(px(10))
                     .background_style(WHITE.mix(0.85))
                     .border_style(BLACK.mix(0.4))
                     .position(corner.position())
@@ -270,19 +573,30 @@ impl Drawable for LinePlot {
                     .enumerate()
                     .filter(|(_, s)| !s.label.is_empty());
                 for (row, (k, s)) in labelled.enumerate() {
-                    let color = PALETTE[k % PALETTE.len()];
-                    let y = 60 + 22 * row as i32;
+                    let color = colours[k];
+                    let y = px(24 + 22 * row as i32);
                     panel
                         .draw(&PathElement::new(
-                            vec![(4, y), (28, y)],
-                            color.stroke_width(3),
+                            vec![(px(4), y), (px(28), y)],
+                            color.stroke_width(upx(3)),
                         ))
                         .map_err(err)?;
+                    if self.decor.markers {
+                        panel
+                            .draw(&PathElement::new(
+                                marker_outline(k % 4, px(5))
+                                    .into_iter()
+                                    .map(|(a, b)| (a + px(16), b + y))
+                                    .collect::<Vec<_>>(),
+                                color.stroke_width(upx(2)),
+                            ))
+                            .map_err(err)?;
+                    }
                     panel
                         .draw(&Text::new(
                             s.label.clone(),
-                            (36, y - 8),
-                            (FAMILY, 15).into_font().color(&BLACK),
+                            (px(36), y - px(8)),
+                            (FAMILY, px(15)).into_font().color(&BLACK),
                         ))
                         .map_err(err)?;
                 }
@@ -291,6 +605,49 @@ impl Drawable for LinePlot {
         }
         Ok(())
     }
+}
+
+/// Outline of a hollow marker around (0, 0): 0 circle (a 16-gon), 1 triangle, 2 square,
+/// 3 diamond; `size` px from the centre.
+fn marker_outline(shape: usize, size: i32) -> Vec<(i32, i32)> {
+    match shape {
+        1 => vec![(0, -size), (size, size), (-size, size), (0, -size)],
+        2 => vec![
+            (-size, -size),
+            (size, -size),
+            (size, size),
+            (-size, size),
+            (-size, -size),
+        ],
+        3 => vec![(0, -size), (size, 0), (0, size), (-size, 0), (0, -size)],
+        _ => (0..=16)
+            .map(|i| {
+                let a = f64::from(i) * std::f64::consts::TAU / 16.0;
+                (
+                    (f64::from(size) * a.cos()).round() as i32,
+                    (f64::from(size) * a.sin()).round() as i32,
+                )
+            })
+            .collect(),
+    }
+}
+
+/// Draws hollow markers of `shape` at `points` (data coordinates).
+fn draw_markers<DB: DrawingBackend>(
+    chart: &mut ChartContext<'_, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    points: &[(f64, f64)],
+    shape: usize,
+    size: i32,
+    color: RGBColor,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let style = color.stroke_width(upx(2));
+    let outline = marker_outline(shape, size);
+    chart.draw_series(
+        points
+            .iter()
+            .map(|&p| EmptyElement::at(p) + PathElement::new(outline.clone(), style)),
+    )?;
+    Ok(())
 }
 
 /// A corner of the plotting area, for the legend.
@@ -368,7 +725,8 @@ impl LinePlot {
         let fx = |x: f64| (x - xr.start) / (xr.end - xr.start);
         let fy = |y: f64| (y - yr.start) / (yr.end - yr.start);
         for s in &self.series {
-            for run in finite_runs(&s.x, &s.y) {
+            let ys: Vec<f64> = s.y.iter().map(|&y| self.shown_y(y)).collect();
+            for run in finite_runs(&s.x, &ys) {
                 // Up to 32 samples per segment on short runs, fewer on long ones (≥ 1).
                 let per = (2048 / run.len()).clamp(1, 32);
                 let samples = run.windows(2).flat_map(move |p| {
@@ -477,6 +835,7 @@ mod tests {
     fn sample() -> LinePlot {
         let x: Vec<f64> = (0..200).map(|i| f64::from(i) * 0.05).collect();
         LinePlot {
+            decor: Decor::default(),
             title: "test plot".into(),
             x_label: "time (s)".into(),
             y_label: "angle (deg)".into(),
@@ -537,6 +896,7 @@ mod tests {
 
     fn plot_of(series: Vec<Series>) -> LinePlot {
         LinePlot {
+            decor: Decor::default(),
             title: "t".into(),
             x_label: "x".into(),
             y_label: "y".into(),
@@ -637,6 +997,81 @@ pub struct Heatmap {
     pub y: Vec<f64>,
     /// `z[j][i]` at (`x[i]`, `y[j]`); NaN cells are left white.
     pub z: Vec<Vec<f64>>,
+    /// The colour scale's ends (z units); `None`: the finite extent of `z`. Panels that are
+    /// compared share one.
+    pub z_limits: Option<(f64, f64)>,
+}
+
+/// Line plots stacked in one figure, each panel [`SIZE`]'s width and 55 % of its height.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LinePanels {
+    /// The panels, top to bottom.
+    pub panels: Vec<LinePlot>,
+}
+
+impl LinePanels {
+    /// Renders every panel into `path` (`.svg` or `.png`), atomically.
+    pub fn render(&self, path: &Path) -> anyhow::Result<()> {
+        for p in &self.panels {
+            p.check(path)?;
+        }
+        let rows = self.panels.len().max(1) as u32;
+        render_sized(self, path, (SIZE.0, SIZE.1 * 11 / 20 * rows))
+    }
+}
+
+impl Drawable for LinePanels {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> anyhow::Result<()> {
+        let areas = root.split_evenly((self.panels.len().max(1), 1));
+        for (panel, area) in self.panels.iter().zip(&areas) {
+            panel.draw(area)?;
+        }
+        Ok(())
+    }
+}
+
+/// Heatmaps side by side in one figure (two per row), on one colour scale.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HeatmapPanels {
+    /// The panels, each with its own title.
+    pub panels: Vec<Heatmap>,
+}
+
+impl HeatmapPanels {
+    /// Renders every panel into `path` (`.svg` or `.png`), atomically; the colour scale spans
+    /// every panel's finite values.
+    pub fn render(&self, path: &Path) -> anyhow::Result<()> {
+        let (lo, hi) = self
+            .panels
+            .iter()
+            .flat_map(|p| p.z.iter().flatten().copied())
+            .filter(|v| v.is_finite())
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
+                (l.min(v), h.max(v))
+            });
+        let mut shared = self.clone();
+        if lo.is_finite() && hi > lo {
+            for p in &mut shared.panels {
+                p.z_limits = Some((lo, hi));
+            }
+        }
+        let columns = self.panels.len().clamp(1, 2) as u32;
+        let rows = self.panels.len().div_ceil(2).max(1) as u32;
+        render_sized(&shared, path, (SIZE.0 * columns, SIZE.1 * rows))
+    }
+}
+
+impl Drawable for HeatmapPanels {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> anyhow::Result<()> {
+        let columns = self.panels.len().clamp(1, 2);
+        let rows = self.panels.len().div_ceil(2).max(1);
+        let areas = root.split_evenly((rows, columns));
+        root.fill(&WHITE).map_err(drawing_error::<DB::ErrorType>)?;
+        for (panel, area) in self.panels.iter().zip(&areas) {
+            panel.draw(area)?;
+        }
+        Ok(())
+    }
 }
 
 /// Viridis colour map (matplotlib's perceptually uniform map), 9 anchors, linear in between.
@@ -665,18 +1100,29 @@ fn viridis(t: f64) -> RGBColor {
     RGBColor(lerp(a.0, b.0), lerp(a.1, b.1), lerp(a.2, b.2))
 }
 
-/// Cell edges for grid centres `v`: midpoints, extended by half a cell at both ends.
-fn cell_edges(v: &[f64]) -> Vec<f64> {
+/// Cell (from, to) for each grid value of `v`: centred on it, half the distance to its nearest
+/// neighbour on either side (a regular grid's cells tile; an irregular grid leaves gaps rather
+/// than moving a cell off its sample).
+fn cells(v: &[f64]) -> Vec<(f64, f64)> {
     match v.len() {
-        0 => vec![0.0, 1.0],
-        1 => vec![v[0] - 0.5, v[0] + 0.5],
-        n => {
-            let mut e = Vec::with_capacity(n + 1);
-            e.push(v[0] - 0.5 * (v[1] - v[0]));
-            e.extend(v.windows(2).map(|w| 0.5 * (w[0] + w[1])));
-            e.push(v[n - 1] + 0.5 * (v[n - 1] - v[n - 2]));
-            e
-        }
+        0 => vec![(0.0, 1.0)],
+        1 => vec![(v[0] - 0.5, v[0] + 0.5)],
+        n => (0..n)
+            .map(|i| {
+                let left = if i > 0 {
+                    v[i] - v[i - 1]
+                } else {
+                    f64::INFINITY
+                };
+                let right = if i + 1 < n {
+                    v[i + 1] - v[i]
+                } else {
+                    f64::INFINITY
+                };
+                let half = 0.5 * left.min(right);
+                (v[i] - half, v[i] + half)
+            })
+            .collect(),
     }
 }
 
@@ -687,15 +1133,38 @@ impl Heatmap {
     }
 }
 
+impl Heatmap {
+    /// True when the grid's spacing varies along x or y by more than 1 % of its mean (then
+    /// the cells are not all the same size and the sampled points are marked).
+    fn irregular(&self) -> bool {
+        let uneven = |v: &[f64]| {
+            if v.len() < 3 {
+                return false;
+            }
+            let steps: Vec<f64> = v.windows(2).map(|w| w[1] - w[0]).collect();
+            let mean = steps.iter().sum::<f64>() / steps.len() as f64;
+            steps.iter().any(|d| (d - mean).abs() > 0.01 * mean.abs())
+        };
+        uneven(&self.x) || uneven(&self.y)
+    }
+}
+
 impl Drawable for Heatmap {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> anyhow::Result<()> {
         let err = drawing_error::<DB::ErrorType>;
         root.fill(&WHITE).map_err(err)?;
-        let (main, bar) = root.split_horizontally(SIZE.0 - 150);
-        let xe = cell_edges(&self.x);
-        let ye = cell_edges(&self.y);
+        let body = draw_title(root, &self.title)?;
+        let width = body.dim_in_pixel().0;
+        let (main, bar) = body.split_horizontally(width - upx(150));
+        // Each cell is centred on its sample; the axes end at the outer cells' edges.
+        let xc = cells(&self.x);
+        let yc = cells(&self.y);
+        let (x0, x1) = (xc[0].0, xc[xc.len() - 1].1);
+        let (y0, y1) = (yc[0].0, yc[yc.len() - 1].1);
         let z_range = padded_range(self.z.iter().flatten().copied());
-        let (z_lo, z_hi) = {
+        let (z_lo, z_hi) = if let Some(limits) = self.z_limits {
+            limits
+        } else {
             let finite = self.z.iter().flatten().copied().filter(|v| v.is_finite());
             let (lo, hi) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
                 (l.min(v), h.max(v))
@@ -707,23 +1176,28 @@ impl Drawable for Heatmap {
             }
         };
         let unit = |v: f64| (v - z_lo) / (z_hi - z_lo);
-        let (x_span, y_span) = (xe[xe.len() - 1] - xe[0], ye[ye.len() - 1] - ye[0]);
+        let (x_span, y_span) = (x1 - x0, y1 - y0);
         let mut chart = ChartBuilder::on(&main)
-            .caption(&self.title, (FAMILY, 22))
-            .margin(16)
-            .x_label_area_size(56)
-            .y_label_area_size(84)
-            .build_cartesian_2d(xe[0]..xe[xe.len() - 1], ye[0]..ye[ye.len() - 1])
+            .margin(px(16))
+            .margin_top(px(4))
+            .x_label_area_size(px(56))
+            .y_label_area_size(px(84))
+            .build_cartesian_2d(x0..x1, y0..y1)
             .map_err(err)?;
+        let (x_tick, y_tick) = (
+            |v: &f64| tick_label(*v, x_span),
+            |v: &f64| tick_label(*v, y_span),
+        );
         chart
             .configure_mesh()
             .disable_mesh()
+            .axis_style(RGBColor(60, 60, 60).stroke_width(upx(1)))
             .x_desc(&self.x_label)
             .y_desc(&self.y_label)
-            .x_label_formatter(&|v| tick_label(*v, x_span))
-            .y_label_formatter(&|v| tick_label(*v, y_span))
-            .label_style((FAMILY, 15))
-            .axis_desc_style((FAMILY, 18))
+            .x_label_formatter(&x_tick)
+            .y_label_formatter(&y_tick)
+            .label_style((FAMILY, px(15)))
+            .axis_desc_style((FAMILY, px(18)))
             .draw()
             .map_err(err)?;
         let cells = self.z.iter().enumerate().flat_map(|(j, row)| {
@@ -735,27 +1209,41 @@ impl Drawable for Heatmap {
         chart
             .draw_series(cells.map(|(i, j, v)| {
                 Rectangle::new(
-                    [(xe[i], ye[j]), (xe[i + 1], ye[j + 1])],
+                    [(xc[i].0, yc[j].0), (xc[i].1, yc[j].1)],
                     viridis(unit(v)).filled(),
                 )
             }))
             .map_err(err)?;
+        if self.irregular() {
+            // The sampled points, where cells of different sizes would hide the grid.
+            let size = px(2);
+            chart
+                .draw_series(self.y.iter().flat_map(|&y| {
+                    self.x.iter().map(move |&x| {
+                        EmptyElement::at((x, y))
+                            + Circle::new((0, 0), size, WHITE.mix(0.9).filled())
+                            + Circle::new((0, 0), size, BLACK.mix(0.6).stroke_width(1))
+                    })
+                }))
+                .map_err(err)?;
+        }
         // Colour bar: 100 bands over [z_lo, z_hi], labelled with the z unit.
         let mut colorbar = ChartBuilder::on(&bar)
-            .margin_top(60)
-            .margin_bottom(72)
-            .margin_right(8)
-            .y_label_area_size(70)
+            .margin_top(px(40))
+            .margin_bottom(px(72))
+            .margin_right(px(8))
+            .y_label_area_size(px(70))
             .build_cartesian_2d(0.0..1.0, z_lo..z_hi)
             .map_err(err)?;
+        let z_tick = |v: &f64| tick_label(*v, z_hi - z_lo);
         colorbar
             .configure_mesh()
             .disable_mesh()
             .disable_x_axis()
             .y_desc(&self.z_label)
-            .y_label_formatter(&|v| tick_label(*v, z_hi - z_lo))
-            .label_style((FAMILY, 13))
-            .axis_desc_style((FAMILY, 15))
+            .y_label_formatter(&z_tick)
+            .label_style((FAMILY, px(13)))
+            .axis_desc_style((FAMILY, px(15)))
             .draw()
             .map_err(err)?;
         let bands = 100;
@@ -790,6 +1278,7 @@ mod heatmap_tests {
             })
             .collect();
         let map = Heatmap {
+            z_limits: None,
             title: "test heatmap".into(),
             x_label: "distance (m)".into(),
             y_label: "speed (m/s)".into(),

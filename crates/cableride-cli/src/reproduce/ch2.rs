@@ -117,6 +117,7 @@ fn fig22() -> anyhow::Result<Figure> {
         plots: vec![(
             String::new(),
             Plot::Line(LinePlot {
+                decor: crate::output::plot::Decor::default(),
                 title: "fig22: two spring-mass frequency ω(x)/2π, Table 1 (137 m, 2.5 m sag)"
                     .into(),
                 x_label: "X = x / L".into(),
@@ -166,6 +167,7 @@ fn fig23() -> anyhow::Result<Figure> {
         plots: vec![(
             String::new(),
             Plot::Line(LinePlot {
+                decor: crate::output::plot::Decor::default(),
                 title: "fig23: two spring-mass frequency, Table 2 sets (as published)".into(),
                 x_label: "X = x / L".into(),
                 y_label: "frequency (Hz)".into(),
@@ -218,6 +220,7 @@ fn fig25() -> anyhow::Result<Figure> {
         plots: vec![(
             String::new(),
             Plot::Line(LinePlot {
+                decor: crate::output::plot::Decor::default(),
                 title: "fig25: deflection under the moving load, two spring-mass, Table 1".into(),
                 x_label: "load position x (m)".into(),
                 y_label: "deflection under the load, down (m)".into(),
@@ -284,8 +287,13 @@ fn beam_figure(id: &str, speed: f64) -> anyhow::Result<Figure> {
             vs_printed.reference_deflection_down.clone(),
         );
     let title = format!("Two spring-mass vs beam, Table 4 (131 m), {speed} m/s");
-    let plot = |which: &str, reference: &[f64], label: &str| {
+    let plot = |which: &str, reference: &[f64], label: &str, warning: &str| {
         Plot::Line(LinePlot {
+            // Said on the figure, not only in the report: the curve is outside its model.
+            decor: crate::output::plot::Decor {
+                note: Some(warning.to_string()),
+                ..crate::output::plot::Decor::default()
+            },
             title: format!("{id}: {title} — {which}"),
             x_label: "load position x (m)".into(),
             y_label: "deflection under the load, down (m)".into(),
@@ -328,8 +336,10 @@ fn beam_figure(id: &str, speed: f64) -> anyhow::Result<Figure> {
             .into(),
         table,
         plots: vec![
-            (String::new(), plot("corrected beam", &vs_beam.reference_deflection_down, "beam, corrected Fryba series (50 modes)")),
-            ("-eq17".into(), plot("eq. 17 as printed", &vs_printed.reference_deflection_down, "eq. 17 as printed, N = 1 (not a deflection)")),
+            (String::new(), plot("corrected beam", &vs_beam.reference_deflection_down, "beam, corrected Fryba series (50 modes)",
+                "Outside the beam model's validity: a metres-deep sag breaks its small-deflection assumption")),
+            ("-eq17".into(), plot("eq. 17 as printed", &vs_printed.reference_deflection_down, "eq. 17 as printed, N = 1 (not a deflection)",
+                "Eq. 17 as printed has units of acceleration: not a deflection")),
         ],
     })
 }
@@ -405,6 +415,7 @@ fn fig30() -> anyhow::Result<Figure> {
         plots: vec![(
             String::new(),
             Plot::Heat(Heatmap {
+                z_limits: None,
                 title: "fig30: RMSE/span (eq. 20), two spring-mass vs corrected beam".into(),
                 x_label: "span (m)".into(),
                 y_label: "speed (m/s)".into(),
@@ -479,19 +490,21 @@ fn acrobatic(id: &str, distance: f64, speed: f64) -> anyhow::Result<Figure> {
         plots: vec![(
             String::new(),
             Plot::Line(LinePlot {
+                decor: crate::output::plot::Decor::default(),
                 title: format!("{id}: deflection under the load, last {distance} m, {speed} m/s"),
                 x_label: "load position x (m)".into(),
-                y_label: "deflection under the load, down (m)".into(),
+                // Millimetres on the plot (the CSV keeps metres): 0.9 mm, not "9e-4 m".
+                y_label: "deflection under the load, down (mm)".into(),
                 series: vec![
                     Series {
                         label: "two spring-mass, as published".into(),
                         x,
-                        y,
+                        y: y.iter().map(|v| v * 1e3).collect(),
                     },
                     Series {
                         label: "two spring-mass, corrected".into(),
                         x: xc,
-                        y: yc,
+                        y: yc.iter().map(|v| v * 1e3).collect(),
                     },
                 ],
             }),
@@ -563,6 +576,7 @@ fn rmse_surface(id: &str, speed: f64) -> anyhow::Result<Figure> {
         plots: vec![(
             String::new(),
             Plot::Heat(Heatmap {
+                z_limits: None,
                 title: format!("{id}: RMSE two spring-mass vs corrected beam, {speed} m/s"),
                 x_label: "span (m)".into(),
                 y_label: "distance ridden to the clamp (m)".into(),

@@ -167,6 +167,7 @@ fn series_figure(
         });
     }
     let plot = LinePlot {
+        decor: crate::output::plot::Decor::default(),
         title: format!("{id}: {title}"),
         x_label: "time (s)".into(),
         y_label: axis.into(),
@@ -547,6 +548,7 @@ fn residual_distance_figure(id: &str, v: f64, thesis: &str) -> anyhow::Result<Fi
         .with_f64("residual_amplitude_unshaped_deg", "deg", none.clone())
         .with_f64("residual_amplitude_zv_deg", "deg", zv.clone());
     let plot = LinePlot {
+        decor: crate::output::plot::Decor::default(),
         title: format!("{id}: {title}"),
         x_label: "move distance (m)".into(),
         y_label: "residual semi-amplitude (deg)".into(),
@@ -640,6 +642,7 @@ fn fig65() -> anyhow::Result<Figure> {
         .with_f64("residual_amplitude_unshaped_deg", "deg", cn)
         .with_f64("residual_amplitude_zv_deg", "deg", cz);
     let heat = |z, name: &str| Heatmap {
+        z_limits: None,
         title: format!("fig65: {name} residual semi-amplitude"),
         x_label: "move distance (m)".into(),
         y_label: "v_max (m/s)".into(),
@@ -757,24 +760,22 @@ fn fig68() -> anyhow::Result<Figure> {
         }
         v_col.extend(speeds.iter().copied());
     }
+    // Unshaped for every speed, then ZV for every speed: the colour says the shaper, the
+    // marker the speed (the k-th series of each group gets the k-th marker shape).
     let mut series = Vec::new();
-    for (i, v) in speeds.iter().enumerate() {
-        let pick = |c: &[f64]| {
-            (0..TABLE9.len())
-                .map(|k| c[k * speeds.len() + i])
-                .collect::<Vec<_>>()
-        };
-        let sets: Vec<f64> = (1..=TABLE9.len()).map(|k| k as f64).collect();
-        series.push(Series {
-            label: format!("unshaped, {v} m/s"),
-            x: sets.clone(),
-            y: pick(&none_col),
-        });
-        series.push(Series {
-            label: format!("ZV, {v} m/s"),
-            x: sets,
-            y: pick(&zv_col),
-        });
+    for (label, column) in [("unshaped", &none_col), ("ZV", &zv_col)] {
+        for (i, v) in speeds.iter().enumerate() {
+            let pick = |c: &[f64]| {
+                (0..TABLE9.len())
+                    .map(|k| c[k * speeds.len() + i])
+                    .collect::<Vec<_>>()
+            };
+            series.push(Series {
+                label: format!("{label}, {v} m/s"),
+                x: (1..=TABLE9.len()).map(|k| k as f64).collect(),
+                y: pick(column),
+            });
+        }
     }
     let max_zv = zv_col.iter().fold(0.0f64, |m, x| m.max(*x));
     let min_none = none_col.iter().fold(f64::INFINITY, |m, x| m.min(*x));
@@ -795,6 +796,13 @@ fn fig68() -> anyhow::Result<Figure> {
         plots: vec![(
             String::new(),
             Plot::Line(LinePlot {
+                // On a log axis with markers: the ZV residuals, thousands of times smaller
+                // than the unshaped ones, stay apart instead of overlapping at 0.
+                decor: crate::output::plot::Decor {
+                    markers: true,
+                    log_y: true,
+                    ..crate::output::plot::Decor::default()
+                },
                 title: "fig68: residual semi-amplitude per cable set (Table 9)".into(),
                 x_label: "cable set (Table 9)".into(),
                 y_label: "residual semi-amplitude (deg)".into(),

@@ -155,6 +155,21 @@ fn write_report(dir: &Path, figures: &[Figure]) -> anyhow::Result<()> {
          docs/physics.md in the cableride repository.</p>\n",
     );
     let _ = writeln!(html, "<p>{}</p>", escape(RULE));
+    let _ = writeln!(html, "{}", docs_html(dir));
+    // The overview, as REPORT.md has it: each figure linked to its section, with its verdict.
+    html.push_str(
+        "<table class=\"overview\" id=\"overview\"><tr><th>figure</th><th>verdict</th></tr>\n",
+    );
+    for f in figures {
+        let _ = writeln!(
+            html,
+            "<tr><td><a href=\"#{0}\">{0}</a> {1}</td><td class=\"v\">{2}</td></tr>",
+            f.id,
+            escape(&f.title),
+            f.verdict().label()
+        );
+    }
+    html.push_str("</table>\n");
     for f in figures {
         let _ = writeln!(md, "\n## {}: {}\n", f.id, f.title);
         let _ = writeln!(md, "- **Thesis:** {}", f.thesis);
@@ -167,18 +182,24 @@ fn write_report(dir: &Path, figures: &[Figure]) -> anyhow::Result<()> {
             let _ = writeln!(md, "- **Why:** {}", f.note);
         }
         let _ = writeln!(md, "- Data: [{0}.csv]({0}.csv)\n", f.id);
+        // A figure without a note has no "Why" row (an empty cell said nothing).
+        let why = if f.note.is_empty() {
+            String::new()
+        } else {
+            format!("<tr><th>Why</th><td>{}</td></tr>", escape(&f.note))
+        };
         let _ = writeln!(
             html,
             "<h2 id=\"{0}\">{0}: {1}</h2>\n<table><tr><th>Thesis</th><td>{2}</td></tr><tr><th>Ours</th>\
              <td>{3}</td></tr><tr><th>Verdict</th><td class=\"v\">{4}</td></tr><tr><th>Checks</th><td>{5}</td>\
-             </tr><tr><th>Why</th><td>{6}</td></tr></table>\n<p><a href=\"{0}.csv\">data ({0}.csv)</a></p>",
+             </tr>{6}</table>\n<p><a href=\"{0}.csv\">data ({0}.csv)</a> · <a href=\"#overview\">overview</a></p>",
             f.id,
             escape(&f.title),
             escape(&f.thesis),
             escape(&f.ours),
             f.verdict().label(),
             checks_html(&f.assessment),
-            escape(&f.note)
+            why
         );
         for (suffix, _) in &f.plots {
             let _ = writeln!(md, "![{0}{1}]({0}{1}.png)", f.id, suffix);
@@ -194,6 +215,45 @@ fn write_report(dir: &Path, figures: &[Figure]) -> anyhow::Result<()> {
     write_atomic(&dir.join("index.html"), |w| {
         Ok(w.write_all(html.as_bytes())?)
     })
+}
+
+/// The documents the report refers to, as (repository path, what it holds).
+pub const DOCS: &[(&str, &str)] = &[
+    (
+        "docs/physics.md",
+        "equations, methods and the thesis's errata",
+    ),
+    (
+        "docs/validation.md",
+        "why our numbers differ from the thesis's, figure by figure",
+    ),
+    (
+        "docs/conventions.md",
+        "frames, signs and amplitude conventions",
+    ),
+];
+
+/// The report's list of documents: links relative to `dir` when the reproduction folder lies
+/// inside a cableride checkout (the documents are found by walking up from it), else the
+/// repository paths as text (a link to a file that is not there would be a broken link).
+fn docs_html(dir: &Path) -> String {
+    let checkout = dir.canonicalize().ok().and_then(|d| {
+        d.ancestors()
+            .enumerate()
+            .find(|(_, a)| a.join("docs/physics.md").is_file())
+            .map(|(up, _)| "../".repeat(up))
+    });
+    let items: Vec<String> = DOCS
+        .iter()
+        .map(|(path, what)| match &checkout {
+            Some(up) => format!("<li><a href=\"{up}{path}\">{path}</a>: {what}</li>"),
+            None => format!("<li><code>{path}</code> (in the cableride repository): {what}</li>"),
+        })
+        .collect();
+    format!(
+        "<h2 id=\"docs\">Documentation</h2>\n<ul>{}</ul>",
+        items.concat()
+    )
 }
 
 /// The rule behind every verdict, stated once in the report.

@@ -89,6 +89,15 @@ fn shaper_sensitivity() -> anyhow::Result<Figure> {
         plots: vec![(
             String::new(),
             Plot::Line(LinePlot {
+                decor: crate::output::plot::Decor {
+                    x_bands: vec![(
+                        1.0 - BAND,
+                        1.0 + BAND,
+                        format!("SI design band ±{:.0} %", 100.0 * BAND),
+                    )],
+                    y_lines: vec![(V_TOL, format!("V_tol = {:.0} %", 100.0 * V_TOL))],
+                    ..crate::output::plot::Decor::default()
+                },
                 title: "Residual vibration V vs actual/design frequency".into(),
                 x_label: "actual frequency / design frequency".into(),
                 y_label: "residual vibration V (1 = unshaped)".into(),
@@ -170,6 +179,18 @@ fn frequency_error() -> anyhow::Result<Figure> {
         plots: vec![(
             String::new(),
             Plot::Line(LinePlot {
+                decor: crate::output::plot::Decor {
+                    x_bands: vec![(
+                        -100.0 * BAND,
+                        100.0 * BAND,
+                        format!("SI design band ±{:.0} %", 100.0 * BAND),
+                    )],
+                    y_lines: vec![(
+                        V_TOL * unshaped,
+                        format!("V_tol = {:.0} % of unshaped", 100.0 * V_TOL),
+                    )],
+                    ..crate::output::plot::Decor::default()
+                },
                 title: "Residual semi-amplitude vs shaper design-frequency error".into(),
                 x_label: "design frequency error (%)".into(),
                 y_label: "residual semi-amplitude (deg)".into(),

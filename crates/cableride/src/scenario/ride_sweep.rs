@@ -126,3 +126,99 @@ mod tests {
         assert_eq!(RideSweep.expected_records(&s), None);
     }
 }
+
+/// The quantity a ride-sweep table column holds, named for a reader, with its unit in
+/// parentheses (for plot axes): `residual_amplitude_deg` → `residual semi-amplitude (deg)`.
+/// `None` for a column that is not one of [`RideSweep`]'s metrics.
+pub fn metric_label(column: &str) -> Option<&'static str> {
+    Some(match column {
+        "natural_frequency_hz" => "natural frequency f (Hz)",
+        "command_duration_s" => "command duration (s)",
+        "time_penalty_s" => "shaper time penalty (s)",
+        "transient_peak_deg" => "transient peak |θ − θ_eq| (deg)",
+        "residual_amplitude_deg" => "residual semi-amplitude (deg)",
+        "residual_peak_to_peak_deg" => "residual peak-to-peak (deg)",
+        "linear_residual_amplitude_deg" => "linear-model residual semi-amplitude (deg)",
+        _ => return None,
+    })
+}
+
+/// The quantity a numeric scenario key sets, with its unit, for plot axes:
+/// `command.max_velocity` → `v_max (m/s)`. `None` for keys without an entry (callers fall
+/// back to the key itself).
+pub fn key_label(key: &str) -> Option<&'static str> {
+    KEY_LABELS
+        .iter()
+        .find(|(k, _)| *k == key)
+        .map(|(_, label)| *label)
+}
+
+/// (scenario key, axis label) pairs behind [`key_label`].
+pub const KEY_LABELS: &[(&str, &str)] = &[
+    ("command.distance", "ride distance (m)"),
+    ("command.max_velocity", "v_max (m/s)"),
+    ("command.max_acceleration", "a_max (m/s²)"),
+    (
+        "command.start_arc_length",
+        "start arc length from the left support (m)",
+    ),
+    ("cable.span", "cable span (m)"),
+    ("cable.length", "cable arc length (m)"),
+    ("cable.sag", "cable sag (m)"),
+    ("cable.height_difference", "support height difference (m)"),
+    ("cable.slope_deg", "path slope (deg)"),
+    ("robot.m_t", "m_t (kg)"),
+    ("robot.m_act", "m_act (kg)"),
+    ("robot.l_up", "l_up (m)"),
+    ("robot.l_low", "l_low (m)"),
+    ("robot.l_act", "l_act (m)"),
+    ("robot.pulley_inertia", "J_p (kg m²)"),
+    ("robot.damping_ratio", "damping ratio ζ"),
+    ("robot.gravity", "g (m/s²)"),
+    ("shaper.frequency_hz", "shaper design frequency (Hz)"),
+    ("shaper.damping", "shaper design damping ratio"),
+    ("shaper.v_tol", "V_tol (fraction)"),
+    ("counterweight.initial_l_act", "initial l_act (m)"),
+    ("counterweight.final_l_act", "final l_act (m)"),
+    ("counterweight.max_velocity", "counterweight v_max (m/s)"),
+    (
+        "counterweight.max_acceleration",
+        "counterweight a_max (m/s²)",
+    ),
+    ("counterweight.lowering_delay", "lowering delay (s)"),
+    (
+        "counterweight.transition_start_time",
+        "transition start (s)",
+    ),
+];
+
+#[cfg(test)]
+mod label_tests {
+    use super::*;
+
+    /// Every metric column has a label, and its unit is the one the column declares.
+    #[test]
+    fn every_metric_column_has_a_label_with_its_unit() {
+        for (column, unit) in RideSweep.columns() {
+            if column == "shaper" {
+                continue;
+            }
+            let label = metric_label(&column).unwrap_or_else(|| panic!("{column} has no label"));
+            assert!(
+                label.ends_with(&format!("({unit})")),
+                "{column}: {label} vs {unit}"
+            );
+        }
+        assert_eq!(metric_label("shaper"), None);
+    }
+
+    /// Every labelled key is a numeric key of the scenario (setting it to 1 parses).
+    #[test]
+    fn labelled_keys_are_numeric_scenario_keys() {
+        for (key, _) in KEY_LABELS {
+            let mut s = Scenario::default();
+            s.set(key, "0.5").unwrap_or_else(|e| panic!("{key}: {e}"));
+        }
+        assert_eq!(key_label("command.max_velocity"), Some("v_max (m/s)"));
+    }
+}
