@@ -72,6 +72,7 @@ fn main() -> anyhow::Result<()> {
         );
     table.write_csv(&out.join("scaling-sweep.csv"))?;
     let plot = LinePlot {
+        decor: cableride_cli::output::plot::Decor::default(),
         title: "Sweep time vs points (default ride, unshaped + ZV per point)".into(),
         x_label: "sweep points".into(),
         y_label: "wall time (s)".into(),
@@ -126,6 +127,7 @@ fn lumped_scaling(out: &std::path::Path) -> anyhow::Result<()> {
         .with_f64("crossing_time_s", "s", seconds.clone())
         .write_csv(&out.join("scaling-lumped.csv"))?;
     let plot = LinePlot {
+        decor: cableride_cli::output::plot::Decor::default(),
         title: "Lumped-mass cable: robot crossing 137 m at 0.43 m/s".into(),
         x_label: "segments".into(),
         y_label: "wall time for one crossing (s)".into(),

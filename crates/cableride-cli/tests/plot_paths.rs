@@ -11,7 +11,10 @@ fn images(dir: &Path) -> Vec<String> {
     let mut names: Vec<String> = std::fs::read_dir(dir)
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .filter(|n| n.ends_with(".png") || n.ends_with(".svg"))
+        .filter(|n| {
+            let ext = Path::new(n).extension().and_then(|e| e.to_str());
+            matches!(ext, Some("png" | "svg"))
+        })
         .collect();
     names.sort();
     names
@@ -34,7 +37,7 @@ fn writes_exactly(args: &[&str], name: &str, setup: impl FnOnce(&Path)) {
     assert!(o.status.success(), "{args:?}: {}", stderr(&o));
     assert_eq!(images(dir.path()), vec![name.to_string()], "{args:?}");
     let bytes = std::fs::read(&plot).unwrap();
-    if name.ends_with(".png") {
+    if Path::new(name).extension().is_some_and(|e| e == "png") {
         assert_eq!(&bytes[1..4], b"PNG", "{args:?}");
     } else {
         assert!(bytes.starts_with(b"<svg"), "{args:?}");

@@ -118,11 +118,8 @@ fn check_report_page(html: &str, dir: &std::path::Path, console: &str) {
     // Every local link and image resolves to a file of the reproduction.
     for attr in ["src=\"", "href=\""] {
         for target in html.split(attr).skip(1).filter_map(|r| r.split('"').next()) {
-            if target.starts_with('#') {
-                assert!(
-                    html.contains(&format!("id=\"{}\"", &target[1..])),
-                    "{target}"
-                );
+            if let Some(anchor) = target.strip_prefix('#') {
+                assert!(html.contains(&format!("id=\"{anchor}\"")), "{target}");
             } else {
                 assert!(
                     dir.join(target).exists(),

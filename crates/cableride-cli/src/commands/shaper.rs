@@ -427,7 +427,7 @@ fn recommend(lo: f64, hi: f64, args: &Args) -> anyhow::Result<()> {
             let curve =
                 sensitivity_curve(&c.shaper, args.damping, from, to, points).map_err(flag_error)?;
             series.push(Series {
-                label: format!("{} ({} s)", c.kind, num(c.duration_s)),
+                label: format!("{} ({:.3} s)", c.kind, c.duration_s),
                 x: curve.frequency_hz,
                 y: curve.residual_vibration,
             });
@@ -435,11 +435,8 @@ fn recommend(lo: f64, hi: f64, args: &Args) -> anyhow::Result<()> {
         LinePlot {
             decor: sensitivity_decor(Some((lo, hi)), Some(args.vtol)),
             title: format!(
-                "Candidates for {} – {} Hz, damping {}, V_tol {}",
-                num(lo),
-                num(hi),
-                args.damping,
-                args.vtol
+                "Candidates for {lo} – {hi} Hz, damping {}, V_tol {}",
+                args.damping, args.vtol
             ),
             x_label: "mode frequency (Hz)".into(),
             y_label: "residual vibration V (fraction of unshaped)".into(),

@@ -449,25 +449,20 @@ impl Drawable for LinePlot {
             mesh.y_labels(decades);
         }
         mesh.draw().map_err(err)?;
-        // Bands under the lines.
-        for (k, (lo, hi, label)) in self.decor.x_bands.iter().enumerate() {
-            let shade = RGBColor(255, 200, 120).mix(0.25);
+        // Bands under the lines; bands and reference lines are legend entries (a label on the
+        // plot would sit on a curve).
+        let shade = RGBColor(255, 200, 120).mix(0.3);
+        for (lo, hi, label) in &self.decor.x_bands {
             chart
                 .draw_series(std::iter::once(Rectangle::new(
                     [(*lo, y_range.start), (*hi, y_range.end)],
                     shade.filled(),
                 )))
-                .map_err(err)?;
-            chart
-                .draw_series(std::iter::once(Text::new(
-                    label.clone(),
-                    (
-                        *lo,
-                        y_range.end - (0.04 + 0.05 * k as f64) * (y_range.end - y_range.start),
-                    ),
-                    (FAMILY, px(14)).into_font().color(&RGBColor(150, 80, 0)),
-                )))
-                .map_err(err)?;
+                .map_err(err)?
+                .label(label)
+                .legend(move |(x, y)| {
+                    Rectangle::new([(x, y - px(6)), (x + px(24), y + px(6))], shade.filled())
+                });
         }
         let grey = RGBColor(90, 90, 90);
         let dashed = |from: (f64, f64), to: (f64, f64)| {
@@ -483,6 +478,11 @@ impl Drawable for LinePlot {
                 )
             })
         };
+        let dash_legend = move |(x, y): (i32, i32)| {
+            EmptyElement::at((x, y))
+                + PathElement::new(vec![(0, 0), (px(9), 0)], grey.stroke_width(upx(2)))
+                + PathElement::new(vec![(px(15), 0), (px(24), 0)], grey.stroke_width(upx(2)))
+        };
         for (y, label) in &self.decor.y_lines {
             let y = self.shown_y(*y);
             if !y.is_finite() {
@@ -490,26 +490,16 @@ impl Drawable for LinePlot {
             }
             chart
                 .draw_series(dashed((x_range.start, y), (x_range.end, y)))
-                .map_err(err)?;
-            chart
-                .draw_series(std::iter::once(Text::new(
-                    label.clone(),
-                    (x_range.start + 0.01 * x_span, y + 0.015 * y_span),
-                    (FAMILY, px(14)).into_font().color(&grey),
-                )))
-                .map_err(err)?;
+                .map_err(err)?
+                .label(label)
+                .legend(dash_legend);
         }
         for (x, label) in &self.decor.x_lines {
             chart
                 .draw_series(dashed((*x, y_range.start), (*x, y_range.end)))
-                .map_err(err)?;
-            chart
-                .draw_series(std::iter::once(Text::new(
-                    label.clone(),
-                    (*x + 0.005 * x_span, y_range.start + 0.03 * y_span),
-                    (FAMILY, px(14)).into_font().color(&grey),
-                )))
-                .map_err(err)?;
+                .map_err(err)?
+                .label(label)
+                .legend(dash_legend);
         }
         let colours = self.colours();
         for (k, s) in self.series.iter().enumerate() {
@@ -600,6 +590,34 @@ impl Drawable for LinePlot {
                         ))
                         .map_err(err)?;
                 }
+                let first_row = self.series.iter().filter(|s| !s.label.is_empty()).count();
+                let decor_rows = self
+                    .decor
+                    .x_bands
+                    .iter()
+                    .map(|b| (true, b.2.clone()))
+                    .chain(self.decor.y_lines.iter().map(|l| (false, l.1.clone())))
+                    .chain(self.decor.x_lines.iter().map(|l| (false, l.1.clone())));
+                for (row, (is_band, label)) in decor_rows.enumerate() {
+                    let y = px(24 + 22 * (first_row + row) as i32);
+                    if is_band {
+                        panel
+                            .draw(&Rectangle::new(
+                                [(px(4), y - px(6)), (px(28), y + px(6))],
+                                shade.filled(),
+                            ))
+                            .map_err(err)?;
+                    } else {
+                        panel.draw(&dash_legend((px(4), y))).map_err(err)?;
+                    }
+                    panel
+                        .draw(&Text::new(
+                            label,
+                            (px(36), y - px(8)),
+                            (FAMILY, px(15)).into_font().color(&BLACK),
+                        ))
+                        .map_err(err)?;
+                }
             }
             _ => {}
         }
@@ -685,15 +703,25 @@ pub enum LegendPlacement {
 
 impl LinePlot {
     fn has_labels(&self) -> bool {
-        self.series.iter().any(|s| !s.label.is_empty())
+        self.legend_labels().next().is_some()
+    }
+
+    /// Every legend entry's text: the labelled series, then the bands and reference lines.
+    fn legend_labels(&self) -> impl Iterator<Item = &str> {
+        self.series
+            .iter()
+            .map(|s| s.label.as_str())
+            .filter(|l| !l.is_empty())
+            .chain(self.decor.x_bands.iter().map(|b| b.2.as_str()))
+            .chain(self.decor.y_lines.iter().map(|l| l.1.as_str()))
+            .chain(self.decor.x_lines.iter().map(|l| l.1.as_str()))
     }
 
     /// Width of the outside legend panel, px: the longest label plus the line sample.
     fn legend_width_px(&self) -> u32 {
         let longest = self
-            .series
-            .iter()
-            .map(|s| s.label.chars().count())
+            .legend_labels()
+            .map(|l| l.chars().count())
             .max()
             .unwrap_or(0);
         ((longest as f64 * 8.5 + 56.0) as u32).clamp(120, 360)
@@ -705,7 +733,7 @@ impl LinePlot {
     /// more than 0.2 % of the samples.
     pub fn legend_placement(&self) -> LegendPlacement {
         let (xr, yr) = self.ranges();
-        let labelled = self.series.iter().filter(|s| !s.label.is_empty()).count();
+        let labelled = self.legend_labels().count();
         if labelled == 0 {
             // No legend to place: never give up plot width for it.
             return LegendPlacement::Inside(Corner::UpperRight);
@@ -1216,13 +1244,13 @@ impl Drawable for Heatmap {
             .map_err(err)?;
         if self.irregular() {
             // The sampled points, where cells of different sizes would hide the grid.
-            let size = px(2);
+            let size = px(3);
             chart
                 .draw_series(self.y.iter().flat_map(|&y| {
                     self.x.iter().map(move |&x| {
                         EmptyElement::at((x, y))
                             + Circle::new((0, 0), size, WHITE.mix(0.9).filled())
-                            + Circle::new((0, 0), size, BLACK.mix(0.6).stroke_width(1))
+                            + Circle::new((0, 0), size, BLACK.mix(0.7).stroke_width(upx(1)))
                     })
                 }))
                 .map_err(err)?;
