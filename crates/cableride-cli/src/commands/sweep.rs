@@ -55,7 +55,7 @@ pub struct Args {
     #[arg(long, value_name = "K/N")]
     shard: Option<String>,
     /// Plot a metric of the table into FILE: one axis → one line per shaper; two axes → one
-    /// heatmap panel per shaper, side by side in FILE on one colour scale.
+    /// heatmap panel per shaper, side by side in FILE, each with its colour bar.
     #[arg(long, value_name = "FILE.png|svg")]
     plot: Option<PathBuf>,
     /// The column to plot.
@@ -288,7 +288,11 @@ fn check_metric(sweep: &Sweep<Scenario>, metric: &str) -> anyhow::Result<()> {
 
 /// The quantity of `metric`'s label without its unit, for titles.
 fn metric_name(metric: &str) -> String {
-    let label = metric_label(metric);
+    without_unit(metric_label(metric))
+}
+
+/// `label` without a trailing ` (unit)`.
+fn without_unit(label: String) -> String {
     match label.rfind(" (") {
         Some(at) if label.ends_with(')') => label[..at].to_owned(),
         _ => label,
@@ -344,7 +348,11 @@ fn plot_table(
     match axes {
         [a] if numeric(a) => LinePlot {
             decor: crate::output::plot::Decor::default(),
-            title: format!("{} over {}", metric_name(metric), key_label(&a.key)),
+            title: format!(
+                "{} over {}",
+                metric_name(metric),
+                without_unit(key_label(&a.key))
+            ),
             x_label: key_label(&a.key),
             y_label: metric_label(metric),
             series: shapers

@@ -1058,7 +1058,7 @@ impl Drawable for LinePanels {
     }
 }
 
-/// Heatmaps side by side in one figure (two per row), on one colour scale.
+/// Heatmaps side by side in one figure (two per row).
 #[derive(Debug, Clone, PartialEq)]
 pub struct HeatmapPanels {
     /// The panels, each with its own title.
@@ -1066,26 +1066,13 @@ pub struct HeatmapPanels {
 }
 
 impl HeatmapPanels {
-    /// Renders every panel into `path` (`.svg` or `.png`), atomically; the colour scale spans
-    /// every panel's finite values.
+    /// Renders every panel into `path` (`.svg` or `.png`), atomically. Each panel keeps its
+    /// own colour bar (set [`Heatmap::z_limits`] to share one): a shaped residual thousands
+    /// of times smaller than the unshaped one would be a single colour on a shared scale.
     pub fn render(&self, path: &Path) -> anyhow::Result<()> {
-        let (lo, hi) = self
-            .panels
-            .iter()
-            .flat_map(|p| p.z.iter().flatten().copied())
-            .filter(|v| v.is_finite())
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
-                (l.min(v), h.max(v))
-            });
-        let mut shared = self.clone();
-        if lo.is_finite() && hi > lo {
-            for p in &mut shared.panels {
-                p.z_limits = Some((lo, hi));
-            }
-        }
         let columns = self.panels.len().clamp(1, 2) as u32;
         let rows = self.panels.len().div_ceil(2).max(1) as u32;
-        render_sized(&shared, path, (SIZE.0 * columns, SIZE.1 * rows))
+        render_sized(self, path, (SIZE.0 * columns, SIZE.1 * rows))
     }
 }
 
