@@ -224,21 +224,28 @@ fn antialiased_png(plot: &impl Drawable, size: (u32, u32)) -> anyhow::Result<Vec
         plot.draw(&root)?;
         root.present().map_err(|e| anyhow::anyhow!("{e}"))?;
     }
-    let (sw, sh) = (size.0 as usize, size.1 as usize);
-    let (k, w) = (k as usize, w as usize);
-    let mut small = vec![0u8; sw * sh * 3];
-    for y in 0..sh {
-        for x in 0..sw {
-            for c in 0..3 {
-                let mut sum = 0u32;
-                for dy in 0..k {
-                    let row = (y * k + dy) * w;
-                    for dx in 0..k {
-                        sum += u32::from(big[(row + x * k + dx) * 3 + c]);
-                    }
+    // Average k × k blocks, one output row at a time (slices, not per-pixel indexing: this
+    // runs unoptimised in debug builds, e.g. the golden test's `reproduce`).
+    let (sw, k, row_len) = (size.0 as usize, k as usize, w as usize * 3);
+    let blocks = (k * k) as u32;
+    let mut small = vec![0u8; sw * size.1 as usize * 3];
+    let mut sums = vec![0u32; sw * 3];
+    for (band, out) in big
+        .chunks_exact(row_len * k)
+        .zip(small.chunks_exact_mut(sw * 3))
+    {
+        sums.fill(0);
+        for row in band.chunks_exact(row_len) {
+            for (block, sum) in row.chunks_exact(3 * k).zip(sums.chunks_exact_mut(3)) {
+                for p in block.chunks_exact(3) {
+                    sum[0] += u32::from(p[0]);
+                    sum[1] += u32::from(p[1]);
+                    sum[2] += u32::from(p[2]);
                 }
-                small[(y * sw + x) * 3 + c] = ((sum + (k * k / 2) as u32) / (k * k) as u32) as u8;
             }
+        }
+        for (o, s) in out.iter_mut().zip(&sums) {
+            *o = ((s + blocks / 2) / blocks) as u8;
         }
     }
     let mut png = Vec::new();
