@@ -105,6 +105,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         return emit(&dump(&resolved)?);
     }
     let result = resolved.simulate()?;
+    // Built before anything is printed: a ride that cannot be animated fails cleanly.
+    let animation = match &args.animate {
+        Some(_) => Some(crate::output::animation::Animation::of_ride(
+            &resolved, &result,
+        )?),
+        None => None,
+    };
     if args.json {
         emit_json(&summary_json(&result))?;
     } else {
@@ -116,8 +123,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     if let Some(path) = &args.record {
         write_record(path, &result, &args.imu)?;
     }
-    if let Some(path) = &args.animate {
-        crate::output::animation::Animation::of_ride(&resolved, &result)?.write(path)?;
+    if let (Some(path), Some(animation)) = (&args.animate, &animation) {
+        animation.write(path)?;
     }
     Ok(())
 }

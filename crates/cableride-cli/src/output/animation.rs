@@ -132,18 +132,19 @@ impl Animation {
         let path = &resolved.path;
         let mut end = 0.0_f64;
         for run in &result.runs {
+            let run_name = if run.shaper.is_none() {
+                "unshaped"
+            } else {
+                run.shaper_name()
+            };
             let Some(ts) = &run.series else {
                 bail!(
-                    "--animate: the {} run has no time series (solver.method = \"linear\" records \
-                     nothing); use the nonlinear solver",
-                    run.shaper_name()
+                    "--animate: the {run_name} run has no time series (solver.method = \"linear\" \
+                     records nothing); use the nonlinear solver"
                 );
             };
             if ts.time.is_empty() {
-                bail!(
-                    "--animate: the {} run recorded no samples",
-                    run.shaper_name()
-                );
+                bail!("--animate: the {run_name} run recorded no samples");
             }
             for (name, column) in [
                 ("theta", &ts.theta),
@@ -151,10 +152,7 @@ impl Animation {
                 ("l_act", &ts.l_act),
             ] {
                 if let Some(v) = column.iter().find(|v| !v.is_finite()) {
-                    bail!(
-                        "--animate: the {} run's {name} is {v}; nothing written",
-                        run.shaper_name()
-                    );
+                    bail!("--animate: the {run_name} run's {name} is {v}; nothing written");
                 }
             }
             end = end.max(ts.time[ts.time.len() - 1]);
