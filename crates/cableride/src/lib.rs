@@ -16,6 +16,8 @@
 //! | the robot's parameters, rocking frequency, equilibrium | [`robot::RobotParameters`] (`table7()`) |
 //! | one ride of the robot on a path, integrated | [`robot::Ride`], [`robot::simulate_ride`] with [`robot::SimulationOptions`] |
 //! | the linear closed form of a ride's residual | [`robot::linear`] |
+//! | drawing a ride: where the pivot is on the cable, where the masses are | [`robot::TimeSeries::travel_position`], [`robot::TravelPath::world_point`], [`robot::RobotParameters::mass_positions`] |
+//! | axis labels with units for sweep metrics and scenario keys | [`scenario::ride_sweep::metric_label`], [`scenario::ride_sweep::key_label`] |
 //! | a whole scenario (TOML or defaults + dotted keys), unshaped vs shaped | [`scenario::Scenario`], [`scenario::simulate`] |
 //! | a grid of scenario keys, in parallel, typed records | [`sweep::Sweep`], [`scenario::RideSweep`], [`scenario::SweepFile`] |
 //! | check a stored sweep point against its model (its scenario, its row count) | [`sweep::Sweep::scenario_at`], [`sweep::SweepModel::expected_records`] |
