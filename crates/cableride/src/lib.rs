@@ -19,6 +19,8 @@
 //! | the robot's parameters, rocking frequency, equilibrium | [`robot::RobotParameters`] (`table7()`) |
 //! | one ride of the robot on a path, integrated | [`robot::Ride`], [`robot::simulate_ride`] with [`robot::SimulationOptions`] |
 //! | the linear closed form of a ride's residual | [`robot::linear`] |
+//! | drawing a ride: where the pivot is on the cable, where the masses are | [`robot::TimeSeries::travel_position`], [`robot::TravelPath::world_point`], [`robot::RobotParameters::mass_positions`] |
+//! | axis labels with units for sweep metrics and scenario keys | [`scenario::ride_sweep::metric_label`], [`scenario::ride_sweep::key_label`] |
 //! | a whole scenario (TOML or defaults + dotted keys), unshaped vs shaped | [`scenario::Scenario`], [`scenario::simulate`] |
 //! | a scenario's shaper: a standard kind, SI for a band, custom impulses inline or from a `shaper --json` file | [`scenario::ShaperSection`] (`kind`, `band_hz`, `impulses`, `from_file`), [`scenario::ShaperName`], [`scenario::Scenario::relative_to`] |
 //! | every scenario key's unit, default, range and meaning; how a partial cable is completed | [`scenario::key_table::scenario_keys`], [`scenario::CABLE_COMPLETION_RULE`], [`scenario::CableValues`] |

@@ -30,6 +30,11 @@ pub struct Args {
     /// summary.json into this directory (created if missing).
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
+    /// Write an animation of the ride: `.html` a self-contained page (robot on its cable,
+    /// unshaped and shaped side by side, θ(t) with a time cursor, play/pause and a scrubber;
+    /// `#t=SECONDS` opens it paused there), `.svg` an animated SVG of the same.
+    #[arg(long, value_name = "RIDE.html|RIDE.svg")]
+    animate: Option<PathBuf>,
     /// Print the resolved scenario (every key, defaults filled in) as TOML and exit.
     #[arg(long)]
     dump_scenario: bool,
@@ -87,7 +92,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         None => Scenario::default(),
     };
     scenario.apply_overrides(args.set.iter().map(String::as_str))?;
-    if args.out.is_some() && scenario.solver.sample_interval == 0.0 {
+    if let Some(path) = &args.animate {
+        // Refuse a wrong extension before simulating.
+        crate::output::animation::check_extension(path)?;
+    }
+    if (args.out.is_some() || args.animate.is_some()) && scenario.solver.sample_interval == 0.0 {
         scenario.solver.sample_interval = DEFAULT_SAMPLE_INTERVAL_S;
     }
     if args.record.is_some() {
@@ -98,6 +107,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         return emit(&dump(&resolved)?);
     }
     let result = resolved.simulate()?;
+    // Built before anything is printed: a ride that cannot be animated fails cleanly.
+    let animation = match &args.animate {
+        Some(_) => Some(crate::output::animation::Animation::of_ride(
+            &resolved, &result,
+        )?),
+        None => None,
+    };
     if args.json {
         emit_json(&summary_json(&resolved, &result))?;
     } else {
@@ -108,6 +124,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     }
     if let Some(path) = &args.record {
         write_record(path, &result, &args.imu)?;
+    }
+    if let (Some(path), Some(animation)) = (&args.animate, &animation) {
+        animation.write(path)?;
     }
     Ok(())
 }
@@ -456,6 +475,7 @@ fn write_outputs(
     }
     if !theta.is_empty() {
         LinePlot {
+            decor: crate::output::plot::Decor::default(),
             title: "Rocking angle θ(t), unshaped vs shaped".into(),
             x_label: "time (s)".into(),
             y_label: "θ (deg)".into(),
@@ -463,6 +483,7 @@ fn write_outputs(
         }
         .render(&dir.join("theta.png"))?;
         LinePlot {
+            decor: crate::output::plot::Decor::default(),
             title: "Path acceleration command".into(),
             x_label: "time (s)".into(),
             y_label: "acceleration (m/s²)".into(),
@@ -470,6 +491,7 @@ fn write_outputs(
         }
         .render(&dir.join("command_acceleration.png"))?;
         LinePlot {
+            decor: crate::output::plot::Decor::default(),
             title: "Path velocity command".into(),
             x_label: "time (s)".into(),
             y_label: "velocity (m/s)".into(),
