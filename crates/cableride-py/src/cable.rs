@@ -1,0 +1,330 @@
+//! Catenary statics (vectorised over numpy x arrays) and the cable models' moving-load
+//! responses.
+
+use crate::{array, slice, value_error};
+use cableride::cable::Catenary;
+use cableride::cable::case::{Case, CaseOverrides};
+use cableride::cable::response::{ResponseModel, ResponseOptions, respond};
+use numpy::{PyArray1, PyReadonlyArray1};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyTuple};
+use std::collections::HashMap;
+
+/// A catenary y(x) = a cosh(x/a − b) + c, x from the left support, y up (m).
+#[pyclass(module = "cableride._core", name = "Catenary", frozen)]
+pub struct PyCatenary {
+    catenary: Catenary,
+    /// Constructor name and arguments, for pickling.
+    recipe: (&'static str, Vec<f64>),
+}
+
+fn finite_x<'a>(name: &str, x: &'a PyReadonlyArray1<'_, f64>) -> PyResult<&'a [f64]> {
+    let v = slice(name, x)?;
+    if let Some(i) = v.iter().position(|x| !x.is_finite()) {
+        return Err(PyValueError::new_err(format!(
+            "{name}[{i}] = {} m is not finite",
+            v[i]
+        )));
+    }
+    Ok(v)
+}
+
+fn construct(name: &str, args: &[f64]) -> PyResult<(Catenary, &'static str)> {
+    let c = match (name, args) {
+        ("from_span_sag", [s, d]) => ("from_span_sag", Catenary::from_span_sag(*s, *d)),
+        ("from_span_length", [s, l]) => ("from_span_length", Catenary::from_span_length(*s, *l)),
+        ("from_length_sag", [l, d]) => ("from_length_sag", Catenary::from_length_sag(*l, *d)),
+        ("inclined_from_span_sag", [s, h, d]) => (
+            "inclined_from_span_sag",
+            Catenary::inclined_from_span_sag(*s, *h, *d),
+        ),
+        ("inclined_from_span_length", [s, h, l]) => (
+            "inclined_from_span_length",
+            Catenary::inclined_from_span_length(*s, *h, *l),
+        ),
+        _ => {
+            return Err(PyValueError::new_err(format!(
+                "unknown catenary constructor {name} with {} arguments",
+                args.len()
+            )));
+        }
+    };
+    Ok((c.1.map_err(value_error)?, c.0))
+}
+
+/// Builds a catenary with the named constructor (`from_span_sag`, `from_span_length`,
+/// `from_length_sag`, `inclined_from_span_sag`, `inclined_from_span_length`).
+#[pyfunction]
+fn catenary(name: &str, args: Vec<f64>) -> PyResult<PyCatenary> {
+    let (catenary, name) = construct(name, &args)?;
+    Ok(PyCatenary {
+        catenary,
+        recipe: (name, args),
+    })
+}
+
+fn made(name: &'static str, args: Vec<f64>) -> PyResult<PyCatenary> {
+    let (catenary, name) = construct(name, &args)?;
+    Ok(PyCatenary {
+        catenary,
+        recipe: (name, args),
+    })
+}
+
+#[pymethods]
+impl PyCatenary {
+    /// A level span from its span and sag, m.
+    #[staticmethod]
+    fn from_span_sag(span_m: f64, sag_m: f64) -> PyResult<Self> {
+        made("from_span_sag", vec![span_m, sag_m])
+    }
+    /// A level span from its span and arc length, m.
+    #[staticmethod]
+    fn from_span_length(span_m: f64, length_m: f64) -> PyResult<Self> {
+        made("from_span_length", vec![span_m, length_m])
+    }
+    /// A level span from its arc length and sag, m.
+    #[staticmethod]
+    fn from_length_sag(length_m: f64, sag_m: f64) -> PyResult<Self> {
+        made("from_length_sag", vec![length_m, sag_m])
+    }
+    /// An inclined span (right support `height_difference_m` above the left) from its sag, m.
+    #[staticmethod]
+    fn inclined_from_span_sag(span_m: f64, height_difference_m: f64, sag_m: f64) -> PyResult<Self> {
+        made("inclined_from_span_sag", vec![span_m, height_difference_m, sag_m])
+    }
+    /// An inclined span from its arc length, m.
+    #[staticmethod]
+    fn inclined_from_span_length(
+        span_m: f64,
+        height_difference_m: f64,
+        length_m: f64,
+    ) -> PyResult<Self> {
+        made("inclined_from_span_length", vec![span_m, height_difference_m, length_m])
+    }
+    /// Horizontal span L, m.
+    #[getter]
+    fn span_m(&self) -> f64 {
+        self.catenary.span()
+    }
+    /// Height of the right support above the left one, m.
+    #[getter]
+    fn height_difference_m(&self) -> f64 {
+        self.catenary.height_difference()
+    }
+    /// Catenary parameter a = H/w, m.
+    #[getter]
+    fn a_m(&self) -> f64 {
+        self.catenary.a()
+    }
+    /// Shift b (dimensionless): the lowest point is at x = a b.
+    #[getter]
+    fn b(&self) -> f64 {
+        self.catenary.b()
+    }
+    /// Offset c, m.
+    #[getter]
+    fn c_m(&self) -> f64 {
+        self.catenary.c()
+    }
+    /// Sag: largest vertical chord-to-cable distance, m.
+    #[getter]
+    fn sag_m(&self) -> f64 {
+        self.catenary.sag()
+    }
+    /// Chord-to-cable distance at mid-span, m.
+    #[getter]
+    fn midspan_sag_m(&self) -> f64 {
+        self.catenary.midspan_sag()
+    }
+    /// Arc length between the supports, m.
+    #[getter]
+    fn length_m(&self) -> f64 {
+        self.catenary.length()
+    }
+    /// x of the lowest point, m (may lie outside the span).
+    #[getter]
+    fn lowest_point_x_m(&self) -> f64 {
+        self.catenary.lowest_point_x()
+    }
+    /// Slope angles at the left and right supports, deg.
+    #[getter]
+    fn support_slope_angles_deg(&self) -> (f64, f64) {
+        let (l, r) = self.catenary.support_slope_angles();
+        (l.to_degrees(), r.to_degrees())
+    }
+    /// Smallest radius of curvature on the span, m.
+    #[getter]
+    fn min_radius_of_curvature_m(&self) -> f64 {
+        self.catenary.min_radius_of_curvature()
+    }
+    /// Horizontal tension for a weight per length (N/m), N.
+    fn horizontal_tension_n(&self, weight_per_length_n_per_m: f64) -> f64 {
+        self.catenary.horizontal_tension(weight_per_length_n_per_m)
+    }
+    /// Tensions at the left and right supports, N.
+    fn support_tensions_n(&self, weight_per_length_n_per_m: f64) -> (f64, f64) {
+        self.catenary.support_tensions(weight_per_length_n_per_m)
+    }
+    /// Height y(x) at each x, m.
+    fn y<'py>(&self, py: Python<'py>, x_m: PyReadonlyArray1<'py, f64>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let x = finite_x("x_m", &x_m)?;
+        Ok(array(py, x.iter().map(|&x| self.catenary.height(x)).collect()))
+    }
+    /// Slope angle at each x, deg.
+    fn slope_deg<'py>(&self, py: Python<'py>, x_m: PyReadonlyArray1<'py, f64>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let x = finite_x("x_m", &x_m)?;
+        Ok(array(
+            py,
+            x.iter()
+                .map(|&x| self.catenary.slope_angle(x).to_degrees())
+                .collect(),
+        ))
+    }
+    /// Radius of curvature at each x, m.
+    fn radius_of_curvature_m<'py>(
+        &self,
+        py: Python<'py>,
+        x_m: PyReadonlyArray1<'py, f64>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let x = finite_x("x_m", &x_m)?;
+        Ok(array(
+            py,
+            x.iter().map(|&x| self.catenary.radius_of_curvature(x)).collect(),
+        ))
+    }
+    /// Arc length from the left support to each x, m.
+    fn arc_length_m<'py>(&self, py: Python<'py>, x_m: PyReadonlyArray1<'py, f64>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let x = finite_x("x_m", &x_m)?;
+        Ok(array(py, x.iter().map(|&x| self.catenary.arc_length_to(x)).collect()))
+    }
+    /// Tension at each x for a weight per length (N/m), N.
+    fn tension_n<'py>(
+        &self,
+        py: Python<'py>,
+        x_m: PyReadonlyArray1<'py, f64>,
+        weight_per_length_n_per_m: f64,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let x = finite_x("x_m", &x_m)?;
+        Ok(array(
+            py,
+            x.iter()
+                .map(|&x| self.catenary.tension(x, weight_per_length_n_per_m))
+                .collect(),
+        ))
+    }
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+        let f = py.import("cableride._core")?.getattr("catenary")?;
+        let args = (self.recipe.0, self.recipe.1.clone()).into_pyobject(py)?;
+        Ok((f, args))
+    }
+}
+
+fn overrides(values: &HashMap<String, f64>) -> PyResult<CaseOverrides> {
+    let mut o = CaseOverrides::default();
+    for (name, &v) in values {
+        let slot = match name.as_str() {
+            "span" => &mut o.span,
+            "sag" => &mut o.sag,
+            "radius" => &mut o.radius,
+            "area" => &mut o.area,
+            "second_moment_of_area" => &mut o.second_moment_of_area,
+            "youngs_modulus" => &mut o.youngs_modulus,
+            "mass_density" => &mut o.mass_density,
+            "weight_density" => &mut o.weight_density,
+            "mass_per_length" => &mut o.mass_per_length,
+            "axial_stiffness" => &mut o.axial_stiffness,
+            "damping_ratio" => &mut o.damping_ratio,
+            "load_mass" => &mut o.load_mass,
+            "speed" => &mut o.speed,
+            "start_x" => &mut o.start_x,
+            "distance" => &mut o.distance,
+            "gravity" => &mut o.gravity,
+            other => {
+                return Err(PyValueError::new_err(format!(
+                    "unknown case parameter {other}; the parameters are span, sag, radius, area, \
+                     second_moment_of_area, youngs_modulus, mass_density, weight_density, \
+                     mass_per_length, axial_stiffness, damping_ratio, load_mass, speed, start_x, \
+                     distance, gravity"
+                )));
+            }
+        };
+        *slot = Some(v);
+    }
+    Ok(o)
+}
+
+/// The moving-load response of one cable model (`two-spring`, `two-spring-corrected`, `beam`,
+/// `beam-as-published`, `string`, `lumped-mass`) on a preset case with parameter overrides.
+#[pyfunction]
+#[pyo3(signature = (model, preset, parameters, step_m = None, modes = None, points = None,
+                    moving_mass = None, continuous = None, segments = None))]
+#[allow(clippy::too_many_arguments)] // keyword arguments of one Python function
+fn cable_response<'py>(
+    py: Python<'py>,
+    model: &str,
+    preset: &str,
+    parameters: HashMap<String, f64>,
+    step_m: Option<f64>,
+    modes: Option<usize>,
+    points: Option<usize>,
+    moving_mass: Option<bool>,
+    continuous: Option<bool>,
+    segments: Option<usize>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let Some(which) = ResponseModel::from_name(model) else {
+        let names: Vec<&str> = ResponseModel::ALL.iter().map(|m| m.name()).collect();
+        return Err(PyValueError::new_err(format!(
+            "model = {model} is not a cable model; the models are {}",
+            names.join(", ")
+        )));
+    };
+    let case = Case::from_preset(preset, &overrides(&parameters)?).map_err(value_error)?;
+    let mut options = ResponseOptions::default();
+    if let Some(s) = step_m {
+        options.step = s;
+    }
+    if let Some(m) = modes {
+        options.modes = m;
+    }
+    if let Some(p) = points {
+        options.points = p;
+    }
+    if let Some(m) = moving_mass {
+        options.moving_mass = m;
+    }
+    if let Some(c) = continuous {
+        options.continuous = c;
+    }
+    if let Some(n) = segments {
+        options.lumped.segments = n;
+    }
+    let r = py
+        .detach(|| respond(which, &case, &options))
+        .map_err(value_error)?;
+    let d = PyDict::new(py);
+    d.set_item("model", r.model.name())?;
+    d.set_item("time_s", array(py, r.trajectory.time.clone()))?;
+    d.set_item("load_x_m", array(py, r.trajectory.load_x.clone()))?;
+    d.set_item(
+        "deflection_down_m",
+        array(py, r.trajectory.deflection_down.clone()),
+    )?;
+    d.set_item(
+        "max_deflection_under_load_m",
+        r.trajectory.max_deflection_down(),
+    )?;
+    d.set_item("residual_amplitude_m", r.residual_amplitude)?;
+    d.set_item("fundamental_frequency_hz", r.fundamental_frequency_hz())?;
+    d.set_item("span_m", case.conductor.span)?;
+    d.set_item("speed_m_per_s", case.load.speed)?;
+    Ok(d)
+}
+
+pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<PyCatenary>()?;
+    m.add_function(wrap_pyfunction!(catenary, m)?)?;
+    m.add_function(wrap_pyfunction!(cable_response, m)?)?;
+    Ok(())
+}
