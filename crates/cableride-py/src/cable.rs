@@ -92,7 +92,10 @@ impl PyCatenary {
     /// An inclined span (right support `height_difference_m` above the left) from its sag, m.
     #[staticmethod]
     fn inclined_from_span_sag(span_m: f64, height_difference_m: f64, sag_m: f64) -> PyResult<Self> {
-        made("inclined_from_span_sag", vec![span_m, height_difference_m, sag_m])
+        made(
+            "inclined_from_span_sag",
+            vec![span_m, height_difference_m, sag_m],
+        )
     }
     /// An inclined span from its arc length, m.
     #[staticmethod]
@@ -101,7 +104,10 @@ impl PyCatenary {
         height_difference_m: f64,
         length_m: f64,
     ) -> PyResult<Self> {
-        made("inclined_from_span_length", vec![span_m, height_difference_m, length_m])
+        made(
+            "inclined_from_span_length",
+            vec![span_m, height_difference_m, length_m],
+        )
     }
     /// Horizontal span L, m.
     #[getter]
@@ -168,12 +174,23 @@ impl PyCatenary {
         self.catenary.support_tensions(weight_per_length_n_per_m)
     }
     /// Height y(x) at each x, m.
-    fn y<'py>(&self, py: Python<'py>, x_m: PyReadonlyArray1<'py, f64>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    fn y<'py>(
+        &self,
+        py: Python<'py>,
+        x_m: PyReadonlyArray1<'py, f64>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let x = finite_x("x_m", &x_m)?;
-        Ok(array(py, x.iter().map(|&x| self.catenary.height(x)).collect()))
+        Ok(array(
+            py,
+            x.iter().map(|&x| self.catenary.height(x)).collect(),
+        ))
     }
     /// Slope angle at each x, deg.
-    fn slope_deg<'py>(&self, py: Python<'py>, x_m: PyReadonlyArray1<'py, f64>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    fn slope_deg<'py>(
+        &self,
+        py: Python<'py>,
+        x_m: PyReadonlyArray1<'py, f64>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let x = finite_x("x_m", &x_m)?;
         Ok(array(
             py,
@@ -191,13 +208,22 @@ impl PyCatenary {
         let x = finite_x("x_m", &x_m)?;
         Ok(array(
             py,
-            x.iter().map(|&x| self.catenary.radius_of_curvature(x)).collect(),
+            x.iter()
+                .map(|&x| self.catenary.radius_of_curvature(x))
+                .collect(),
         ))
     }
     /// Arc length from the left support to each x, m.
-    fn arc_length_m<'py>(&self, py: Python<'py>, x_m: PyReadonlyArray1<'py, f64>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    fn arc_length_m<'py>(
+        &self,
+        py: Python<'py>,
+        x_m: PyReadonlyArray1<'py, f64>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let x = finite_x("x_m", &x_m)?;
-        Ok(array(py, x.iter().map(|&x| self.catenary.arc_length_to(x)).collect()))
+        Ok(array(
+            py,
+            x.iter().map(|&x| self.catenary.arc_length_to(x)).collect(),
+        ))
     }
     /// Tension at each x for a weight per length (N/m), N.
     fn tension_n<'py>(
@@ -214,7 +240,10 @@ impl PyCatenary {
                 .collect(),
         ))
     }
-    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+    fn __reduce__<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
         let f = py.import("cableride._core")?.getattr("catenary")?;
         let args = (self.recipe.0, self.recipe.1.clone()).into_pyobject(py)?;
         Ok((f, args))

@@ -1,9 +1,7 @@
 //! Identification of the rocking mode from a measured record (numpy time and signal arrays).
 
 use crate::{array, slice, value_error};
-use cableride::identify::{
-    self, IdentifyOptions, ModeCount, Sensor, WindowChoice, select_window,
-};
+use cableride::identify::{self, IdentifyOptions, ModeCount, Sensor, WindowChoice, select_window};
 use numpy::PyReadonlyArray1;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -79,7 +77,10 @@ fn identify_fit<'py>(
     d.set_item("reliable", id.reliable())?;
     d.set_item(
         "warnings",
-        id.warnings.iter().map(ToString::to_string).collect::<Vec<_>>(),
+        id.warnings
+            .iter()
+            .map(ToString::to_string)
+            .collect::<Vec<_>>(),
     )?;
     d.set_item("fitted", array(py, id.fitted))?;
     Ok(d)

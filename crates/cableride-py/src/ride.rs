@@ -9,7 +9,11 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
 /// The scenario of `text` (or the default) with `overrides` applied, and the file's axes.
-fn load(text: Option<&str>, overrides: &[String], sweep_file: bool) -> PyResult<(Scenario, Vec<Axis>)> {
+fn load(
+    text: Option<&str>,
+    overrides: &[String],
+    sweep_file: bool,
+) -> PyResult<(Scenario, Vec<Axis>)> {
     let (mut scenario, axes) = match text {
         Some(t) if sweep_file => {
             let f = SweepFile::from_toml_str(t).map_err(value_error)?;
@@ -45,7 +49,10 @@ fn run_dict<'py>(py: Python<'py>, run: &Run) -> PyResult<Bound<'py, PyDict>> {
         "residual_peak_to_peak_deg",
         m.residual_peak_to_peak.to_degrees(),
     )?;
-    d.set_item("residual_window_max_deg", m.residual_window_max.to_degrees())?;
+    d.set_item(
+        "residual_window_max_deg",
+        m.residual_window_max.to_degrees(),
+    )?;
     d.set_item(
         "residual_window_peak_to_peak_deg",
         m.residual_window_peak_to_peak.to_degrees(),

@@ -11,6 +11,9 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyTuple};
 
+/// Two numpy arrays (frequencies and values of a curve).
+type ArrayPair<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>);
+
 /// How a shaper was made: enough to make it again (pickling re-designs it, bit for bit).
 #[derive(Debug, Clone)]
 enum Recipe {
@@ -188,7 +191,10 @@ impl PyShaper {
     /// Impulse times, s.
     #[getter]
     fn times_s<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        array(py, self.shaper.impulses().iter().map(|i| i.time_s).collect())
+        array(
+            py,
+            self.shaper.impulses().iter().map(|i| i.time_s).collect(),
+        )
     }
 
     /// Impulse amplitudes (sum 1).
@@ -259,13 +265,10 @@ impl PyShaper {
         to_hz: f64,
         points: usize,
         damping: f64,
-    ) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>)> {
+    ) -> PyResult<ArrayPair<'py>> {
         let c = sensitivity_curve(&self.shaper, damping, from_hz, to_hz, points)
             .map_err(value_error)?;
-        Ok((
-            array(py, c.frequency_hz),
-            array(py, c.residual_vibration),
-        ))
+        Ok((array(py, c.frequency_hz), array(py, c.residual_vibration)))
     }
 
     /// A sampled signal shaped by this shaper (sample time `sample_time_s`; the signal is
@@ -288,7 +291,10 @@ impl PyShaper {
         Ok(array(py, y))
     }
 
-    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+    fn __reduce__<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
         let restore = py
             .import("cableride._core")?
             .getattr("_shaper_from_state")?;
@@ -319,13 +325,13 @@ impl PyShaper {
 /// max_residual_vibration, negative_impulses and the shaper.
 #[pyfunction]
 #[pyo3(signature = (low_hz, high_hz, damping = 0.0, vtol = cableride_shaping::DEFAULT_VTOL))]
-fn recommend_shapers<'py>(
-    py: Python<'py>,
+fn recommend_shapers(
+    py: Python<'_>,
     low_hz: f64,
     high_hz: f64,
     damping: f64,
     vtol: f64,
-) -> PyResult<Bound<'py, PyList>> {
+) -> PyResult<Bound<'_, PyList>> {
     let ranking = recommend(low_hz, high_hz, damping, vtol).map_err(value_error)?;
     let out = PyList::empty(py);
     for (rank, c) in ranking.into_iter().enumerate() {
@@ -439,8 +445,13 @@ impl PyCommand {
         }
     }
 
-    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
-        let restore = py.import("cableride._core")?.getattr("command_from_steps")?;
+    fn __reduce__<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+        let restore = py
+            .import("cableride._core")?
+            .getattr("command_from_steps")?;
         let times: Vec<f64> = self.command.steps().iter().map(|s| s.time_s).collect();
         let deltas: Vec<f64> = self
             .command
@@ -449,7 +460,10 @@ impl PyCommand {
             .map(|s| s.delta_acceleration)
             .collect();
         let np = py.import("numpy")?;
-        let args = (np.call_method1("array", (times,))?, np.call_method1("array", (deltas,))?);
+        let args = (
+            np.call_method1("array", (times,))?,
+            np.call_method1("array", (deltas,))?,
+        );
         Ok((restore, args.into_pyobject(py)?))
     }
 }
