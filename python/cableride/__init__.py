@@ -243,7 +243,7 @@ class Scenario:
 
     __slots__ = ("text", "overrides", "source")
 
-    def __init__(self, scenario: ScenarioLike = None, **overrides: Any) -> None:
+    def __init__(self, scenario: ScenarioLike = None, /, **overrides: Any) -> None:
         self.text: Optional[str]
         self.overrides: Tuple[str, ...]
         self.source: str
@@ -361,7 +361,7 @@ class RideResult:
         return next((r for r in self.runs if r.shaper != "none"), None)
 
 
-def simulate(scenario: ScenarioLike = None, **overrides: Any) -> RideResult:
+def simulate(scenario: ScenarioLike = None, /, **overrides: Any) -> RideResult:
     """Rides a scenario, unshaped vs shaped (the CLI's ``simulate``). ``scenario``: a TOML
     path, a dict of (dotted or nested) keys, a :class:`Scenario`, or None for the defaults;
     ``overrides``: dotted keys, e.g. ``simulate(**{"command.max_velocity": 0.4})`` or
@@ -415,9 +415,11 @@ def _frame(raw: Mapping[str, Any]) -> "pd.DataFrame":
 
     data = dict(raw["data"])
     for name, col in data.items():
-        if isinstance(col, list) and name not in ("status", "message"):
+        if isinstance(col, list):
             # A failed point's text cell is missing, as an empty CSV cell reads back (NaN).
-            data[name] = [math.nan if v is None else v for v in col]
+            # Text columns are object columns whatever pandas infers, so batches of a
+            # distributed sweep (some with failed points only) concatenate to the same dtypes.
+            data[name] = pd.Series([math.nan if v is None else v for v in col], dtype=object)
     return pd.DataFrame(data, columns=list(raw["columns"]))
 
 
@@ -428,6 +430,7 @@ def _sweep_table(spec: SweepSpec, start: int, stop: Optional[int], threads: Opti
 
 def sweep(
     scenario: ScenarioLike = None,
+    /,
     axes: Optional[Mapping[str, AxisValues]] = None,
     *,
     threads: Optional[int] = None,
@@ -448,6 +451,7 @@ def sweep(
 
 def sweep_points(
     scenario: ScenarioLike = None,
+    /,
     axes: Optional[Mapping[str, AxisValues]] = None,
     **overrides: Any,
 ) -> int:

@@ -33,6 +33,7 @@ def _run_batch(spec: SweepSpec, start: int, stop: int, threads: int) -> "pd.Data
 
 def sweep(
     scenario: ScenarioLike = None,
+    /,
     axes: Optional[Mapping[str, AxisValues]] = None,
     *,
     client: Optional["Client"] = None,
