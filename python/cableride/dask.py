@@ -58,7 +58,7 @@ def sweep(
         raise _wrap_error(sc, exc) from None
     client = client if client is not None else get_client()
     if points_per_task is None:
-        slots = max(1, sum(client.nthreads().values()))
+        slots = max(1, sum(client.nthreads().values()))  # type: ignore[no-untyped-call]
         points_per_task = max(1, min(5000, -(-total // (4 * slots))))
     parts = batches(total, int(points_per_task))
     futures = client.map(
@@ -69,5 +69,5 @@ def sweep(
         [threads_per_task] * len(parts),
         pure=False,
     )
-    frames = client.gather(futures)
+    frames: List["pd.DataFrame"] = client.gather(futures)  # type: ignore[no-untyped-call]
     return pd.concat(frames, ignore_index=True)

@@ -71,3 +71,12 @@ def test_stubs_catch_a_type_error(tmp_path: Path) -> None:
     # The check can fail: a float assigned to a str is reported.
     out = _mypy(tmp_path, BAD_SCRIPT)
     assert out.returncode == 1 and "Incompatible types" in out.stdout, out.stdout
+
+
+def test_package_itself_passes_mypy_strict() -> None:
+    pytest.importorskip("mypy")
+    out = subprocess.run(
+        [sys.executable, "-m", "mypy", "--strict", "--no-incremental", "-p", "cableride"],
+        capture_output=True, text=True, check=False,
+    )
+    assert out.returncode == 0, out.stdout + out.stderr
