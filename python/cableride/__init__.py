@@ -16,7 +16,19 @@ from __future__ import annotations
 import math
 import os
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, Dict, List, Mapping, Optional, Sequence, Tuple, Union
+from typing import (
+    TYPE_CHECKING,
+    Any,
+    Dict,
+    List,
+    Mapping,
+    Optional,
+    Sequence,
+    Tuple,
+    Type,
+    TypeVar,
+    Union,
+)
 
 import numpy as np
 import numpy.typing as npt
@@ -53,9 +65,16 @@ __all__ = [
     "bang_coast_bang",
     "cable_response",
     "CableResponse",
+    "CableModes",
+    "CableStatic",
+    "cable_modes",
+    "cable_static",
     "command_from_steps",
     "identify",
     "identify_spectrum",
+    "MovePlan",
+    "PlannedMove",
+    "plan",
     "recommend",
     "residual_vibration",
     "shaper",
@@ -206,6 +225,61 @@ def cable_response(
     return CableResponse(**r)
 
 
+@dataclass(frozen=True)
+class CableStatic:
+    """The elastic catenary under the robot's weight (exact statics): deflection under the
+    load, tensions, Irvine's λ², the linear theory's deflection and its relative error; the
+    deflection profile over x/L when asked for."""
+
+    deflection_under_load_m: float
+    horizontal_tension_n: float
+    unloaded_horizontal_tension_n: float
+    unstretched_length_m: float
+    support_tension_left_n: float
+    support_tension_right_n: float
+    irvine_lambda_squared: float
+    linear_deflection_m: float
+    linear_relative_error: float
+    load_mass_kg: float
+    span_m: float
+    profile_x_over_span: Optional[FloatArray] = field(default=None, repr=False)
+    profile_deflection_m: Optional[FloatArray] = field(default=None, repr=False)
+    profile_linear_deflection_m: Optional[FloatArray] = field(default=None, repr=False)
+
+
+def cable_static(
+    preset: str = "table4",
+    *,
+    load_position: float = 0.5,
+    profile_points: Optional[int] = None,
+    **parameters: float,
+) -> CableStatic:
+    """The exact static deflection of the elastic catenary under the robot standing at
+    ``load_position`` (x/L) on ``preset`` with case parameters overridden by keyword."""
+    params = {k: float(v) for k, v in parameters.items()}
+    return CableStatic(**_core.cable_static(preset, params, float(load_position), profile_points))
+
+
+@dataclass(frozen=True)
+class CableModes:
+    """Irvine's λ² and the unloaded cable's natural frequencies (Hz) by family."""
+
+    irvine_lambda_squared: float
+    in_plane_symmetric_hz: FloatArray
+    in_plane_antisymmetric_hz: FloatArray
+    out_of_plane_hz: FloatArray
+    horizontal_tension_n: float
+    wave_speed_m_per_s: float
+    sag_within_range: bool
+
+
+def cable_modes(preset: str = "table4", *, count: int = 3, **parameters: float) -> CableModes:
+    """Irvine's linear theory of the cable ``preset`` (parameters overridden by keyword): λ²
+    and the first ``count`` frequencies of each family."""
+    params = {k: float(v) for k, v in parameters.items()}
+    return CableModes(**_core.cable_modes(preset, params, int(count)))
+
+
 # ---------------------------------------------------------------------------------- rides
 
 
@@ -297,6 +371,18 @@ class Scenario:
         return f"Scenario(source={self.source!r}, overrides={list(self.overrides)!r})"
 
 
+_T = TypeVar("_T")
+
+
+def _from_dict(cls: Type[_T], values: Dict[str, Any]) -> _T:
+    """An instance of the dataclass ``cls`` from a dict holding exactly its fields, without
+    running ``__init__`` (a frozen dataclass sets each field through ``object.__setattr__``;
+    for a ride's two 24-field runs that was most of the Python layer's cost)."""
+    obj = object.__new__(cls)
+    obj.__dict__.update(values)
+    return obj
+
+
 def _scenario(scenario: ScenarioLike, overrides: Mapping[str, Any]) -> Scenario:
     return Scenario(scenario, **overrides)
 
@@ -366,17 +452,19 @@ def simulate(scenario: ScenarioLike = None, /, **overrides: Any) -> RideResult:
     path, a dict of (dotted or nested) keys, a :class:`Scenario`, or None for the defaults;
     ``overrides``: dotted keys, e.g. ``simulate(**{"command.max_velocity": 0.4})`` or
     ``simulate(command__max_velocity=0.4)``. Runs with the GIL released."""
-    sc = _scenario(scenario, overrides)
+    # The defaults need no Scenario object (the common benchmark case).
+    text: Optional[str] = None
+    ovr: List[str] = []
+    sc: Optional[Scenario] = None
+    if scenario is not None or overrides:
+        sc = _scenario(scenario, overrides)
+        text, ovr = sc.text, list(sc.overrides)
     try:
-        raw = _core.simulate(sc.text, list(sc.overrides))
+        raw = _core.simulate(text, ovr)
     except ValueError as exc:
-        raise _wrap_error(sc, exc) from None
-    runs = []
-    for r in raw["runs"]:
-        series = r.pop("series")
-        runs.append(Run(**r, **(series or {})))
-    raw["runs"] = runs
-    return RideResult(**raw)
+        raise (exc if sc is None else _wrap_error(sc, exc)) from None
+    raw["runs"] = [_from_dict(Run, r) for r in raw["runs"]]
+    return _from_dict(RideResult, raw)
 
 
 # ---------------------------------------------------------------------------------- sweeps
@@ -571,3 +659,79 @@ def identify_spectrum(
     )
     r["window_s"] = tuple(r["window_s"])
     return SpectrumPeak(**r)
+
+
+# ---------------------------------------------------------------------------------- planning
+
+
+@dataclass(frozen=True)
+class PlannedMove:
+    """One move of a plan (the optimum or a candidate): its duration, worst linear residual
+    over the band (deg) at which frequency, the nonlinear ride's residual (NaN unchecked),
+    peaks, whether it keeps the limits and the tolerance, and the acceleration command."""
+
+    name: str
+    duration_s: float
+    worst_residual_deg: float
+    worst_frequency_hz: float
+    nonlinear_residual_deg: float
+    peak_acceleration_m_per_s2: float
+    peak_velocity_m_per_s: float
+    within_limits: bool
+    meets_tolerance: bool
+    command: Command
+
+
+@dataclass(frozen=True)
+class MovePlan:
+    """The fastest move below the tolerance (``optimum``, from the conic ``grid`` or a
+    ``candidate``) beside every candidate (shapers, SI, tuned speed)."""
+
+    optimum: PlannedMove
+    source: str
+    source_candidate: Optional[str]
+    candidates: List[PlannedMove]
+    tolerance_deg: float
+    lower_bound_s: float
+    gain_deg_per_m_s2: float
+
+
+def plan(
+    band_hz: Tuple[float, float],
+    scenario: ScenarioLike = None,
+    *,
+    residual_deg: Optional[float] = None,
+    residual_v: Optional[float] = None,
+    distance_m: Optional[float] = None,
+    max_velocity_m_per_s: Optional[float] = None,
+    max_acceleration_m_per_s2: Optional[float] = None,
+    max_jerk_m_per_s3: Optional[float] = None,
+    damping: Optional[float] = None,
+    band_samples: int = 64,
+    max_duration_s: Optional[float] = None,
+    verify: bool = True,
+    overrides: Optional[Mapping[str, Any]] = None,
+) -> MovePlan:
+    """The CLI's ``plan`` for a constant band: the fastest rest-to-rest move whose residual
+    rocking stays below ``residual_deg`` (or ``residual_v``, dimensionless) over ``band_hz``;
+    limits default to the scenario's command keys, damping to the robot's; ``verify`` rides
+    every move on the nonlinear model. Runs with the GIL released."""
+    sc = _scenario(scenario, overrides or {})
+    low, high = band_hz
+    try:
+        r = _core.plan_move(
+            sc.text, list(sc.overrides), float(low), float(high), residual_deg, residual_v,
+            distance_m, max_velocity_m_per_s, max_acceleration_m_per_s2, max_jerk_m_per_s3,
+            damping, int(band_samples), max_duration_s, bool(verify),
+        )
+    except ValueError as exc:
+        raise _wrap_error(sc, exc) from None
+    opt = r.pop("optimum")
+    source, candidate = opt.pop("source"), opt.pop("source_candidate")
+    return MovePlan(
+        optimum=PlannedMove(**opt),
+        source=source,
+        source_candidate=candidate,
+        candidates=[PlannedMove(**c) for c in r.pop("candidates")],
+        **r,
+    )

@@ -143,3 +143,26 @@ def identify_spectrum(
     to_s: Optional[float] = None,
     segment_s: Optional[float] = None,
 ) -> Dict[str, Any]: ...
+def plan_move(
+    text: Optional[str],
+    overrides: Sequence[str],
+    band_low_hz: float,
+    band_high_hz: float,
+    residual_deg: Optional[float] = None,
+    residual_v: Optional[float] = None,
+    distance_m: Optional[float] = None,
+    max_velocity_m_per_s: Optional[float] = None,
+    max_acceleration_m_per_s2: Optional[float] = None,
+    max_jerk_m_per_s3: Optional[float] = None,
+    damping: Optional[float] = None,
+    band_samples: int = 64,
+    max_duration_s: Optional[float] = None,
+    verify: bool = True,
+) -> Dict[str, Any]: ...
+def cable_static(
+    preset: str,
+    parameters: Dict[str, float],
+    load_position: float = 0.5,
+    profile_points: Optional[int] = None,
+) -> Dict[str, Any]: ...
+def cable_modes(preset: str, parameters: Dict[str, float], count: int = 3) -> Dict[str, Any]: ...

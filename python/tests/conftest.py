@@ -69,7 +69,8 @@ def read_table(path: Path) -> pd.DataFrame:
     extra = {"float_precision": "round_trip"} if int(pd.__version__.split(".")[0]) < 3 else {}
     df = pd.read_csv(path, **extra)
     if "message" in df:
-        df["message"] = df["message"].fillna("").astype(object)
+        msg = df["message"].astype(object)
+        df["message"] = msg.where(msg.notna(), "")
     return df
 
 

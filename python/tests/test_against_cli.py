@@ -171,6 +171,28 @@ def test_cable_response_matches_cli(cli: Cli, tmp_path: Path, model: str, extra:
     assert r.deflection_down_m.tolist() == table[cols[0]].tolist()
 
 
+@pytest.mark.parametrize("preset", ["table4", "aster570"])
+def test_cable_static_matches_cli(cli: Cli, preset: str) -> None:
+    ref = cli.json("cable", "static", "--preset", preset, "--load-position", "0.3")
+    got = cableride.cable_static(preset, load_position=0.3, profile_points=11)
+    for key in ("deflection_under_load_m", "horizontal_tension_n", "unloaded_horizontal_tension_n",
+                "unstretched_length_m", "support_tension_left_n", "support_tension_right_n",
+                "irvine_lambda_squared", "load_mass_kg", "span_m"):
+        assert getattr(got, key) == ref[key], key
+    assert got.linear_deflection_m == ref["linear_theory"]["linear_deflection_m"]
+    assert got.profile_deflection_m is not None and len(got.profile_deflection_m) == 11
+
+
+@pytest.mark.parametrize("preset", ["table4", "drake"])
+def test_cable_modes_match_cli(cli: Cli, preset: str) -> None:
+    ref = cli.json("cable", "modes", "--preset", preset, "--count", "4")
+    got = cableride.cable_modes(preset, count=4)
+    for key in ("irvine_lambda_squared", "horizontal_tension_n", "wave_speed_m_per_s"):
+        assert getattr(got, key) == ref[key], key
+    for key in ("in_plane_symmetric_hz", "in_plane_antisymmetric_hz", "out_of_plane_hz"):
+        assert getattr(got, key).tolist() == ref[key], key
+
+
 # ------------------------------------------------------------------------------ rides, sweeps
 
 
@@ -303,3 +325,28 @@ def test_identify_spectrum_matches_cli(cli: Cli, tmp_path: Path) -> None:
     assert got.half_power_bandwidth_hz == ref["half_power_bandwidth_hz"]
     assert got.damping_ratio == ref["damping_ratio"]
     assert got.segments == ref["segments"]
+
+
+# ------------------------------------------------------------------------------ planning
+
+
+def test_plan_matches_cli(cli: Cli) -> None:
+    ref = cli.json("plan", "--distance", "3", "--max-velocity", "0.3", "--max-acceleration", "1",
+                   "--band-hz", "0.42723", "0.52217", "--damping", "0", "--residual-deg", "0.5")
+    got = cableride.plan((0.42723, 0.52217), residual_deg=0.5, distance_m=3.0,
+                         max_velocity_m_per_s=0.3, max_acceleration_m_per_s2=1.0, damping=0.0)
+    o, ro = got.optimum, ref["optimum"]
+    assert o.duration_s == ro["duration_s"]
+    assert o.worst_residual_deg == ro["worst_residual_deg"]
+    assert o.nonlinear_residual_deg == ro["nonlinear_residual_deg"]
+    assert (got.source, got.source_candidate) == (ro["source"], ro["source_candidate"])
+    accel = np.cumsum(o.command.step_accelerations_m_per_s2)
+    assert o.command.step_times_s.tolist() == [s["time_s"] for s in ro["steps"]]
+    assert accel.tolist() == [s["acceleration_m_per_s2"] for s in ro["steps"]]
+    assert len(got.candidates) == len(ref["candidates"])
+    for c, rc in zip(got.candidates, ref["candidates"]):
+        assert (c.name, c.within_limits, c.meets_tolerance) == (rc["name"], rc["within_limits"], rc["meets_tolerance"])
+        assert (c.duration_s, c.worst_residual_deg) == (rc["duration_s"], rc["worst_residual_deg"])
+        assert c.nonlinear_residual_deg == rc["nonlinear_residual_deg"]
+    for key in ("tolerance_deg", "lower_bound_s", "gain_deg_per_m_s2"):
+        assert getattr(got, key) == ref[key], key

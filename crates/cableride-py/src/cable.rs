@@ -4,6 +4,7 @@
 use crate::{array, slice, value_error};
 use cableride::cable::Catenary;
 use cableride::cable::case::{Case, CaseOverrides};
+use cableride::cable::irvine::{IrvineCable, LINEAR_THEORY_TOLERANCE};
 use cableride::cable::response::{ResponseModel, ResponseOptions, respond};
 use numpy::{PyArray1, PyReadonlyArray1};
 use pyo3::exceptions::PyValueError;
@@ -351,8 +352,119 @@ fn cable_response<'py>(
     Ok(d)
 }
 
+/// The elastic catenary under the robot's weight at `load_position` (x/L): the exact static
+/// deflection under the load, tensions, Irvine's λ² and the linear theory's deflection (the
+/// CLI's `cable static`); with `profile_points`, the deflection at evenly spaced x/L.
+#[pyfunction]
+#[pyo3(signature = (preset, parameters, load_position = 0.5, profile_points = None))]
+fn cable_static<'py>(
+    py: Python<'py>,
+    preset: &str,
+    parameters: HashMap<String, f64>,
+    load_position: f64,
+    profile_points: Option<usize>,
+) -> PyResult<Bound<'py, PyDict>> {
+    if !(load_position.is_finite() && (0.0..=1.0).contains(&load_position)) {
+        return Err(PyValueError::new_err(format!(
+            "load_position = {load_position} is outside [0, 1] (fraction of the span, x/L)"
+        )));
+    }
+    let case = Case::from_preset(preset, &overrides(&parameters)?).map_err(value_error)?;
+    let elastic = case.elastic_catenary().map_err(value_error)?;
+    let irvine = IrvineCable::from_elastic(&elastic);
+    let force = case.load.weight();
+    let span = case.conductor.span;
+    let (deflection, loaded) = elastic
+        .point_load_deflection(load_position * span, force)
+        .map_err(value_error)?;
+    let check = irvine
+        .check_point_load(
+            &elastic,
+            load_position * span,
+            force,
+            LINEAR_THEORY_TOLERANCE,
+        )
+        .map_err(value_error)?;
+    let (t_left, t_right) = loaded.support_tensions();
+    let d = PyDict::new(py);
+    d.set_item("deflection_under_load_m", deflection)?;
+    d.set_item("horizontal_tension_n", loaded.horizontal_tension())?;
+    d.set_item(
+        "unloaded_horizontal_tension_n",
+        elastic.horizontal_tension(),
+    )?;
+    d.set_item("unstretched_length_m", elastic.unstretched_length())?;
+    d.set_item("support_tension_left_n", t_left)?;
+    d.set_item("support_tension_right_n", t_right)?;
+    d.set_item("irvine_lambda_squared", irvine.lambda_squared())?;
+    d.set_item("linear_deflection_m", check.linear_deflection)?;
+    d.set_item("linear_relative_error", check.relative_error)?;
+    d.set_item("load_mass_kg", case.load.mass)?;
+    d.set_item("span_m", span)?;
+    if let Some(points) = profile_points {
+        if !(2..=100_000).contains(&points) {
+            return Err(PyValueError::new_err(format!(
+                "profile_points = {points} is outside [2, 100000]"
+            )));
+        }
+        let xs: Vec<f64> = (0..points)
+            .map(|k| k as f64 / (points - 1) as f64)
+            .collect();
+        let mut deflections = Vec::with_capacity(points);
+        let mut linear = Vec::with_capacity(points);
+        for &x in &xs {
+            let (dk, _) = elastic
+                .point_load_deflection(x * span, force)
+                .map_err(value_error)?;
+            deflections.push(dk);
+            linear.push(irvine.point_load(x * span, force).deflection_down);
+        }
+        d.set_item("profile_x_over_span", array(py, xs))?;
+        d.set_item("profile_deflection_m", array(py, deflections))?;
+        d.set_item("profile_linear_deflection_m", array(py, linear))?;
+    }
+    Ok(d)
+}
+
+/// Irvine's λ² and the first `count` in-plane symmetric, antisymmetric and out-of-plane
+/// natural frequencies of the unloaded cable, Hz (the CLI's `cable modes`).
+#[pyfunction]
+#[pyo3(signature = (preset, parameters, count = 3))]
+fn cable_modes<'py>(
+    py: Python<'py>,
+    preset: &str,
+    parameters: HashMap<String, f64>,
+    count: usize,
+) -> PyResult<Bound<'py, PyDict>> {
+    if !(1..=100).contains(&count) {
+        return Err(PyValueError::new_err(format!(
+            "count = {count} is outside [1, 100]"
+        )));
+    }
+    let case = Case::from_preset(preset, &overrides(&parameters)?).map_err(value_error)?;
+    let elastic = case.elastic_catenary().map_err(value_error)?;
+    let irvine = IrvineCable::from_elastic(&elastic);
+    let d = PyDict::new(py);
+    d.set_item("irvine_lambda_squared", irvine.lambda_squared())?;
+    d.set_item(
+        "in_plane_symmetric_hz",
+        array(py, irvine.in_plane_symmetric_hz(count)),
+    )?;
+    d.set_item(
+        "in_plane_antisymmetric_hz",
+        array(py, irvine.in_plane_antisymmetric_hz(count)),
+    )?;
+    d.set_item("out_of_plane_hz", array(py, irvine.out_of_plane_hz(count)))?;
+    d.set_item("horizontal_tension_n", elastic.horizontal_tension())?;
+    d.set_item("wave_speed_m_per_s", irvine.wave_speed())?;
+    d.set_item("sag_within_range", irvine.sag_within_range())?;
+    Ok(d)
+}
+
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyCatenary>()?;
+    m.add_function(wrap_pyfunction!(cable_static, m)?)?;
+    m.add_function(wrap_pyfunction!(cable_modes, m)?)?;
     m.add_function(wrap_pyfunction!(catenary, m)?)?;
     m.add_function(wrap_pyfunction!(cable_response, m)?)?;
     Ok(())

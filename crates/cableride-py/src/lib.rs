@@ -12,6 +12,7 @@ use pyo3::prelude::*;
 
 mod cable;
 mod identify;
+mod plan;
 mod ride;
 mod shaping;
 
@@ -60,5 +61,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     cable::register(m)?;
     ride::register(m)?;
     identify::register(m)?;
+    plan::register(m)?;
     Ok(())
 }

@@ -9,7 +9,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
 /// The scenario of `text` (or the default) with `overrides` applied, and the file's axes.
-fn load(
+pub(crate) fn load(
     text: Option<&str>,
     overrides: &[String],
     sweep_file: bool,
@@ -70,36 +70,43 @@ fn run_dict<'py>(py: Python<'py>, run: &Run) -> PyResult<Bound<'py, PyDict>> {
     d.set_item("accepted_steps", run.statistics.accepted_steps)?;
     d.set_item("rejected_steps", run.statistics.rejected_steps)?;
     d.set_item("rhs_evaluations", run.statistics.rhs_evaluations)?;
-    let series = match &run.series {
-        None => None,
+    // The series flat beside the metrics (None when the scenario records nothing), so the
+    // Python layer fills its dataclass from this dict in one step.
+    let names = [
+        "time_s",
+        "theta_deg",
+        "theta_minus_eq_deg",
+        "theta_rate_deg_per_s",
+        "command_acceleration_m_per_s2",
+        "command_velocity_m_per_s",
+        "pivot_acceleration_x_m_per_s2",
+        "pivot_acceleration_y_m_per_s2",
+        "l_act_m",
+    ];
+    match &run.series {
+        None => {
+            for name in names {
+                d.set_item(name, py.None())?;
+            }
+        }
         Some(ts) => {
             let deg = |v: &[f64]| v.iter().map(|x| x.to_degrees()).collect::<Vec<_>>();
-            let s = PyDict::new(py);
-            s.set_item("time_s", array(py, ts.time.clone()))?;
-            s.set_item("theta_deg", array(py, deg(&ts.theta)))?;
-            s.set_item("theta_minus_eq_deg", array(py, deg(&ts.theta_deviation)))?;
-            s.set_item("theta_rate_deg_per_s", array(py, deg(&ts.theta_rate)))?;
-            s.set_item(
-                "command_acceleration_m_per_s2",
-                array(py, ts.command_acceleration.clone()),
-            )?;
-            s.set_item(
-                "command_velocity_m_per_s",
-                array(py, ts.command_velocity.clone()),
-            )?;
-            s.set_item(
-                "pivot_acceleration_x_m_per_s2",
-                array(py, ts.pivot_acceleration_x.clone()),
-            )?;
-            s.set_item(
-                "pivot_acceleration_y_m_per_s2",
-                array(py, ts.pivot_acceleration_y.clone()),
-            )?;
-            s.set_item("l_act_m", array(py, ts.l_act.clone()))?;
-            Some(s)
+            let columns = [
+                ts.time.clone(),
+                deg(&ts.theta),
+                deg(&ts.theta_deviation),
+                deg(&ts.theta_rate),
+                ts.command_acceleration.clone(),
+                ts.command_velocity.clone(),
+                ts.pivot_acceleration_x.clone(),
+                ts.pivot_acceleration_y.clone(),
+                ts.l_act.clone(),
+            ];
+            for (name, column) in names.into_iter().zip(columns) {
+                d.set_item(name, array(py, column))?;
+            }
         }
-    };
-    d.set_item("series", series)?;
+    }
     Ok(d)
 }
 

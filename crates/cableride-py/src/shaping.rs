@@ -366,7 +366,7 @@ fn recommend_shapers(
 /// A piecewise-constant acceleration command (exact step list).
 #[pyclass(module = "cableride._core", name = "Command", frozen)]
 pub struct PyCommand {
-    command: Command,
+    pub(crate) command: Command,
 }
 
 fn eval<'py>(
