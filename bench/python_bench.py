@@ -88,7 +88,7 @@ def main() -> None:
         return
     # 4. The Dask sweep of ~1e5 points on a 2-worker LocalCluster (1 thread each) vs serial,
     # and 1 -> 2 workers.
-    import cableride.dask
+    from cableride import dask as cableride_dask
     from distributed import Client, LocalCluster
 
     n_v = 100
@@ -104,7 +104,7 @@ def main() -> None:
                           dashboard_address=None) as cluster, Client(cluster) as client:
             client.run(lambda: __import__("cableride"))  # import on the workers first
             ppt = max(1, points // (8 * workers))
-            dist = wall(lambda: cableride.dask.sweep(axes=axes, client=client, points_per_task=ppt), 2)
+            dist = wall(lambda: cableride_dask.sweep(axes=axes, client=client, points_per_task=ppt), 2)
             ideal = min(serial) / workers
             print(f"dask sweep, {workers} worker(s), {ppt} points/task: best {min(dist):.2f} s; "
                   f"overhead over serial/{workers} = {(min(dist) - ideal) / min(serial) * 100:+.1f} % of serial; "

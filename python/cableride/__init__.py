@@ -66,6 +66,8 @@ __all__ = [
     "cable_response",
     "CableResponse",
     "CableModes",
+    "CableComparison",
+    "cable_compare",
     "CableStatic",
     "cable_modes",
     "cable_static",
@@ -223,6 +225,49 @@ def cable_response(
         model, preset, params, step_m, modes, points, moving_mass, continuous, segments
     )
     return CableResponse(**r)
+
+
+@dataclass(frozen=True)
+class CableComparison:
+    """Two cable models on one case, on a common grid of load positions: RMSE (m), its
+    normalisations (÷ span as published, ÷ the reference's peak), the peaks, both deflections."""
+
+    reference_model: str
+    other_model: str
+    span_m: float
+    speed_m_per_s: float
+    grid_start_x_m: float
+    grid_end_x_m: float
+    rmse_m: float
+    rmse_over_span_percent_as_published: float
+    rmse_over_reference_peak: float
+    reference_peak_m: float
+    other_peak_m: float
+    load_x_m: FloatArray = field(repr=False)
+    reference_deflection_down_m: FloatArray = field(repr=False)
+    other_deflection_down_m: FloatArray = field(repr=False)
+
+
+def cable_compare(
+    reference: str = "beam",
+    other: str = "two-spring",
+    preset: str = "table4",
+    *,
+    grid_points: int = 2001,
+    step_m: Optional[float] = None,
+    modes: Optional[int] = None,
+    points: Optional[int] = None,
+    moving_mass: Optional[bool] = None,
+    continuous: Optional[bool] = None,
+    segments: Optional[int] = None,
+    **parameters: float,
+) -> CableComparison:
+    """The comparison study of two cable models on one case (the CLI's ``cable compare``)."""
+    params = {k: float(v) for k, v in parameters.items()}
+    return CableComparison(**_core.cable_compare(
+        reference, other, preset, params, int(grid_points), step_m, modes, points,
+        moving_mass, continuous, segments,
+    ))
 
 
 @dataclass(frozen=True)

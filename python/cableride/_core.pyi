@@ -166,3 +166,16 @@ def cable_static(
     profile_points: Optional[int] = None,
 ) -> Dict[str, Any]: ...
 def cable_modes(preset: str, parameters: Dict[str, float], count: int = 3) -> Dict[str, Any]: ...
+def cable_compare(
+    reference: str,
+    other: str,
+    preset: str,
+    parameters: Dict[str, float],
+    grid_points: int = 2001,
+    step_m: Optional[float] = None,
+    modes: Optional[int] = None,
+    points: Optional[int] = None,
+    moving_mass: Optional[bool] = None,
+    continuous: Optional[bool] = None,
+    segments: Optional[int] = None,
+) -> Dict[str, Any]: ...

@@ -171,6 +171,17 @@ def test_cable_response_matches_cli(cli: Cli, tmp_path: Path, model: str, extra:
     assert r.deflection_down_m.tolist() == table[cols[0]].tolist()
 
 
+@pytest.mark.parametrize("reference, other", [("beam", "two-spring"), ("string", "two-spring-corrected")])
+def test_cable_compare_matches_cli(cli: Cli, reference: str, other: str) -> None:
+    ref = cli.json("cable", "compare", "--preset", "table4", "--reference", reference, "--other", other)
+    got = cableride.cable_compare(reference, other, "table4")
+    for key in ("reference_model", "other_model", "span_m", "speed_m_per_s", "grid_start_x_m",
+                "grid_end_x_m", "rmse_m", "rmse_over_span_percent_as_published",
+                "rmse_over_reference_peak", "reference_peak_m", "other_peak_m"):
+        assert getattr(got, key) == ref[key], key
+    assert len(got.load_x_m) == ref["grid_points"]
+
+
 @pytest.mark.parametrize("preset", ["table4", "aster570"])
 def test_cable_static_matches_cli(cli: Cli, preset: str) -> None:
     ref = cli.json("cable", "static", "--preset", preset, "--load-position", "0.3")

@@ -6,6 +6,7 @@ use cableride::cable::Catenary;
 use cableride::cable::case::{Case, CaseOverrides};
 use cableride::cable::irvine::{IrvineCable, LINEAR_THEORY_TOLERANCE};
 use cableride::cable::response::{ResponseModel, ResponseOptions, respond};
+use cableride::cable::study::compare_models;
 use numpy::{PyArray1, PyReadonlyArray1};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -285,32 +286,15 @@ fn overrides(values: &HashMap<String, f64>) -> PyResult<CaseOverrides> {
     Ok(o)
 }
 
-/// The moving-load response of one cable model (`two-spring`, `two-spring-corrected`, `beam`,
-/// `beam-as-published`, `string`, `lumped-mass`) on a preset case with parameter overrides.
-#[pyfunction]
-#[pyo3(signature = (model, preset, parameters, step_m = None, modes = None, points = None,
-                    moving_mass = None, continuous = None, segments = None))]
-#[allow(clippy::too_many_arguments)] // keyword arguments of one Python function
-fn cable_response<'py>(
-    py: Python<'py>,
-    model: &str,
-    preset: &str,
-    parameters: HashMap<String, f64>,
+/// Response options: the library's defaults with the given ones replaced.
+fn response_options(
     step_m: Option<f64>,
     modes: Option<usize>,
     points: Option<usize>,
     moving_mass: Option<bool>,
     continuous: Option<bool>,
     segments: Option<usize>,
-) -> PyResult<Bound<'py, PyDict>> {
-    let Some(which) = ResponseModel::from_name(model) else {
-        let names: Vec<&str> = ResponseModel::ALL.iter().map(|m| m.name()).collect();
-        return Err(PyValueError::new_err(format!(
-            "model = {model} is not a cable model; the models are {}",
-            names.join(", ")
-        )));
-    };
-    let case = Case::from_preset(preset, &overrides(&parameters)?).map_err(value_error)?;
+) -> ResponseOptions {
     let mut options = ResponseOptions::default();
     if let Some(s) = step_m {
         options.step = s;
@@ -330,6 +314,95 @@ fn cable_response<'py>(
     if let Some(n) = segments {
         options.lumped.segments = n;
     }
+    options
+}
+
+fn model_named(model: &str) -> PyResult<ResponseModel> {
+    ResponseModel::from_name(model).ok_or_else(|| {
+        let names: Vec<&str> = ResponseModel::ALL.iter().map(|m| m.name()).collect();
+        PyValueError::new_err(format!(
+            "model = {model} is not a cable model; the models are {}",
+            names.join(", ")
+        ))
+    })
+}
+
+/// Two cable models on one case compared on a common grid of load positions (the CLI's
+/// `cable compare`): RMSE, its normalisations, the peaks and both deflections on the grid.
+#[pyfunction]
+#[pyo3(signature = (reference, other, preset, parameters, grid_points = 2001, step_m = None,
+                    modes = None, points = None, moving_mass = None, continuous = None,
+                    segments = None))]
+#[allow(clippy::too_many_arguments)] // keyword arguments of one Python function
+fn cable_compare<'py>(
+    py: Python<'py>,
+    reference: &str,
+    other: &str,
+    preset: &str,
+    parameters: HashMap<String, f64>,
+    grid_points: usize,
+    step_m: Option<f64>,
+    modes: Option<usize>,
+    points: Option<usize>,
+    moving_mass: Option<bool>,
+    continuous: Option<bool>,
+    segments: Option<usize>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let (reference, other) = (model_named(reference)?, model_named(other)?);
+    let case = Case::from_preset(preset, &overrides(&parameters)?).map_err(value_error)?;
+    let options = response_options(step_m, modes, points, moving_mass, continuous, segments);
+    let run = py
+        .detach(|| compare_models(&case, reference, other, &options, grid_points))
+        .map_err(value_error)?;
+    let (r, c) = (run.row, run.comparison);
+    let d = PyDict::new(py);
+    d.set_item("reference_model", reference.name())?;
+    d.set_item("other_model", other.name())?;
+    d.set_item("span_m", r.span)?;
+    d.set_item("speed_m_per_s", r.speed)?;
+    d.set_item("grid_start_x_m", r.grid_start_x)?;
+    d.set_item("grid_end_x_m", r.grid_end_x)?;
+    d.set_item("rmse_m", r.rmse)?;
+    d.set_item(
+        "rmse_over_span_percent_as_published",
+        r.rmse_over_span_percent_as_published,
+    )?;
+    d.set_item("rmse_over_reference_peak", r.rmse_over_reference_peak)?;
+    d.set_item("reference_peak_m", r.reference_peak)?;
+    d.set_item("other_peak_m", r.other_peak)?;
+    d.set_item("load_x_m", array(py, c.load_x))?;
+    d.set_item(
+        "reference_deflection_down_m",
+        array(py, c.reference_deflection_down),
+    )?;
+    d.set_item(
+        "other_deflection_down_m",
+        array(py, c.other_deflection_down),
+    )?;
+    Ok(d)
+}
+
+/// The moving-load response of one cable model (`two-spring`, `two-spring-corrected`, `beam`,
+/// `beam-as-published`, `string`, `lumped-mass`) on a preset case with parameter overrides.
+#[pyfunction]
+#[pyo3(signature = (model, preset, parameters, step_m = None, modes = None, points = None,
+                    moving_mass = None, continuous = None, segments = None))]
+#[allow(clippy::too_many_arguments)] // keyword arguments of one Python function
+fn cable_response<'py>(
+    py: Python<'py>,
+    model: &str,
+    preset: &str,
+    parameters: HashMap<String, f64>,
+    step_m: Option<f64>,
+    modes: Option<usize>,
+    points: Option<usize>,
+    moving_mass: Option<bool>,
+    continuous: Option<bool>,
+    segments: Option<usize>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let which = model_named(model)?;
+    let case = Case::from_preset(preset, &overrides(&parameters)?).map_err(value_error)?;
+    let options = response_options(step_m, modes, points, moving_mass, continuous, segments);
     let r = py
         .detach(|| respond(which, &case, &options))
         .map_err(value_error)?;
@@ -464,6 +537,7 @@ fn cable_modes<'py>(
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyCatenary>()?;
     m.add_function(wrap_pyfunction!(cable_static, m)?)?;
+    m.add_function(wrap_pyfunction!(cable_compare, m)?)?;
     m.add_function(wrap_pyfunction!(cable_modes, m)?)?;
     m.add_function(wrap_pyfunction!(catenary, m)?)?;
     m.add_function(wrap_pyfunction!(cable_response, m)?)?;
