@@ -420,9 +420,10 @@ _T = TypeVar("_T")
 
 
 def _from_dict(cls: Type[_T], values: Dict[str, Any]) -> _T:
-    """An instance of the dataclass ``cls`` from a dict holding exactly its fields, without
-    running ``__init__`` (a frozen dataclass sets each field through ``object.__setattr__``;
-    for a ride's two 24-field runs that was most of the Python layer's cost)."""
+    """An instance of the dataclass ``cls`` from a dict of its fields, without running
+    ``__init__`` (a frozen dataclass sets each field through ``object.__setattr__``; for a
+    ride's two 24-field runs that was most of the Python layer's cost). Fields missing from
+    ``values`` read their default, the dataclass's class attribute."""
     obj = object.__new__(cls)
     obj.__dict__.update(values)
     return obj

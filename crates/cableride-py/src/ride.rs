@@ -37,91 +37,123 @@ fn resolved_scenario_toml(text: Option<&str>, overrides: Vec<String>) -> PyResul
     resolved.filled.to_toml_string().map_err(value_error)
 }
 
+/// `d[key] = value` with `key` an interned string (created and hashed once per process, not
+/// per call: per-call key strings were most of a ride's conversion cost).
+macro_rules! put {
+    ($py:expr, $d:expr, $key:literal, $value:expr) => {
+        $d.set_item(pyo3::intern!($py, $key), $value)?
+    };
+}
+
 fn run_dict<'py>(py: Python<'py>, run: &Run) -> PyResult<Bound<'py, PyDict>> {
     let m = &run.metrics;
     let d = PyDict::new(py);
-    d.set_item("shaper", run.shaper_name())?;
-    d.set_item("command_duration_s", m.command_duration)?;
-    d.set_item("time_penalty_s", run.time_penalty)?;
-    d.set_item("transient_peak_deg", m.transient_peak.to_degrees())?;
-    d.set_item("residual_amplitude_deg", m.residual_amplitude.to_degrees())?;
-    d.set_item(
+    put!(py, d, "shaper", run.shaper_name());
+    put!(py, d, "command_duration_s", m.command_duration);
+    put!(py, d, "time_penalty_s", run.time_penalty);
+    put!(py, d, "transient_peak_deg", m.transient_peak.to_degrees());
+    put!(
+        py,
+        d,
+        "residual_amplitude_deg",
+        m.residual_amplitude.to_degrees()
+    );
+    put!(
+        py,
+        d,
         "residual_peak_to_peak_deg",
-        m.residual_peak_to_peak.to_degrees(),
-    )?;
-    d.set_item(
+        m.residual_peak_to_peak.to_degrees()
+    );
+    put!(
+        py,
+        d,
         "residual_window_max_deg",
-        m.residual_window_max.to_degrees(),
-    )?;
-    d.set_item(
+        m.residual_window_max.to_degrees()
+    );
+    put!(
+        py,
+        d,
         "residual_window_peak_to_peak_deg",
-        m.residual_window_peak_to_peak.to_degrees(),
-    )?;
-    d.set_item(
+        m.residual_window_peak_to_peak.to_degrees()
+    );
+    put!(
+        py,
+        d,
         "linear_transient_peak_deg",
-        run.linear_transient_peak.to_degrees(),
-    )?;
-    d.set_item(
+        run.linear_transient_peak.to_degrees()
+    );
+    put!(
+        py,
+        d,
         "linear_residual_amplitude_deg",
-        run.linear_residual_amplitude.to_degrees(),
-    )?;
-    d.set_item("rotates", m.rotates)?;
-    d.set_item("quiet_time_s", m.quiet_time)?;
-    d.set_item("accepted_steps", run.statistics.accepted_steps)?;
-    d.set_item("rejected_steps", run.statistics.rejected_steps)?;
-    d.set_item("rhs_evaluations", run.statistics.rhs_evaluations)?;
-    // The series flat beside the metrics (None when the scenario records nothing), so the
-    // Python layer fills its dataclass from this dict in one step.
-    let names = [
-        "time_s",
-        "theta_deg",
+        run.linear_residual_amplitude.to_degrees()
+    );
+    put!(py, d, "rotates", m.rotates);
+    put!(py, d, "quiet_time_s", m.quiet_time);
+    put!(py, d, "accepted_steps", run.statistics.accepted_steps);
+    put!(py, d, "rejected_steps", run.statistics.rejected_steps);
+    put!(py, d, "rhs_evaluations", run.statistics.rhs_evaluations);
+    // The series flat beside the metrics, so the Python layer fills its dataclass from this
+    // dict in one step; absent when the scenario records nothing (the dataclass's defaults,
+    // None, apply: 18 fewer insertions per ride).
+    let Some(t) = run.series.as_ref() else {
+        return Ok(d);
+    };
+    let deg = |v: &[f64]| v.iter().map(|x| x.to_degrees()).collect::<Vec<_>>();
+    put!(py, d, "time_s", array(py, t.time.clone()));
+    put!(py, d, "theta_deg", array(py, deg(&t.theta)));
+    put!(
+        py,
+        d,
         "theta_minus_eq_deg",
-        "theta_rate_deg_per_s",
+        array(py, deg(&t.theta_deviation))
+    );
+    put!(py, d, "theta_rate_deg_per_s", array(py, deg(&t.theta_rate)));
+    put!(
+        py,
+        d,
         "command_acceleration_m_per_s2",
+        array(py, t.command_acceleration.clone())
+    );
+    put!(
+        py,
+        d,
         "command_velocity_m_per_s",
+        array(py, t.command_velocity.clone())
+    );
+    put!(
+        py,
+        d,
         "pivot_acceleration_x_m_per_s2",
+        array(py, t.pivot_acceleration_x.clone())
+    );
+    put!(
+        py,
+        d,
         "pivot_acceleration_y_m_per_s2",
-        "l_act_m",
-    ];
-    match &run.series {
-        None => {
-            for name in names {
-                d.set_item(name, py.None())?;
-            }
-        }
-        Some(ts) => {
-            let deg = |v: &[f64]| v.iter().map(|x| x.to_degrees()).collect::<Vec<_>>();
-            let columns = [
-                ts.time.clone(),
-                deg(&ts.theta),
-                deg(&ts.theta_deviation),
-                deg(&ts.theta_rate),
-                ts.command_acceleration.clone(),
-                ts.command_velocity.clone(),
-                ts.pivot_acceleration_x.clone(),
-                ts.pivot_acceleration_y.clone(),
-                ts.l_act.clone(),
-            ];
-            for (name, column) in names.into_iter().zip(columns) {
-                d.set_item(name, array(py, column))?;
-            }
-        }
-    }
+        array(py, t.pivot_acceleration_y.clone())
+    );
+    put!(py, d, "l_act_m", array(py, t.l_act.clone()));
     Ok(d)
 }
 
 fn result_dict<'py>(py: Python<'py>, r: &RideResult) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
-    d.set_item("natural_frequency_hz", r.natural_frequency_hz)?;
-    d.set_item("equilibrium_angle_deg", r.equilibrium_angle.to_degrees())?;
-    d.set_item("shaper_frequency_hz", r.shaper_mode.frequency_hz())?;
-    d.set_item("shaper_damping", r.shaper_mode.damping())?;
-    d.set_item("start_arc_length_m", r.start_arc_length)?;
+    put!(py, d, "natural_frequency_hz", r.natural_frequency_hz);
+    put!(
+        py,
+        d,
+        "equilibrium_angle_deg",
+        r.equilibrium_angle.to_degrees()
+    );
+    put!(py, d, "shaper_frequency_hz", r.shaper_mode.frequency_hz());
+    put!(py, d, "shaper_damping", r.shaper_mode.damping());
+    put!(py, d, "start_arc_length_m", r.start_arc_length);
     let runs = PyList::empty(py);
     for run in &r.runs {
         runs.append(run_dict(py, run)?)?;
     }
-    d.set_item("runs", runs)?;
+    put!(py, d, "runs", runs);
     Ok(d)
 }
 
