@@ -95,20 +95,21 @@ def main() -> None:
     n_d = max(1, args.dask_points // n_v)
     axes = {"command.distance": np.linspace(2.0, 3.5, n_d), "command.max_velocity": np.linspace(0.3, 0.6, n_v)}
     points = n_d * n_v
-    serial = wall(lambda: cableride.sweep(axes=axes, threads=1), 2)
-    print(f"serial sweep of {points} points, 1 thread: best {min(serial):.2f} s")
-    serial2 = wall(lambda: cableride.sweep(axes=axes, threads=2), 2)
-    print(f"serial sweep of {points} points, 2 threads (rayon): best {min(serial2):.2f} s")
+    # Serial and distributed runs alternate, so a burst of load from other processes hits
+    # both alike; the best of each is reported.
     for workers in (1, 2):
         with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
                           dashboard_address=None) as cluster, Client(cluster) as client:
             client.run(lambda: __import__("cableride"))  # import on the workers first
             ppt = max(1, points // (8 * workers))
-            dist = wall(lambda: cableride_dask.sweep(axes=axes, client=client, points_per_task=ppt), 2)
-            ideal = min(serial) / workers
-            print(f"dask sweep, {workers} worker(s), {ppt} points/task: best {min(dist):.2f} s; "
-                  f"overhead over serial/{workers} = {(min(dist) - ideal) / min(serial) * 100:+.1f} % of serial; "
-                  f"speed-up over 1-thread serial {min(serial) / min(dist):.2f}×")
+            serial, dist = [], []
+            for _ in range(3):
+                serial += wall(lambda: cableride.sweep(axes=axes, threads=workers), 1)
+                dist += wall(lambda: cableride_dask.sweep(axes=axes, client=client, points_per_task=ppt), 1)
+            s, d = min(serial), min(dist)
+            print(f"{points} points, {workers} worker(s) x 1 thread, {ppt} points/task: dask best {d:.2f} s "
+                  f"(median {statistics.median(dist):.2f}); serial cableride.sweep(threads={workers}) best {s:.2f} s "
+                  f"(median {statistics.median(serial):.2f}); dask overhead {(d - s) / s * 100:+.1f} %")
 
 
 if __name__ == "__main__":
