@@ -484,12 +484,12 @@ fn compare_command(args: CompareArgs) -> anyhow::Result<()> {
             LinePlot {
                 decor: crate::output::plot::Decor::default(),
                 title: format!(
-                    "{} vs {}: span {} m, {} m/s (RMSE {:.3e} m)",
+                    "{} vs {}: span {} m, {} m/s (RMSE {} m)",
                     args.other.name(),
                     args.reference.name(),
                     row.span,
                     row.speed,
-                    row.rmse
+                    crate::output::human_number(row.rmse)
                 ),
                 x_label: "load position x (m)".into(),
                 y_label: "deflection under the load, down (m)".into(),

@@ -11,7 +11,7 @@
 
 use crate::output::plot::{LinePlot, Series};
 use crate::output::table::json_number;
-use crate::output::{emit, emit_json, emit_json_allowing_null};
+use crate::output::{emit, emit_json, emit_json_allowing_null, human_number, human_number_digits};
 use anyhow::{Context, anyhow, bail};
 use cableride::Error as LibError;
 use cableride::identify::calibrate::{self, FrequencyObservation, KeyFit};
@@ -830,25 +830,28 @@ impl Outcome<'_> {
             );
             for (k, m) in id.modes.iter().enumerate() {
                 s += &format!(
-                    "  mode {}: frequency {:.5} Hz, 95 % [{:.5}, {:.5}] Hz (CRB σ {:.2e} Hz)\n",
+                    "  mode {}: frequency {:.5} Hz, 95 % [{:.5}, {:.5}] Hz (CRB σ {} Hz)\n",
                     k + 1,
                     m.frequency_hz,
                     m.frequency_hz_ci95[0],
                     m.frequency_hz_ci95[1],
-                    m.frequency_hz_crb
+                    human_number_digits(m.frequency_hz_crb, 2)
                 );
                 s += &format!(
-                    "          damping ratio {:.5}, 95 % [{:.5}, {:.5}] (CRB σ {:.2e}); amplitude {:.4} {unit} at the window start\n",
+                    "          damping ratio {:.5}, 95 % [{:.5}, {:.5}] (CRB σ {}); amplitude {} {unit} at the window start\n",
                     m.damping_ratio,
                     m.damping_ratio_ci95[0],
                     m.damping_ratio_ci95[1],
-                    m.damping_ratio_crb,
-                    m.amplitude
+                    human_number_digits(m.damping_ratio_crb, 2),
+                    human_number(m.amplitude)
                 );
             }
             s += &format!(
-                "  RMS residual {:.4e} (noise floor {:.4e}), offset {:.4e}, drift {:.4e} /s\n",
-                id.rms_residual, id.noise_std, id.offset, id.drift
+                "  RMS residual {} (noise floor {}), offset {}, drift {} /s\n",
+                human_number(id.rms_residual),
+                human_number(id.noise_std),
+                human_number(id.offset),
+                human_number(id.drift)
             );
             if id.warnings.is_empty() {
                 s += "  warnings: none\n";
