@@ -173,3 +173,18 @@ def test_scenario_forms_agree(tmp_path: Any) -> None:
     text = cableride.simulate(cableride.Scenario.from_toml(p.read_text()))
     values = {r.runs[1].residual_amplitude_deg for r in (nested, dotted, dunder, path, text)}
     assert len(values) == 1
+
+
+def test_reprs_name_what_was_built() -> None:
+    # The catenary's repr is the constructor call: evaluating it rebuilds the same curve.
+    c = cableride.Catenary.inclined_from_span_sag(100.0, 5.0, 2.0)
+    rebuilt = eval(repr(c), {"Catenary": cableride.Catenary})
+    x = np.linspace(0.0, 100.0, 11)
+    assert np.array_equal(rebuilt.y(x), c.y(x))
+    # (non-integer values, which Rust and Python print alike)
+    zv = cableride.shaper("zv", frequency_hz=0.4747, damping=0.02)
+    assert repr(zv) == f"Shaper(kind='zv', frequency_hz=0.4747, damping=0.02, impulses=2, duration_s={zv.duration_s})"
+    si = cableride.shaper("si", band_hz=(0.4, 0.55))
+    assert repr(si).startswith("Shaper(kind='si', band_hz=(0.4, 0.55)")
+    move = cableride.bang_coast_bang(3.0, 0.3, 1.0)
+    assert repr(move) == f"Command(steps={len(move.step_times_s)}, end_time_s={move.end_time_s})"

@@ -116,6 +116,12 @@ impl PyCatenary {
     fn span_m(&self) -> f64 {
         self.catenary.span()
     }
+
+    /// `Catenary.from_span_sag(100.0, 2.0)`: the constructor call that makes it.
+    fn __repr__(&self) -> String {
+        let arguments: Vec<String> = self.recipe.1.iter().map(f64::to_string).collect();
+        format!("Catenary.{}({})", self.recipe.0, arguments.join(", "))
+    }
     /// Height of the right support above the left one, m.
     #[getter]
     fn height_difference_m(&self) -> f64 {

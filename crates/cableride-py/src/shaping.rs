@@ -212,6 +212,30 @@ impl PyShaper {
         self.shaper.duration()
     }
 
+    /// `Shaper(kind='zv', frequency_hz=0.4747, damping=0, impulses=2, duration_s=1.053)`.
+    fn __repr__(&self) -> String {
+        let design = match &self.recipe {
+            Recipe::Standard {
+                frequency_hz,
+                damping,
+                ..
+            } => format!("frequency_hz={frequency_hz}, damping={damping}, "),
+            Recipe::Si {
+                low_hz,
+                high_hz,
+                damping,
+                ..
+            } => format!("band_hz=({low_hz}, {high_hz}), damping={damping}, "),
+            Recipe::Custom { .. } => String::new(),
+        };
+        format!(
+            "Shaper(kind='{}', {design}impulses={}, duration_s={})",
+            self.kind(),
+            self.shaper.impulses().len(),
+            self.shaper.duration()
+        )
+    }
+
     /// The kind's short name (`zv`, …, `si`, `custom`).
     #[getter]
     fn kind(&self) -> &'static str {
@@ -409,6 +433,15 @@ impl PyCommand {
     #[getter]
     fn end_time_s(&self) -> f64 {
         self.command.end_time()
+    }
+
+    /// `Command(steps=4, end_time_s=11.3)`.
+    fn __repr__(&self) -> String {
+        format!(
+            "Command(steps={}, end_time_s={})",
+            self.command.steps().len(),
+            self.command.end_time()
+        )
     }
 
     /// Acceleration at each time, m/s².
