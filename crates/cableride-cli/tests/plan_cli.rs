@@ -70,7 +70,7 @@ fn json_has_the_issue_shape_and_a_consistent_optimum() {
 }
 
 #[test]
-fn out_writes_the_command_csv_and_plot_draws() {
+fn out_writes_the_command_and_moves_csv_and_plot_draws() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("out");
     let plot = dir.path().join("plan.svg");
@@ -102,6 +102,33 @@ fn out_writes_the_command_csv_and_plot_draws() {
     // At the end: zero acceleration and velocity, 3 m travelled.
     assert!(last[1].abs() < 1e-12 && last[2].abs() < 1e-9, "{last:?}");
     assert!((last[3] - 3.0).abs() < 1e-9, "{last:?}");
+    // moves.csv is the --json table: the optimum first, then each candidate, same numbers
+    // (--linear-only: no nonlinear column rather than a column of NaN).
+    let v = json(&[&EXAMPLE[..], &["--json"]].concat());
+    let moves = std::fs::read_to_string(out.join("moves.csv")).unwrap();
+    let mut lines = moves.lines();
+    assert_eq!(lines.next().unwrap(), "move,duration_s,worst_residual_deg");
+    let expected = std::iter::once(("optimum".to_string(), &v["optimum"])).chain(
+        v["candidates"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| (c["name"].as_str().unwrap().to_string(), c)),
+    );
+    let mut count = 0;
+    for (line, (name, m)) in lines.zip(expected) {
+        let cells: Vec<&str> = line.split(',').collect();
+        assert_eq!(cells[0], name);
+        for (cell, key) in cells[1..].iter().zip(["duration_s", "worst_residual_deg"]) {
+            assert_eq!(
+                cell.parse::<f64>().unwrap(),
+                m[key].as_f64().unwrap(),
+                "{name} {key}"
+            );
+        }
+        count += 1;
+    }
+    assert_eq!(count, 1 + v["candidates"].as_array().unwrap().len());
     let svg = std::fs::read_to_string(&plot).unwrap();
     assert!(svg.contains("Residual over the band") && svg.contains("optimum"));
 }

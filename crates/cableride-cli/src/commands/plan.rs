@@ -74,7 +74,8 @@ pub struct Args {
     #[arg(long)]
     json: bool,
     /// Write the optimum's command as optimum_command.csv (time, acceleration, velocity,
-    /// position at each step) into this directory (created if missing).
+    /// position at each step) and the printed table as moves.csv (move, duration, residuals)
+    /// into this directory (created if missing).
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
     /// Draw the commands and their residual over the band (.svg or .png).
@@ -252,6 +253,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     if let Some(dir) = &args.out {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
         command_table(&plan.plan.optimum).write_csv(&dir.join("optimum_command.csv"))?;
+        moves_table(&plan, !args.linear_only).write_csv(&dir.join("moves.csv"))?;
     }
     if let Some(path) = &args.plot {
         let plant = LinearRocking {
@@ -429,6 +431,44 @@ fn command_table(m: &PlannedMove) -> Table {
         .with_f64("acceleration_m_per_s2", "m/s²", acceleration)
         .with_f64("velocity_m_per_s", "m/s", velocity)
         .with_f64("position_m", "m", position)
+}
+
+/// The printed table as CSV: the optimum first, then every candidate, with their duration and
+/// residuals (the nonlinear one only when the rides were checked: no NaN column).
+fn moves_table(plan: &ScenarioPlan, nonlinear: bool) -> Table {
+    let moves = rows(plan);
+    let table = Table::new()
+        .with_str(
+            "move",
+            std::iter::once("optimum".to_string())
+                .chain(plan.plan.candidates.iter().map(|c| c.name.clone()))
+                .collect(),
+        )
+        .with_f64(
+            "duration_s",
+            "s",
+            moves.iter().map(|(m, _)| m.duration_s).collect(),
+        )
+        .with_f64(
+            "worst_residual_deg",
+            "deg",
+            moves
+                .iter()
+                .map(|(m, _)| m.worst_residual_rad.to_degrees())
+                .collect(),
+        );
+    if nonlinear {
+        table.with_f64(
+            "nonlinear_residual_deg",
+            "deg",
+            moves
+                .iter()
+                .map(|&(_, check)| nonlinear_deg(check))
+                .collect(),
+        )
+    } else {
+        table
+    }
 }
 
 /// Two panels: the commands (optimum, best candidate, unshaped) and every move's residual
