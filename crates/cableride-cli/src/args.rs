@@ -79,3 +79,15 @@ pub fn read_input_text(path: &std::path::Path, what: &str) -> anyhow::Result<Str
         )
     })
 }
+
+/// The scenario file at `path`, read as every command reads one: through the size cap of
+/// [`read_input_text`], errors on one line naming the file, and its relative paths
+/// (`shaper.from_file`) taken relative to the file's directory.
+pub fn read_scenario_file(path: &std::path::Path) -> anyhow::Result<cableride::scenario::Scenario> {
+    let text = read_input_text(path, "scenario")?;
+    // One line: the file, then the key, value, line and reason (issue 13, item 10).
+    let mut scenario = cableride::scenario::Scenario::from_toml_str(&text)
+        .map_err(|e| anyhow::anyhow!("in scenario {}: {e}", path.display()))?;
+    scenario.relative_to(path.parent().unwrap_or(std::path::Path::new("")));
+    Ok(scenario)
+}

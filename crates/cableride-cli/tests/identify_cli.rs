@@ -451,3 +451,40 @@ fn record_set_names_a_non_finite_value() {
         "{e}"
     );
 }
+
+#[test]
+fn the_scenario_is_read_as_simulate_reads_it() {
+    // Through the same reader: the 16 MiB cap (a device is refused, not read forever), and
+    // shaper.from_file relative to the scenario's directory, not the working directory.
+    let dir = tempfile::tempdir().unwrap();
+    let record = decay_csv(dir.path(), "decay.csv");
+    let o = cableride(&[
+        "identify",
+        path_str(&record),
+        "--recommend",
+        "--scenario",
+        "/dev/zero",
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("larger than 16 MiB"), "{}", stderr(&o));
+    let sub = dir.path().join("ride");
+    std::fs::create_dir(&sub).unwrap();
+    let shaper = cableride(&["shaper", "zv", "--frequency-hz", "0.47", "--json"]);
+    assert!(shaper.status.success(), "{}", stderr(&shaper));
+    std::fs::write(sub.join("zv.json"), &shaper.stdout).unwrap();
+    let scenario = sub.join("ride.toml");
+    std::fs::write(
+        &scenario,
+        "[shaper]\nkind = \"custom\"\nfrom_file = \"zv.json\"\n",
+    )
+    .unwrap();
+    let o = cableride(&[
+        "identify",
+        path_str(&record),
+        "--recommend",
+        "--scenario",
+        path_str(&scenario),
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}

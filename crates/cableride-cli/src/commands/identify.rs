@@ -393,10 +393,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     }
     let mut scenario = match &args.scenario {
         Some(path) => {
-            let text = std::fs::read_to_string(path)
-                .map_err(|e| anyhow!("cannot read scenario {}: {e}", path.display()))?;
-            let mut s = Scenario::from_toml_str(&text)
-                .map_err(|e| anyhow!("in scenario {}: {e}", path.display()))?;
+            let mut s = crate::args::read_scenario_file(path)?;
             s.apply_overrides(args.set.iter().map(String::as_str))?;
             Some(s)
         }

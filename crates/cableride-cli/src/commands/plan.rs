@@ -179,14 +179,7 @@ fn read_band_table(path: &Path) -> anyhow::Result<BandTable> {
 /// Runs `cableride plan`.
 pub fn run(args: Args) -> anyhow::Result<()> {
     let mut scenario = match &args.scenario {
-        Some(path) => {
-            let text = std::fs::read_to_string(path)
-                .with_context(|| format!("reading scenario {}", path.display()))?;
-            let mut scenario = Scenario::from_toml_str(&text)
-                .with_context(|| format!("in scenario {}", path.display()))?;
-            scenario.relative_to(path.parent().unwrap_or(std::path::Path::new("")));
-            scenario
-        }
+        Some(path) => crate::args::read_scenario_file(path)?,
         None => Scenario::default(),
     };
     scenario.apply_overrides(args.set.iter().map(String::as_str))?;

@@ -81,14 +81,7 @@ pub struct RecordArgs {
 /// Runs `cableride simulate`.
 pub fn run(args: Args) -> anyhow::Result<()> {
     let mut scenario = match &args.scenario {
-        Some(path) => {
-            let text = crate::args::read_input_text(path, "scenario")?;
-            // One line: the file, then the key, value, line and reason (issue 13, item 10).
-            let mut scenario = Scenario::from_toml_str(&text)
-                .map_err(|e| anyhow::anyhow!("in scenario {}: {e}", path.display()))?;
-            scenario.relative_to(path.parent().unwrap_or(Path::new("")));
-            scenario
-        }
+        Some(path) => crate::args::read_scenario_file(path)?,
         None => Scenario::default(),
     };
     scenario.apply_overrides(args.set.iter().map(String::as_str))?;
