@@ -172,8 +172,9 @@ fn shaper_recommend_plot_has_every_candidate_band_and_tolerance() {
     let svg = std::fs::read_to_string(&plot).unwrap();
     for c in ranking["ranking"].as_array().unwrap() {
         let kind = c["kind"].as_str().unwrap();
-        // A legend entry "KIND (duration s)" per candidate (plotters puts text on its own line).
-        let entry = format!("{kind} (");
+        // A legend entry "KIND (duration s)" per candidate, the kind as the figures write it
+        // (ZV, EI2, SI); plotters puts text on its own line.
+        let entry = format!("{} (", kind.to_ascii_uppercase());
         assert!(
             svg.lines().any(|l| l.trim_start().starts_with(&entry)),
             "no curve for {kind}"

@@ -260,6 +260,39 @@ fn trajectory_table(t: &LoadTrajectory) -> Table {
         .with_f64("deflection_down_m", "m", t.deflection_down.clone())
 }
 
+/// Largest deflection under the load, as a fraction of the span, within which the beam's
+/// small-deflection theory is taken to hold: 2 % (a half-sine of that depth slopes by
+/// π · 0.02 ≈ 0.06 rad, where the linearised curvature is off by under 0.6 %).
+const BEAM_SMALL_DEFLECTION_FRACTION: f64 = 0.02;
+
+/// The warning a deflection plot carries (issue 14: "a plot of physics outside its validity
+/// says so on the figure"), as fig27 has it: eq. 17 as printed is no deflection at all, and
+/// a beam deflecting by more than [`BEAM_SMALL_DEFLECTION_FRACTION`] of the span is outside
+/// its small-deflection theory. `None` when every curve is within its model's validity.
+fn validity_note(curves: &[(ResponseModel, &[f64])], span_m: f64) -> Option<String> {
+    if curves
+        .iter()
+        .any(|(m, _)| *m == ResponseModel::BeamAsPublished)
+    {
+        return Some("Eq. 17 as printed has units of acceleration: not a deflection".into());
+    }
+    let beam_max = curves
+        .iter()
+        .filter(|(m, _)| *m == ResponseModel::Beam)
+        .flat_map(|(_, d)| d.iter().copied())
+        .filter(|d| d.is_finite())
+        .fold(0.0f64, |m, d| m.max(d.abs()));
+    (beam_max > BEAM_SMALL_DEFLECTION_FRACTION * span_m).then(|| {
+        format!(
+            "Outside the beam model's validity: it deflects {} m, {} % of the span \
+             (small-deflection theory: ≤ {} %)",
+            human_number(beam_max),
+            format!("{:.0}", 100.0 * beam_max / span_m),
+            100.0 * BEAM_SMALL_DEFLECTION_FRACTION
+        )
+    })
+}
+
 fn response(args: ResponseArgs) -> anyhow::Result<()> {
     let case = args.case.resolve()?;
     if let Some(path) = &args.plot {
@@ -333,7 +366,10 @@ fn response(args: ResponseArgs) -> anyhow::Result<()> {
     }
     if let Some(path) = &args.plot {
         LinePlot {
-            decor: crate::output::plot::Decor::default(),
+            decor: crate::output::plot::Decor {
+                note: validity_note(&[(args.model, &t.deflection_down)], case.conductor.span),
+                ..crate::output::plot::Decor::default()
+            },
             title: format!(
                 "{}: {} kg at {} m/s, span {} m",
                 model_name, case.load.mass, case.load.speed, case.conductor.span
@@ -482,7 +518,16 @@ fn compare_command(args: CompareArgs) -> anyhow::Result<()> {
         }
         if let Some(path) = &args.plot {
             LinePlot {
-                decor: crate::output::plot::Decor::default(),
+                decor: crate::output::plot::Decor {
+                    note: validity_note(
+                        &[
+                            (args.reference, &c.reference_deflection_down),
+                            (args.other, &c.other_deflection_down),
+                        ],
+                        row.span,
+                    ),
+                    ..crate::output::plot::Decor::default()
+                },
                 title: format!(
                     "{} vs {}: span {} m, {} m/s (RMSE {} m)",
                     args.other.name(),
@@ -615,4 +660,47 @@ fn compare_command(args: CompareArgs) -> anyhow::Result<()> {
 /// `span` by `--spans`).
 fn list_flag_names(name: &str, grid: &SweepGrid) -> bool {
     (name == "speed" && !grid.speeds.is_empty()) || (name == "span" && !grid.spans.is_empty())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{ResponseModel, validity_note};
+
+    /// A plot of the beam deflecting tens of metres on a 131 m span (Table 4, `cable compare
+    /// --preset table4 --plot`) says it is outside the beam's validity; a beam deflection of
+    /// 1 % of the span, the two spring-mass curves and the lumped-mass reference carry no note;
+    /// eq. 17 as printed is always flagged.
+    #[test]
+    fn deflection_plots_flag_physics_outside_its_validity() {
+        let fig27_like = [0.0, 20.0, 50.2, 30.0, 0.0];
+        let two_spring = [0.0, 0.01, 0.015, 0.01, 0.0];
+        let note = validity_note(
+            &[
+                (ResponseModel::Beam, &fig27_like),
+                (ResponseModel::TwoSpring, &two_spring),
+            ],
+            131.0,
+        )
+        .expect("a 50 m beam deflection on a 131 m span is flagged");
+        assert!(note.contains("Outside the beam model's validity"), "{note}");
+        assert!(note.contains("50.2 m"), "{note}");
+        assert_eq!(
+            validity_note(&[(ResponseModel::Beam, &[0.0, 1.31, 0.0])], 131.0),
+            None
+        );
+        assert_eq!(
+            validity_note(
+                &[
+                    (ResponseModel::TwoSpringCorrected, &fig27_like),
+                    (ResponseModel::LumpedMass, &two_spring)
+                ],
+                131.0
+            ),
+            None
+        );
+        assert!(
+            validity_note(&[(ResponseModel::BeamAsPublished, &two_spring)], 131.0)
+                .is_some_and(|n| n.contains("not a deflection"))
+        );
+    }
 }

@@ -263,10 +263,10 @@ fn shape_plot(c: &Catenary, table: &Table) -> LinePlot {
     LinePlot {
         decor: crate::output::plot::Decor::default(),
         title: format!(
-            "Catenary: span {:.1} m, sag {:.3} m, arc length {:.3} m",
-            c.span(),
-            c.sag(),
-            c.length()
+            "Catenary: span {} m, sag {} m, arc length {} m",
+            crate::output::human_number(c.span()),
+            crate::output::human_number(c.sag()),
+            crate::output::human_number(c.length())
         ),
         x_label: "x along the span (m)".into(),
         y_label: "height y (m)".into(),

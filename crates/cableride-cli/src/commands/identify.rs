@@ -164,6 +164,23 @@ fn units(args: &Args) -> anyhow::Result<Units> {
         })
 }
 
+/// The plot axis label of a signal in `u`: the quantity its sensor measures and the unit
+/// (`deg_per_s` → "rocking rate dθ/dt (deg/s)"), not the column's key.
+fn signal_label(u: Units) -> String {
+    let quantity = match u.sensor_kind {
+        SensorKind::Angle => "rocking angle θ",
+        SensorKind::Rate => "rocking rate dθ/dt",
+        SensorKind::Accelerometer => "tangential acceleration",
+    };
+    let unit = match u.name {
+        "deg_per_s" => "deg/s",
+        "rad_per_s" => "rad/s",
+        "m_per_s2" => "m/s²",
+        other => other,
+    };
+    format!("{quantity} ({unit})")
+}
+
 fn sensor(args: &Args, u: Units) -> anyhow::Result<Sensor> {
     Ok(match u.sensor_kind {
         SensorKind::Angle => Sensor::Angle,
@@ -942,7 +959,7 @@ fn plot_fit(r: &Identified, args: &Args, path: &Path) -> anyhow::Result<()> {
             id.primary().damping_ratio
         ),
         x_label: "time (s)".into(),
-        y_label: args.signal_column.clone(),
+        y_label: units(args).map_or_else(|_| args.signal_column.clone(), signal_label),
         series: vec![
             Series {
                 label: "data".into(),
@@ -962,4 +979,29 @@ fn plot_fit(r: &Identified, args: &Args, path: &Path) -> anyhow::Result<()> {
         ],
     }
     .render(path)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{UNITS, Units, signal_label};
+
+    /// The fit plot's y axis names the quantity and a readable unit for every signal unit, not
+    /// the column's key (`theta_rate_deg_per_s` was the label).
+    #[test]
+    fn fit_plot_labels_name_quantity_and_unit() {
+        let label = |name: &str| {
+            let &(name, sensor_kind, angle_unit_rad) =
+                UNITS.iter().find(|u| u.0 == name).expect("a known unit");
+            signal_label(Units {
+                name,
+                sensor_kind,
+                angle_unit_rad,
+            })
+        };
+        assert_eq!(label("deg"), "rocking angle θ (deg)");
+        assert_eq!(label("rad"), "rocking angle θ (rad)");
+        assert_eq!(label("deg_per_s"), "rocking rate dθ/dt (deg/s)");
+        assert_eq!(label("rad_per_s"), "rocking rate dθ/dt (rad/s)");
+        assert_eq!(label("m_per_s2"), "tangential acceleration (m/s²)");
+    }
 }

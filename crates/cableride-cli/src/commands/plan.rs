@@ -467,7 +467,7 @@ fn plots(plan: &ScenarioPlan, band: &dyn BandMap, plant: LinearRocking) -> PlanP
                 y.push(a);
             }
             Series {
-                label: m.name.clone(),
+                label: plot_label(&m.name),
                 x,
                 y,
             }
@@ -486,23 +486,18 @@ fn plots(plan: &ScenarioPlan, band: &dyn BandMap, plant: LinearRocking) -> PlanP
             curves.push(c);
         }
     }
-    let mut residuals: Vec<Series> = curves
+    let residuals: Vec<Series> = curves
         .into_iter()
         .map(|m| {
             let (f, r) = residual_over_band(band, plant, &m.command, 200);
             Series {
-                label: m.name.clone(),
+                label: plot_label(&m.name),
                 x: f,
                 y: r.into_iter().map(f64::to_degrees).collect(),
             }
         })
         .collect();
-    let (lo, hi) = band.band_hz(0.0);
-    residuals.push(Series {
-        label: "tolerance".into(),
-        x: vec![lo, hi],
-        y: vec![p.tolerance_rad.to_degrees(); 2],
-    });
+    let tolerance_deg = p.tolerance_rad.to_degrees();
     PlanPlots {
         commands: LinePlot {
             decor: crate::output::plot::Decor::default(),
@@ -512,14 +507,70 @@ fn plots(plan: &ScenarioPlan, band: &dyn BandMap, plant: LinearRocking) -> PlanP
             series: commands,
         },
         residuals: LinePlot {
-            decor: crate::output::plot::Decor::default(),
+            // The tolerance dashed, as V_tol is on the shaper plots.
+            decor: crate::output::plot::Decor {
+                y_lines: vec![(
+                    tolerance_deg,
+                    format!("tolerance {}°", crate::output::human_number(tolerance_deg)),
+                )],
+                ..crate::output::plot::Decor::default()
+            },
             title: format!(
-                "Residual over the band (tolerance {:.4}°)",
-                p.tolerance_rad.to_degrees()
+                "Residual over the band (tolerance {}°)",
+                crate::output::human_number(tolerance_deg)
             ),
             x_label: "frequency at the start of the move (Hz)".into(),
             y_label: "residual (deg)".into(),
             series: residuals,
         },
+    }
+}
+
+/// A planned move's legend label: the shaper it carries first, so the series takes that
+/// shaper's colour in every figure (`bcb` → "unshaped (bcb)", `bcb+zv` → "ZV-shaped
+/// (bcb+zv)", `bcb-tuned` → "tuned speed (bcb-tuned)"); the optimum keeps its name.
+fn plot_label(name: &str) -> String {
+    match name.split_once('+') {
+        Some(("bcb", shaper)) => format!("{}-shaped ({name})", shaper.to_ascii_uppercase()),
+        _ if name == "bcb" => "unshaped (bcb)".into(),
+        _ if name == "bcb-tuned" => "tuned speed (bcb-tuned)".into(),
+        _ => name.into(),
+    }
+}
+
+#[cfg(test)]
+mod plot_tests {
+    use super::plot_label;
+    use crate::output::plot::shaper_colour;
+
+    /// The plan figure's moves take the colours their shapers have in every other figure
+    /// (unshaped grey, ZV blue, SI black), and the optimum one no shaper has.
+    #[test]
+    fn planned_moves_take_their_shapers_colours() {
+        for (name, shaper) in [
+            ("bcb", "unshaped"),
+            ("bcb+zv", "zv"),
+            ("bcb+si", "si"),
+            ("bcb+ei", "ei"),
+        ] {
+            assert_eq!(
+                shaper_colour(&plot_label(name)),
+                shaper_colour(shaper),
+                "{name} → {}",
+                plot_label(name)
+            );
+        }
+        let optimum = shaper_colour(&plot_label("optimum")).expect("optimum has a fixed colour");
+        for shaper in [
+            "unshaped", "zv", "zvd", "zvdd", "zvddd", "mzv", "ei", "ei2", "ei3", "umzv", "si",
+            "custom",
+        ] {
+            assert_ne!(
+                Some(optimum),
+                shaper_colour(shaper),
+                "optimum coloured as {shaper}"
+            );
+        }
+        assert_eq!(shaper_colour(&plot_label("bcb-tuned")), None);
     }
 }

@@ -454,7 +454,12 @@ fn sensitivity(designed: &[Designed], band: Option<(f64, f64)>, args: &Args) -> 
             "max_residual_vibration": worst,
         }));
         series.push(Series {
-            label: format!("{} ({:.3} Hz)", d.label, d.frequency_hz),
+            // Shaper names as the figures of `reproduce` write them (ZV, EI, SI).
+            label: format!(
+                "{} ({} Hz)",
+                d.label.to_ascii_uppercase(),
+                crate::output::human_number(d.frequency_hz)
+            ),
             x: curve.frequency_hz,
             y: curve.residual_vibration,
         });
@@ -553,7 +558,11 @@ fn recommend(lo: f64, hi: f64, args: &Args) -> anyhow::Result<()> {
             let curve =
                 sensitivity_curve(&c.shaper, args.damping, from, to, points).map_err(flag_error)?;
             series.push(Series {
-                label: format!("{} ({:.3} s)", c.kind, c.duration_s),
+                label: format!(
+                    "{} ({} s)",
+                    c.kind.to_string().to_ascii_uppercase(),
+                    crate::output::human_number(c.duration_s)
+                ),
                 x: curve.frequency_hz,
                 y: curve.residual_vibration,
             });

@@ -65,6 +65,8 @@ pub fn shaper_colour(label: &str) -> Option<RGBColor> {
         // Beyond Tableau-10: SI and custom impulse sets in black and dark olive.
         "si" => return Some(RGBColor(0, 0, 0)),
         "custom" => return Some(RGBColor(110, 110, 0)),
+        // The planner's optimum (`plan --plot`), beside the shapers it beats.
+        "optimum" => return Some(RGBColor(170, 0, 120)),
         _ => return None,
     };
     Some(PALETTE[index])
@@ -400,7 +402,9 @@ impl Drawable for LinePlot {
         root.fill(&WHITE).map_err(err)?;
         let (x_range, y_range) = self.ranges();
         let (x_span, y_span) = (x_range.end - x_range.start, y_range.end - y_range.start);
-        let placement = self.legend_placement();
+        let scale = SCALE.with(std::cell::Cell::get).max(1);
+        let (w, h) = root.dim_in_pixel();
+        let placement = self.legend_placement_on((w / scale, h / scale));
         let mut body = draw_title(root, &self.title)?;
         if let Some(note) = &self.decor.note {
             // In red under the title, where no line or legend can hide it.
@@ -734,11 +738,27 @@ impl LinePlot {
         ((longest as f64 * 8.5 + 56.0) as u32).clamp(120, 360)
     }
 
-    /// The corner whose legend-sized box covers the least of the drawn lines (each segment
-    /// sampled at up to 32 points in axis-fraction coordinates; ties go to the earlier corner in
-    /// [`Corner`]'s order), or [`LegendPlacement::Outside`] when even that corner would hide
-    /// more than 0.2 % of the samples.
+    /// [`Self::legend_placement_on`] a figure of [`SIZE`].
     pub fn legend_placement(&self) -> LegendPlacement {
+        self.legend_placement_on(SIZE)
+    }
+
+    /// The plotting area, px, of this plot drawn on a figure (or panel) of `figure` px: the
+    /// figure less the axis-label areas, margins, title and note.
+    fn plotting_area_px(&self, figure: (u32, u32)) -> (f64, f64) {
+        let note = if self.decor.note.is_some() { 24.0 } else { 0.0 };
+        (
+            (f64::from(figure.0) - 84.0 - 32.0).max(100.0),
+            (f64::from(figure.1) - 44.0 - note - 56.0 - 20.0).max(60.0),
+        )
+    }
+
+    /// The corner whose legend-sized box covers the least of the drawn lines and reference
+    /// lines (each segment sampled at up to 32 points in axis-fraction coordinates; ties go to
+    /// the earlier corner in [`Corner`]'s order), or [`LegendPlacement::Outside`] when even
+    /// that corner would hide more than 0.2 % of the samples. `figure` is the size, px, of the
+    /// figure or panel the plot is drawn on: the legend's share of a short panel is larger.
+    pub fn legend_placement_on(&self, figure: (u32, u32)) -> LegendPlacement {
         let (xr, yr) = self.ranges();
         let labelled = self.legend_labels().count();
         if labelled == 0 {
@@ -746,9 +766,10 @@ impl LinePlot {
             return LegendPlacement::Inside(Corner::UpperRight);
         }
         // Legend box in axis fractions: its width (see legend_width_px) and 22 px per entry
-        // plus padding, on a plotting area of about 880 × 520 px.
-        let w = (f64::from(self.legend_width_px()) / 880.0).min(1.0);
-        let h = ((labelled as f64 * 22.0 + 16.0) / 520.0).min(1.0);
+        // plus padding, on the plotting area.
+        let (area_w, area_h) = self.plotting_area_px(figure);
+        let w = (f64::from(self.legend_width_px()) / area_w).min(1.0);
+        let h = ((labelled as f64 * 22.0 + 16.0) / area_h).min(1.0);
         let corners = [
             (Corner::UpperRight, 1.0 - w, 1.0, 1.0 - h, 1.0),
             (Corner::UpperLeft, 0.0, w, 1.0 - h, 1.0),
@@ -759,27 +780,50 @@ impl LinePlot {
         let mut total = 0usize;
         let fx = |x: f64| (x - xr.start) / (xr.end - xr.start);
         let fy = |y: f64| (y - yr.start) / (yr.end - yr.start);
-        for s in &self.series {
-            let ys: Vec<f64> = s.y.iter().map(|&y| self.shown_y(y)).collect();
-            for run in finite_runs(&s.x, &ys) {
-                // Up to 32 samples per segment on short runs, fewer on long ones (≥ 1).
+        // The reference lines (V_tol, a design frequency) are data a legend must not hide.
+        let reference_lines = self
+            .decor
+            .y_lines
+            .iter()
+            .map(|&(y, _)| vec![(xr.start, self.shown_y(y)), (xr.end, self.shown_y(y))])
+            .chain(
+                self.decor
+                    .x_lines
+                    .iter()
+                    .map(|&(x, _)| vec![(x, yr.start), (x, yr.end)]),
+            )
+            .filter(|line| line.iter().all(|p| p.0.is_finite() && p.1.is_finite()))
+            // A straight line across the plot weighs as much as a long curve: 2048 samples.
+            .map(|line| (line, 2048));
+        let lines = self
+            .series
+            .iter()
+            .flat_map(|s| {
+                let ys: Vec<f64> = s.y.iter().map(|&y| self.shown_y(y)).collect();
+                finite_runs(&s.x, &ys)
+            })
+            // Up to 32 samples per segment on short runs, fewer on long ones (≥ 1).
+            .map(|run| {
                 let per = (2048 / run.len()).clamp(1, 32);
-                let samples = run.windows(2).flat_map(move |p| {
-                    (0..per).map(move |k| {
-                        let t = k as f64 / per as f64;
-                        (
-                            p[0].0 + t * (p[1].0 - p[0].0),
-                            p[0].1 + t * (p[1].1 - p[0].1),
-                        )
-                    })
-                });
-                for (x, y) in samples.chain(run.last().copied()) {
-                    total += 1;
-                    let (u, v) = (fx(x), fy(y));
-                    for (count, &(_, u0, u1, v0, v1)) in counts.iter_mut().zip(&corners) {
-                        if u >= u0 && u <= u1 && v >= v0 && v <= v1 {
-                            *count += 1;
-                        }
+                (run, per)
+            })
+            .chain(reference_lines);
+        for (run, per) in lines {
+            let samples = run.windows(2).flat_map(move |p| {
+                (0..per).map(move |k| {
+                    let t = k as f64 / per as f64;
+                    (
+                        p[0].0 + t * (p[1].0 - p[0].0),
+                        p[0].1 + t * (p[1].1 - p[0].1),
+                    )
+                })
+            });
+            for (x, y) in samples.chain(run.last().copied()) {
+                total += 1;
+                let (u, v) = (fx(x), fy(y));
+                for (count, &(_, u0, u1, v0, v1)) in counts.iter_mut().zip(&corners) {
+                    if u >= u0 && u <= u1 && v >= v0 && v <= v1 {
+                        *count += 1;
                     }
                 }
             }
@@ -986,6 +1030,63 @@ mod tests {
         assert!(std::fs::read_to_string(&svg).unwrap().contains("series 7"));
     }
 
+    /// A legend must not hide a reference line (V_tol across the bottom of a sensitivity
+    /// plot, as `shaper --sensitivity --plot` had it), and a short panel (the plan figure's)
+    /// gives the legend a larger share of its height than a full figure does.
+    #[test]
+    fn legend_avoids_reference_lines_and_fits_short_panels() {
+        // Three sensitivity curves of 401 points, a V and two parabolas, as `shaper zv zvd ei
+        // --sensitivity` draws them: only the lower corners are free of them...
+        let curve = |label: &str, v: fn(f64) -> f64| {
+            let points: Vec<(f64, f64)> = (0..=400)
+                .map(|i| {
+                    let x = f64::from(i) / 400.0;
+                    (x, v(x))
+                })
+                .collect();
+            line(label, &points)
+        };
+        let curves = || {
+            vec![
+                curve("zv (0.475 Hz)", |x| 1.4 * (x - 0.5).abs()),
+                curve("zvd (0.475 Hz)", |x| 2.0 * (x - 0.5).powi(2)),
+                curve("ei (0.475 Hz)", |x| 1.9 * (x - 0.5).powi(2)),
+            ]
+        };
+        let bare = plot_of(curves());
+        assert!(matches!(
+            bare.legend_placement(),
+            LegendPlacement::Inside(Corner::LowerRight | Corner::LowerLeft)
+        ));
+        // ... until the dashed V_tol line runs through them.
+        let mut with_tolerance = plot_of(curves());
+        with_tolerance.decor.y_lines = vec![(0.05, "V_tol = 0.05".into())];
+        let placement = with_tolerance.legend_placement();
+        assert!(
+            !matches!(
+                placement,
+                LegendPlacement::Inside(Corner::LowerRight | Corner::LowerLeft)
+            ),
+            "legend over V_tol: {placement:?}"
+        );
+        // A line at 75 % of the height: clear of a three-entry legend in the top corners of a
+        // 1000 × 640 figure (legend ≈ 16 % of the plot height), covered by it on a 1000 × 352
+        // panel (≈ 35 %).
+        let three = plot_of(vec![
+            line("low", &[(0.0, 0.0), (1.0, 0.0)]),
+            line("mid", &[(0.0, 0.775), (1.0, 0.775)]),
+            line("top", &[(0.5, 1.0)]),
+        ]);
+        assert_eq!(
+            three.legend_placement_on(SIZE),
+            LegendPlacement::Inside(Corner::UpperRight)
+        );
+        assert_eq!(
+            three.legend_placement_on((1000, 352)),
+            LegendPlacement::Outside
+        );
+    }
+
     #[test]
     fn tick_labels_are_short() {
         for (v, want) in [
@@ -1122,29 +1223,33 @@ fn viridis(t: f64) -> RGBColor {
     RGBColor(lerp(a.0, b.0), lerp(a.1, b.1), lerp(a.2, b.2))
 }
 
-/// Cell (from, to) for each grid value of `v`: centred on it, half the distance to its nearest
-/// neighbour on either side (a regular grid's cells tile; an irregular grid leaves gaps rather
-/// than moving a cell off its sample).
+/// Cell (from, to) for each grid value of `v`: the cells tile the axis, each inner boundary
+/// halfway between two neighbouring samples and the outer cells as wide on the outside as on
+/// the inside. On a regular grid every cell is centred on its sample; on an irregular one a
+/// point is coloured by its nearest sample (no white gaps, which would read as missing data),
+/// and the samples themselves are marked (see [`Heatmap::irregular`]).
 fn cells(v: &[f64]) -> Vec<(f64, f64)> {
     match v.len() {
         0 => vec![(0.0, 1.0)],
         1 => vec![(v[0] - 0.5, v[0] + 0.5)],
-        n => (0..n)
-            .map(|i| {
-                let left = if i > 0 {
-                    v[i] - v[i - 1]
-                } else {
-                    f64::INFINITY
-                };
-                let right = if i + 1 < n {
-                    v[i + 1] - v[i]
-                } else {
-                    f64::INFINITY
-                };
-                let half = 0.5 * left.min(right);
-                (v[i] - half, v[i] + half)
-            })
-            .collect(),
+        n => {
+            let mid: Vec<f64> = v.windows(2).map(|w| 0.5 * (w[0] + w[1])).collect();
+            (0..n)
+                .map(|i| {
+                    let from = if i > 0 {
+                        mid[i - 1]
+                    } else {
+                        v[0] - (mid[0] - v[0])
+                    };
+                    let to = if i + 1 < n {
+                        mid[i]
+                    } else {
+                        v[n - 1] + (v[n - 1] - mid[n - 2])
+                    };
+                    (from, to)
+                })
+                .collect()
+        }
     }
 }
 
@@ -1178,7 +1283,7 @@ impl Drawable for Heatmap {
         let body = draw_title(root, &self.title)?;
         let width = body.dim_in_pixel().0;
         let (main, bar) = body.split_horizontally(width - upx(150));
-        // Each cell is centred on its sample; the axes end at the outer cells' edges.
+        // The cells tile the grid (see `cells`); the axes end at the outer cells' edges.
         let xc = cells(&self.x);
         let yc = cells(&self.y);
         let (x0, x1) = (xc[0].0, xc[xc.len() - 1].1);
@@ -1317,6 +1422,39 @@ mod heatmap_tests {
             assert!(text.contains(label), "missing {label}");
         }
         map.render(&dir.path().join("h.png")).unwrap();
+    }
+
+    /// The cells tile the axis (no gaps, no overlaps), each sample lies inside its own cell,
+    /// and a regular grid's cells are centred on their samples.
+    #[test]
+    fn cells_tile_and_hold_their_samples() {
+        // fig30's irregular spans (m) and speeds (m/s).
+        for grid in [
+            vec![131.0, 200.0, 300.0, 400.0, 472.0],
+            vec![0.3, 0.34, 0.38, 0.43],
+            vec![2.0, 2.5, 3.0, 3.5],
+        ] {
+            let c = cells(&grid);
+            assert_eq!(c.len(), grid.len());
+            for pair in c.windows(2) {
+                assert_eq!(pair[0].1, pair[1].0, "gap or overlap in {grid:?}");
+            }
+            for (v, (from, to)) in grid.iter().zip(&c) {
+                assert!(from < v && v < to, "{v} outside its cell ({from}, {to})");
+            }
+        }
+        // Regular: centred, width 0.5 (exact in binary).
+        for ((from, to), v) in cells(&[2.0, 2.5, 3.0, 3.5])
+            .iter()
+            .zip([2.0, 2.5, 3.0, 3.5])
+        {
+            assert_eq!((*from, *to), (v - 0.25, v + 0.25));
+        }
+        // Irregular: the boundary between 0.38 and 0.43 is their midpoint 0.405, and the outer
+        // cells extend as far outside as inside (0.3 ± 0.02, 0.43 ± 0.025).
+        let c = cells(&[0.3, 0.34, 0.38, 0.43]);
+        assert!((c[2].1 - 0.405).abs() < 1e-12);
+        assert!((c[0].0 - 0.28).abs() < 1e-12 && (c[3].1 - 0.455).abs() < 1e-12);
     }
 
     #[test]

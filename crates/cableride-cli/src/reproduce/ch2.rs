@@ -168,7 +168,11 @@ fn fig23() -> anyhow::Result<Figure> {
         plots: vec![(
             String::new(),
             Plot::Line(LinePlot {
-                decor: crate::output::plot::Decor::default(),
+                // Sets 3 and 4 differ by 0.1 %: markers keep both visible.
+                decor: crate::output::plot::Decor {
+                    markers: true,
+                    ..crate::output::plot::Decor::default()
+                },
                 title: "fig23: two spring-mass frequency, Table 2 sets (as published)".into(),
                 x_label: "X = x / L".into(),
                 y_label: "frequency (Hz)".into(),
@@ -224,17 +228,18 @@ fn fig25() -> anyhow::Result<Figure> {
                 decor: crate::output::plot::Decor::default(),
                 title: "fig25: deflection under the moving load, two spring-mass, Table 1".into(),
                 x_label: "load position x (m)".into(),
-                y_label: "deflection under the load, down (m)".into(),
+                // Millimetres, as the report's numbers (the CSV keeps metres).
+                y_label: "deflection under the load, down (mm)".into(),
                 series: vec![
                     Series {
                         label: "as published".into(),
                         x,
-                        y,
+                        y: y.iter().map(|d| 1e3 * d).collect(),
                     },
                     Series {
                         label: "corrected".into(),
                         x: xc,
-                        y: yc,
+                        y: yc.iter().map(|d| 1e3 * d).collect(),
                     },
                 ],
             }),
@@ -288,7 +293,11 @@ fn beam_figure(id: &str, speed: f64) -> anyhow::Result<Figure> {
             vs_printed.reference_deflection_down.clone(),
         );
     let title = format!("Two spring-mass vs beam, Table 4 (131 m), {speed} m/s");
-    let plot = |which: &str, reference: &[f64], label: &str, warning: &str| {
+    // The beam panel in metres (it sags tens of them), the eq. 17 panel in millimetres (both
+    // curves stay below 20 mm there).
+    let plot = |which: &str, reference: &[f64], label: &str, warning: &str, mm: bool| {
+        let (scale, unit) = if mm { (1e3, "mm") } else { (1.0, "m") };
+        let scaled = |v: &[f64]| v.iter().map(|d| scale * d).collect::<Vec<f64>>();
         Plot::Line(LinePlot {
             // Said on the figure, not only in the report: the curve is outside its model.
             decor: crate::output::plot::Decor {
@@ -297,17 +306,17 @@ fn beam_figure(id: &str, speed: f64) -> anyhow::Result<Figure> {
             },
             title: format!("{id}: {title} — {which}"),
             x_label: "load position x (m)".into(),
-            y_label: "deflection under the load, down (m)".into(),
+            y_label: format!("deflection under the load, down ({unit})"),
             series: vec![
                 Series {
                     label: "two spring-mass (as published)".into(),
                     x: vs_beam.load_x.clone(),
-                    y: vs_beam.other_deflection_down.clone(),
+                    y: scaled(&vs_beam.other_deflection_down),
                 },
                 Series {
                     label: label.into(),
                     x: vs_beam.load_x.clone(),
-                    y: reference.to_vec(),
+                    y: scaled(reference),
                 },
             ],
         })
@@ -338,9 +347,9 @@ fn beam_figure(id: &str, speed: f64) -> anyhow::Result<Figure> {
         table,
         plots: vec![
             (String::new(), plot("corrected beam", &vs_beam.reference_deflection_down, "beam, corrected Fryba series (50 modes)",
-                "Outside the beam model's validity: a metres-deep sag breaks its small-deflection assumption")),
+                "Outside the beam model's validity: a metres-deep sag breaks its small-deflection assumption", false)),
             ("-eq17".into(), plot("eq. 17 as printed", &vs_printed.reference_deflection_down, "eq. 17 as printed, N = 1 (not a deflection)",
-                "Eq. 17 as printed has units of acceleration: not a deflection")),
+                "Eq. 17 as printed has units of acceleration: not a deflection", true)),
         ],
     })
 }

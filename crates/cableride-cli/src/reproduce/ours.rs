@@ -180,11 +180,19 @@ fn frequency_error() -> anyhow::Result<Figure> {
             String::new(),
             Plot::Line(LinePlot {
                 decor: crate::output::plot::Decor {
-                    x_bands: vec![(
-                        -100.0 * BAND,
-                        100.0 * BAND,
-                        format!("SI design band ±{:.0} %", 100.0 * BAND),
-                    )],
+                    x_bands: vec![{
+                        let (lo, hi) = errors_within_si_band(BAND);
+                        (
+                            100.0 * lo,
+                            100.0 * hi,
+                            format!(
+                                "f₀ inside the SI band ±{:.0} % ({:+.1} … {:+.1} %)",
+                                100.0 * BAND,
+                                100.0 * lo,
+                                100.0 * hi
+                            ),
+                        )
+                    }],
                     y_lines: vec![(
                         V_TOL * unshaped,
                         format!("V_tol = {:.0} % of unshaped", 100.0 * V_TOL),
@@ -198,4 +206,39 @@ fn frequency_error() -> anyhow::Result<Figure> {
             }),
         )],
     })
+}
+
+/// The design-frequency errors e (fractions) for which the robot's true frequency f₀ still lies
+/// in the band of an SI shaper designed for ±`band` around f₀(1 + e): f₀(1 + e)(1 − band) ≤ f₀
+/// ≤ f₀(1 + e)(1 + band), i.e. e ∈ [1/(1 + band) − 1, 1/(1 − band) − 1] (−13.0 … +17.6 % for
+/// ±15 %, not ±15 %: the band moves and scales with the mis-designed frequency).
+fn errors_within_si_band(band: f64) -> (f64, f64) {
+    (1.0 / (1.0 + band) - 1.0, 1.0 / (1.0 - band) - 1.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// At either edge of the marked range, f₀ sits exactly on an edge of the mis-designed SI
+    /// shaper's band (checked by multiplying back, not by the formula), and the shaper's own
+    /// residual vibration on f₀ there is V_tol (independent of the formula): the band marks
+    /// where SI keeps its promise.
+    #[test]
+    fn frequency_error_band_is_where_f0_stays_in_the_si_band() {
+        let (lo, hi) = errors_within_si_band(BAND);
+        assert!((lo - (-0.1304347826)).abs() < 1e-9, "{lo}");
+        assert!((hi - 0.1764705882).abs() < 1e-9, "{hi}");
+        let f0 = 0.4747;
+        assert!((f0 * (1.0 + lo) * (1.0 + BAND) - f0).abs() < 1e-12);
+        assert!((f0 * (1.0 + hi) * (1.0 - BAND) - f0).abs() < 1e-12);
+        let si = Shaper::si(f0 * (1.0 - BAND), f0 * (1.0 + BAND), 0.0, V_TOL).unwrap();
+        for e in [lo, hi] {
+            // Designed for f₀(1 + e): the time axis shrinks by 1/(1 + e), as in the figure.
+            let scaled = si.time_scaled(1.0 / (1.0 + e));
+            let v = scaled.residual_vibration(Mode::new(f0, 0.0).unwrap());
+            // The SI optimiser holds V ≤ V_tol over the band, with V = V_tol at its edges.
+            assert!(v <= V_TOL + 2e-3 && v > 0.5 * V_TOL, "V({e:+.3}) = {v}");
+        }
+    }
 }
