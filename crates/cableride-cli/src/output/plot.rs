@@ -1253,6 +1253,70 @@ fn cells(v: &[f64]) -> Vec<(f64, f64)> {
     }
 }
 
+/// Most samples along a heat-map axis that are each given a tick (a coarse grid such as
+/// fig30's five spans): the ticks then sit at the cell centres, not at round values between
+/// them.
+const MAX_SAMPLE_TICKS: usize = 12;
+
+/// A linear f64 axis with ticks at given values (plotters' `WithKeyPoints` over f64 has no
+/// label formatter, so `configure_mesh` refuses it).
+struct TickedAxis {
+    linear: RangedCoordf64,
+    ticks: Vec<f64>,
+}
+
+impl TickedAxis {
+    fn new(range: std::ops::Range<f64>, ticks: Vec<f64>) -> Self {
+        Self {
+            linear: range.into(),
+            ticks,
+        }
+    }
+}
+
+impl plotters::coord::ranged1d::Ranged for TickedAxis {
+    type ValueType = f64;
+    type FormatOption = plotters::coord::ranged1d::DefaultFormatting;
+
+    fn range(&self) -> std::ops::Range<f64> {
+        self.linear.range()
+    }
+
+    fn map(&self, value: &f64, limit: (i32, i32)) -> i32 {
+        self.linear.map(value, limit)
+    }
+
+    fn key_points<Hint: plotters::coord::ranged1d::KeyPointHint>(&self, hint: Hint) -> Vec<f64> {
+        // Ticks only; the heat map draws no light mesh lines.
+        if hint.weight().allow_light_points() {
+            Vec::new()
+        } else {
+            self.ticks.clone()
+        }
+    }
+}
+
+/// Tick positions of a heat-map axis over `lo`..`hi` with grid values `samples`: the samples
+/// themselves on a coarse grid (at most [`MAX_SAMPLE_TICKS`]), else about eight round values
+/// (steps of 1, 2, 2.5 or 5 × 10ᵏ).
+fn heatmap_ticks(samples: &[f64], lo: f64, hi: f64) -> Vec<f64> {
+    if (1..=MAX_SAMPLE_TICKS).contains(&samples.len()) {
+        return samples.to_vec();
+    }
+    let raw = (hi - lo) / 8.0;
+    if !(raw.is_finite() && raw > 0.0) {
+        return vec![lo, hi];
+    }
+    let magnitude = 10f64.powf(raw.log10().floor());
+    let step = [1.0, 2.0, 2.5, 5.0, 10.0]
+        .into_iter()
+        .map(|m| m * magnitude)
+        .find(|&s| s >= raw)
+        .unwrap_or(10.0 * magnitude);
+    let (first, last) = ((lo / step).ceil() as i64, (hi / step).floor() as i64);
+    (first..=last).map(|k| k as f64 * step).collect()
+}
+
 impl Heatmap {
     /// Renders the heatmap to `path` (`.svg` or `.png`), atomically.
     pub fn render(&self, path: &Path) -> anyhow::Result<()> {
@@ -1309,7 +1373,10 @@ impl Drawable for Heatmap {
             .margin_top(px(4))
             .x_label_area_size(px(56))
             .y_label_area_size(px(84))
-            .build_cartesian_2d(x0..x1, y0..y1)
+            .build_cartesian_2d(
+                TickedAxis::new(x0..x1, heatmap_ticks(&self.x, x0, x1)),
+                TickedAxis::new(y0..y1, heatmap_ticks(&self.y, y0, y1)),
+            )
             .map_err(err)?;
         let (x_tick, y_tick) = (
             |v: &f64| tick_label(*v, x_span),
@@ -1455,6 +1522,22 @@ mod heatmap_tests {
         let c = cells(&[0.3, 0.34, 0.38, 0.43]);
         assert!((c[2].1 - 0.405).abs() < 1e-12);
         assert!((c[0].0 - 0.28).abs() < 1e-12 && (c[3].1 - 0.455).abs() < 1e-12);
+    }
+
+    /// A coarse grid's ticks are its samples (cell centres); a dense one's are round values
+    /// inside the axis.
+    #[test]
+    fn heatmap_ticks_mark_coarse_samples_and_round_dense_axes() {
+        let spans = [131.0, 200.0, 300.0, 400.0, 472.0];
+        assert_eq!(heatmap_ticks(&spans, 96.5, 507.5), spans.to_vec());
+        // fig65's 31 speeds 0.3 … 0.6 m/s, cells ± 0.005: steps of 0.05 from 0.3 to 0.6.
+        let speeds: Vec<f64> = (0..31).map(|i| 0.3 + 0.01 * f64::from(i)).collect();
+        let ticks = heatmap_ticks(&speeds, 0.295, 0.605);
+        assert_eq!(ticks.len(), 7, "{ticks:?}");
+        for (t, want) in ticks.iter().zip([0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6]) {
+            assert!((t - want).abs() < 1e-12, "{ticks:?}");
+        }
+        assert!(ticks.iter().all(|t| (0.295..=0.605).contains(t)));
     }
 
     #[test]
