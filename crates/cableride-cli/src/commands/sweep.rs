@@ -393,6 +393,7 @@ fn plot_table(
                 }
                 panels.push(Heatmap {
                     z_limits: None,
+                    note: None,
                     title: format!("{}, {}", metric_name(metric), shaper_caption(s)),
                     x_label: key_label(&a.key),
                     y_label: key_label(&b.key),

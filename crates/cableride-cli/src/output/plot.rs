@@ -311,6 +311,24 @@ pub fn draw_title<DB: DrawingBackend>(
     Ok(area.split_vertically(used as u32).1)
 }
 
+/// Draws `note` in red centred at the top of `area`, where no line or legend can hide it;
+/// returns the area below it.
+fn draw_note<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    note: &str,
+) -> anyhow::Result<DrawingArea<DB, Shift>> {
+    let style = TextStyle::from((FAMILY, px(16)).into_font())
+        .color(&RGBColor(190, 0, 0))
+        .pos(plotters::style::text_anchor::Pos::new(
+            plotters::style::text_anchor::HPos::Center,
+            plotters::style::text_anchor::VPos::Top,
+        ));
+    let width = area.dim_in_pixel().0 as i32;
+    area.draw(&Text::new(note.to_string(), (width / 2, 0), style))
+        .map_err(drawing_error::<DB::ErrorType>)?;
+    Ok(area.split_vertically(upx(24)).1)
+}
+
 /// Maps a plotters drawing error into an `anyhow` error.
 pub fn drawing_error<E: std::error::Error + Send + Sync>(
     e: DrawingAreaErrorKind<E>,
@@ -407,17 +425,7 @@ impl Drawable for LinePlot {
         let placement = self.legend_placement_on((w / scale, h / scale));
         let mut body = draw_title(root, &self.title)?;
         if let Some(note) = &self.decor.note {
-            // In red under the title, where no line or legend can hide it.
-            let style = TextStyle::from((FAMILY, px(16)).into_font())
-                .color(&RGBColor(190, 0, 0))
-                .pos(plotters::style::text_anchor::Pos::new(
-                    plotters::style::text_anchor::HPos::Center,
-                    plotters::style::text_anchor::VPos::Top,
-                ));
-            let width = body.dim_in_pixel().0 as i32;
-            body.draw(&Text::new(note.clone(), (width / 2, 0), style))
-                .map_err(err)?;
-            body = body.split_vertically(upx(24)).1;
+            body = draw_note(&body, note)?;
         }
         // An outside legend gets a panel on the right; the chart takes the rest.
         let (chart_area, legend_area) = match placement {
@@ -1136,6 +1144,9 @@ pub struct Heatmap {
     /// The colour scale's ends (z units); `None`: the finite extent of `z`. Panels that are
     /// compared share one.
     pub z_limits: Option<(f64, f64)>,
+    /// A warning drawn in red under the title (e.g. a comparison against a model used outside
+    /// its validity), as [`Decor::note`] on a line plot.
+    pub note: Option<String>,
 }
 
 /// Line plots stacked in one figure, each panel [`SIZE`]'s width and 55 % of its height.
@@ -1344,7 +1355,10 @@ impl Drawable for Heatmap {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> anyhow::Result<()> {
         let err = drawing_error::<DB::ErrorType>;
         root.fill(&WHITE).map_err(err)?;
-        let body = draw_title(root, &self.title)?;
+        let mut body = draw_title(root, &self.title)?;
+        if let Some(note) = &self.note {
+            body = draw_note(&body, note)?;
+        }
         let width = body.dim_in_pixel().0;
         let (main, bar) = body.split_horizontally(width - upx(150));
         // The cells tile the grid (see `cells`); the axes end at the outer cells' edges.
@@ -1473,6 +1487,7 @@ mod heatmap_tests {
             .collect();
         let map = Heatmap {
             z_limits: None,
+            note: Some("a note under the title".into()),
             title: "test heatmap".into(),
             x_label: "distance (m)".into(),
             y_label: "speed (m/s)".into(),
@@ -1485,7 +1500,12 @@ mod heatmap_tests {
         let svg = dir.path().join("h.svg");
         map.render(&svg).unwrap();
         let text = std::fs::read_to_string(&svg).unwrap();
-        for label in ["distance (m)", "speed (m/s)", "residual (deg)"] {
+        for label in [
+            "distance (m)",
+            "speed (m/s)",
+            "residual (deg)",
+            "a note under the title",
+        ] {
             assert!(text.contains(label), "missing {label}");
         }
         map.render(&dir.path().join("h.png")).unwrap();

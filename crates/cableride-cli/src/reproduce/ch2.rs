@@ -182,6 +182,11 @@ fn fig23() -> anyhow::Result<Figure> {
     })
 }
 
+/// The warning on every figure that compares against the corrected beam (fig27–30, 36, 37):
+/// the Table 4 rod as a beam sags metres, far outside its small-deflection theory.
+const BEAM_OUTSIDE_VALIDITY: &str =
+    "Outside the beam model's validity: a metres-deep sag breaks its small-deflection assumption";
+
 fn fig25() -> anyhow::Result<Figure> {
     let c = case("table1", None, None, None)?;
     let published = run_model(ResponseModel::TwoSpring, &c, &numerics(50))?;
@@ -347,7 +352,7 @@ fn beam_figure(id: &str, speed: f64) -> anyhow::Result<Figure> {
         table,
         plots: vec![
             (String::new(), plot("corrected beam", &vs_beam.reference_deflection_down, "beam, corrected Fryba series (50 modes)",
-                "Outside the beam model's validity: a metres-deep sag breaks its small-deflection assumption", false)),
+                BEAM_OUTSIDE_VALIDITY, false)),
             ("-eq17".into(), plot("eq. 17 as printed", &vs_printed.reference_deflection_down, "eq. 17 as printed, N = 1 (not a deflection)",
                 "Eq. 17 as printed has units of acceleration: not a deflection", true)),
         ],
@@ -426,6 +431,7 @@ fn fig30() -> anyhow::Result<Figure> {
             String::new(),
             Plot::Heat(Heatmap {
                 z_limits: None,
+                note: Some(BEAM_OUTSIDE_VALIDITY.into()),
                 title: "fig30: RMSE/span (eq. 20), two spring-mass vs corrected beam".into(),
                 x_label: "span (m)".into(),
                 y_label: "speed (m/s)".into(),
@@ -587,6 +593,7 @@ fn rmse_surface(id: &str, speed: f64) -> anyhow::Result<Figure> {
             String::new(),
             Plot::Heat(Heatmap {
                 z_limits: None,
+                note: Some(BEAM_OUTSIDE_VALIDITY.into()),
                 title: format!("{id}: RMSE two spring-mass vs corrected beam, {speed} m/s"),
                 x_label: "span (m)".into(),
                 y_label: "distance ridden to the clamp (m)".into(),

@@ -643,6 +643,7 @@ fn fig65() -> anyhow::Result<Figure> {
         .with_f64("residual_amplitude_zv_deg", "deg", cz);
     let heat = |z, name: &str| Heatmap {
         z_limits: None,
+        note: None,
         title: format!("fig65: {name} residual semi-amplitude"),
         x_label: "move distance (m)".into(),
         y_label: "v_max (m/s)".into(),
