@@ -284,10 +284,10 @@ fn validity_note(curves: &[(ResponseModel, &[f64])], span_m: f64) -> Option<Stri
         .fold(0.0f64, |m, d| m.max(d.abs()));
     (beam_max > BEAM_SMALL_DEFLECTION_FRACTION * span_m).then(|| {
         format!(
-            "Outside the beam model's validity: it deflects {} m, {} % of the span \
+            "Outside the beam model's validity: it deflects {} m, {:.0} % of the span \
              (small-deflection theory: ≤ {} %)",
             human_number(beam_max),
-            format!("{:.0}", 100.0 * beam_max / span_m),
+            100.0 * beam_max / span_m,
             100.0 * BEAM_SMALL_DEFLECTION_FRACTION
         )
     })
