@@ -257,44 +257,79 @@ fn antialiased_png(plot: &impl Drawable, size: (u32, u32)) -> anyhow::Result<Vec
     Ok(png)
 }
 
-/// Draws `title` centred at the top of `area`, shrinking the font (24 px down to 16 px) and
-/// breaking it into two lines at a space if it does not fit the width; returns the area
-/// below it.
-pub fn draw_title<DB: DrawingBackend>(
+/// Font sizes, px, a centred text tries: one line from `one_line.0` down to `one_line.1` in
+/// steps of 2, then two lines (broken at the space nearest the middle) from `two_lines.0`
+/// down to `two_lines.1`.
+#[derive(Debug, Clone, Copy)]
+struct TextSizes {
+    one_line: (i32, i32),
+    two_lines: (i32, i32),
+}
+
+/// Titles: 24 px down to 16 px on one line, 20 px down to 14 px on two.
+const TITLE_SIZES: TextSizes = TextSizes {
+    one_line: (24, 16),
+    two_lines: (20, 14),
+};
+
+/// Notes under a title (a validity warning): 16 px down to 12 px on one line, 14 px down to
+/// 10 px on two.
+const NOTE_SIZES: TextSizes = TextSizes {
+    one_line: (16, 12),
+    two_lines: (14, 10),
+};
+
+/// The lines and font size (px of the final image) at which `text` fits `area`'s width less
+/// 24 px, trying `sizes` in order; the smallest two-line size when nothing fits.
+fn text_layout<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
-    title: &str,
-) -> anyhow::Result<DrawingArea<DB, Shift>> {
-    let err = drawing_error::<DB::ErrorType>;
-    let width = area.dim_in_pixel().0;
-    let room = width.saturating_sub(upx(24));
-    let fits = |text: &str, size: i32| {
-        area.estimate_text_size(text, &TextStyle::from((FAMILY, px(size)).into_font()))
+    text: &str,
+    sizes: TextSizes,
+) -> (Vec<String>, i32) {
+    let room = area.dim_in_pixel().0.saturating_sub(upx(24));
+    let fits = |line: &str, size: i32| {
+        area.estimate_text_size(line, &TextStyle::from((FAMILY, px(size)).into_font()))
             .is_ok_and(|(w, _)| w <= room)
     };
-    let mut lines = vec![title.to_string()];
-    let mut size = 24;
-    while size > 16 && !fits(title, size) {
+    let mut size = sizes.one_line.0;
+    while size > sizes.one_line.1 && !fits(text, size) {
         size -= 2;
     }
-    if !fits(title, size) {
-        // Two lines, broken at the space nearest the middle.
-        let middle = title.len() / 2;
-        if let Some(at) = title
-            .char_indices()
-            .filter(|(_, c)| *c == ' ')
-            .map(|(i, _)| i)
-            .min_by_key(|i| i.abs_diff(middle))
-        {
-            lines = vec![title[..at].to_string(), title[at + 1..].to_string()];
-        }
-        size = 20;
-        while size > 14 && !lines.iter().all(|l| fits(l, size)) {
-            size -= 2;
-        }
+    if fits(text, size) {
+        return (vec![text.to_string()], size);
     }
+    // Two lines, broken at the space nearest the middle.
+    let middle = text.len() / 2;
+    let lines = text
+        .char_indices()
+        .filter(|(_, c)| *c == ' ')
+        .map(|(i, _)| i)
+        .min_by_key(|i| i.abs_diff(middle))
+        .map_or_else(
+            || vec![text.to_string()],
+            |at| vec![text[..at].to_string(), text[at + 1..].to_string()],
+        );
+    let mut size = sizes.two_lines.0;
+    while size > sizes.two_lines.1 && !lines.iter().all(|l| fits(l, size)) {
+        size -= 2;
+    }
+    (lines, size)
+}
+
+/// Draws `text` centred at the top of `area` in `colour`, laid out by [`text_layout`], `top`
+/// px below the area's top; returns the area below it (`gap` px further down).
+fn draw_centred<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    text: &str,
+    sizes: TextSizes,
+    colour: RGBColor,
+    (top, gap): (i32, i32),
+) -> anyhow::Result<DrawingArea<DB, Shift>> {
+    let (lines, size) = text_layout(area, text, sizes);
+    let width = area.dim_in_pixel().0 as i32;
     let line_h = px(size) * 5 / 4;
     let style = TextStyle::from((FAMILY, px(size)).into_font())
-        .color(&BLACK)
+        .color(&colour)
         .pos(plotters::style::text_anchor::Pos::new(
             plotters::style::text_anchor::HPos::Center,
             plotters::style::text_anchor::VPos::Top,
@@ -302,31 +337,32 @@ pub fn draw_title<DB: DrawingBackend>(
     for (i, line) in lines.iter().enumerate() {
         area.draw(&Text::new(
             line.clone(),
-            (width as i32 / 2, px(10) + line_h * i as i32),
+            (width / 2, px(top) + line_h * i as i32),
             style.clone(),
         ))
-        .map_err(err)?;
+        .map_err(drawing_error::<DB::ErrorType>)?;
     }
-    let used = px(10) + line_h * lines.len() as i32 + px(4);
+    let used = px(top) + line_h * lines.len() as i32 + px(gap);
     Ok(area.split_vertically(used as u32).1)
 }
 
-/// Draws `note` in red centred at the top of `area`, where no line or legend can hide it;
-/// returns the area below it.
+/// Draws `title` centred at the top of `area`, shrinking the font (24 px down to 16 px) and
+/// breaking it into two lines at a space if it does not fit the width; returns the area
+/// below it.
+pub fn draw_title<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    title: &str,
+) -> anyhow::Result<DrawingArea<DB, Shift>> {
+    draw_centred(area, title, TITLE_SIZES, BLACK, (10, 4))
+}
+
+/// Draws `note` in red centred at the top of `area`, where no line or legend can hide it,
+/// shrunk or broken in two like a title to fit the width; returns the area below it.
 fn draw_note<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     note: &str,
 ) -> anyhow::Result<DrawingArea<DB, Shift>> {
-    let style = TextStyle::from((FAMILY, px(16)).into_font())
-        .color(&RGBColor(190, 0, 0))
-        .pos(plotters::style::text_anchor::Pos::new(
-            plotters::style::text_anchor::HPos::Center,
-            plotters::style::text_anchor::VPos::Top,
-        ));
-    let width = area.dim_in_pixel().0 as i32;
-    area.draw(&Text::new(note.to_string(), (width / 2, 0), style))
-        .map_err(drawing_error::<DB::ErrorType>)?;
-    Ok(area.split_vertically(upx(24)).1)
+    draw_centred(area, note, NOTE_SIZES, RGBColor(190, 0, 0), (0, 4))
 }
 
 /// Maps a plotters drawing error into an `anyhow` error.
@@ -1093,6 +1129,64 @@ mod tests {
             three.legend_placement_on((1000, 352)),
             LegendPlacement::Outside
         );
+    }
+
+    /// No clipped titles or notes (issue 14: fig22, the `cable static` and `cable study`
+    /// plots): every line of a laid-out title or note is narrower than the figure less its
+    /// margins, on a full figure, a stacked panel's width and a narrow one, for texts as long
+    /// as the longest the tool writes and longer; the PNG's 3× canvas lays out the same.
+    #[test]
+    fn titles_and_notes_fit_the_figure_width() {
+        register_font();
+        let long_study = "aster570: crossing at 0.43 m/s, span 137.1 m (lumped mass: 200 \
+                          segments), two spring-mass as published and corrected against it";
+        let too_long_for_one_line = "Two spring-mass as published and corrected against the \
+             lumped-mass reference cable at 0.3, 0.38 and 0.43 m/s on the Table 1 rod, the \
+             Aster 570 and the Drake conductors";
+        let texts = [
+            "fig22: two spring-mass frequency ω(x)/2π, Table 1 (137 m, 2.5 m sag)",
+            "Static deflection under 90 kg moving along the span (137 m, sag 2.5 m)",
+            "fig29: Two spring-mass vs beam, Table 4 (131 m), 0.43 m/s — corrected beam",
+            "Outside the beam model's validity: it deflects 50.26 m, 38 % of the span \
+             (small-deflection theory: ≤ 2 %)",
+            long_study,
+        ];
+        let layout = |size: (u32, u32), scale: u32, text: &str, sizes: TextSizes| {
+            let mut svg = String::new();
+            let root = SVGBackend::with_string(&mut svg, (size.0 * scale, size.1 * scale))
+                .into_drawing_area();
+            SCALE.with(|s| s.set(scale));
+            let _guard = ScaleGuard;
+            let (lines, font) = text_layout(&root, text, sizes);
+            let widths: Vec<u32> = lines
+                .iter()
+                .map(|l| {
+                    root.estimate_text_size(l, &TextStyle::from((FAMILY, px(font)).into_font()))
+                        .unwrap()
+                        .0
+                })
+                .collect();
+            (lines, font, widths)
+        };
+        for size in [(1000, 640), (1000, 352), (700, 400)] {
+            for text in texts {
+                for sizes in [TITLE_SIZES, NOTE_SIZES] {
+                    let (lines, font, widths) = layout(size, 1, text, sizes);
+                    assert!(lines.len() <= 2 && font >= sizes.two_lines.1, "{text}");
+                    for (line, w) in lines.iter().zip(&widths) {
+                        assert!(w + 24 <= size.0, "{w} px of {}: {line:?}", size.0);
+                    }
+                    // The same lines and font size on the 3× canvas a PNG is drawn on.
+                    let (big_lines, big_font, _) = layout(size, SUPERSAMPLE, text, sizes);
+                    assert_eq!((big_lines, big_font), (lines, font), "{text} at 3×");
+                }
+            }
+        }
+        // A 170-character title does not fit a 1000 px figure on one line at 16 px: it is
+        // broken in two, each line within the width.
+        let (lines, _, widths) = layout((1000, 640), 1, too_long_for_one_line, TITLE_SIZES);
+        assert_eq!(lines.len(), 2);
+        assert!(widths.iter().all(|w| w + 24 <= 1000), "{widths:?}");
     }
 
     #[test]
