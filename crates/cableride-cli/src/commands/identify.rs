@@ -949,7 +949,11 @@ fn plot_fit(r: &Identified, args: &Args, path: &Path) -> anyhow::Result<()> {
     let id = &r.id;
     let residual: Vec<f64> = id.data.iter().zip(&id.fitted).map(|(d, f)| d - f).collect();
     LinePlot {
-        decor: crate::output::plot::Decor::default(),
+        // The record as a light band, so the fit drawn over it leaves it visible.
+        decor: crate::output::plot::Decor {
+            measured: vec![0],
+            ..crate::output::plot::Decor::default()
+        },
         title: format!(
             "{}: f = {:.4} Hz, ζ = {:.4} (data, fit, residual)",
             r.file

@@ -72,6 +72,13 @@ pub fn shaper_colour(label: &str) -> Option<RGBColor> {
     Some(PALETTE[index])
 }
 
+/// `c` at `opacity` over white, as an opaque colour (overlapping segments of one wide line
+/// then do not darken where they meet).
+fn blend_on_white(c: RGBColor, opacity: f64) -> RGBColor {
+    let mix = |v: u8| (255.0 - opacity * (255.0 - f64::from(v))).round() as u8;
+    RGBColor(mix(c.0), mix(c.1), mix(c.2))
+}
+
 /// CSS form `#rrggbb` of a colour (for the HTML/SVG animation).
 pub fn css_colour(c: RGBColor) -> String {
     format!("#{:02x}{:02x}{:02x}", c.0, c.1, c.2)
@@ -122,6 +129,9 @@ pub struct Decor {
     pub x_lines: Vec<(f64, String)>,
     /// A warning drawn in red inside the plot (e.g. a model used outside its validity).
     pub note: Option<String>,
+    /// Indices of series that are measurements, drawn as a wide light band so that a fit
+    /// drawn over them (a normal line) leaves them visible on either side.
+    pub measured: Vec<usize>,
 }
 
 /// The output format, chosen by the file extension.
@@ -558,8 +568,14 @@ impl Drawable for LinePlot {
         }
         let colours = self.colours();
         for (k, s) in self.series.iter().enumerate() {
-            let color = colours[k];
-            let style = ShapeStyle::from(&color).stroke_width(upx(2));
+            let measured = self.decor.measured.contains(&k);
+            // A measured series: 6 px wide at 45 % opacity, its legend sample too.
+            let color = if measured {
+                blend_on_white(colours[k], 0.45)
+            } else {
+                colours[k]
+            };
+            let style = ShapeStyle::from(&color).stroke_width(upx(if measured { 6 } else { 2 }));
             let ys: Vec<f64> = s.y.iter().map(|&y| self.shown_y(y)).collect();
             let mut first = true;
             let marker = self.decor.markers.then_some(k % 4);
@@ -618,7 +634,11 @@ impl Drawable for LinePlot {
                     .enumerate()
                     .filter(|(_, s)| !s.label.is_empty());
                 for (row, (k, s)) in labelled.enumerate() {
-                    let color = colours[k];
+                    let color = if self.decor.measured.contains(&k) {
+                        blend_on_white(colours[k], 0.45)
+                    } else {
+                        colours[k]
+                    };
                     let y = px(24 + 22 * row as i32);
                     panel
                         .draw(&PathElement::new(
@@ -1187,6 +1207,36 @@ mod tests {
         let (lines, _, widths) = layout((1000, 640), 1, too_long_for_one_line, TITLE_SIZES);
         assert_eq!(lines.len(), 2);
         assert!(widths.iter().all(|w| w + 24 <= 1000), "{widths:?}");
+    }
+
+    /// A measured series (identify's record under its fit) is drawn as a wide light band, so
+    /// the fit over it leaves it visible; the other series keep the normal line.
+    #[test]
+    fn measured_series_are_wide_light_bands() {
+        let mut plot = sample();
+        plot.decor.measured = vec![0];
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("fit.svg");
+        plot.render(&path).unwrap();
+        let svg = std::fs::read_to_string(&path).unwrap();
+        // Tableau blue (31, 119, 180) at 45 % over white: 255 − 0.45 (255 − v).
+        let band = blend_on_white(PALETTE[0], 0.45);
+        assert_eq!(band, RGBColor(154, 194, 221));
+        let stroke = |colour: RGBColor, width: u32| {
+            format!(
+                "stroke=\"#{:02X}{:02X}{:02X}\" stroke-width=\"{width}\"",
+                colour.0, colour.1, colour.2
+            )
+        };
+        assert!(svg.contains(&stroke(band, 6)), "no light band");
+        assert!(
+            svg.contains(&stroke(PALETTE[1], 2)),
+            "the second series is a normal line"
+        );
+        assert!(
+            !svg.contains(&stroke(PALETTE[0], 2)),
+            "the measured series drawn as a line"
+        );
     }
 
     #[test]
