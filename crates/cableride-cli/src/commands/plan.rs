@@ -520,7 +520,8 @@ fn plots(plan: &ScenarioPlan, band: &dyn BandMap, plant: LinearRocking) -> PlanP
                 crate::output::human_number(tolerance_deg)
             ),
             x_label: "frequency at the start of the move (Hz)".into(),
-            y_label: "residual (deg)".into(),
+            // The linearised model's semi-amplitude after the stop (plan::residual_over_band).
+            y_label: "residual semi-amplitude, linear model (deg)".into(),
             series: residuals,
         },
     }
