@@ -103,7 +103,7 @@ fn out_writes_the_command_csv_and_plot_draws() {
     assert!(last[1].abs() < 1e-12 && last[2].abs() < 1e-9, "{last:?}");
     assert!((last[3] - 3.0).abs() < 1e-9, "{last:?}");
     let svg = std::fs::read_to_string(&plot).unwrap();
-    assert!(svg.contains("Residual over the band") && svg.contains("optimum"));
+    assert!(svg.contains("residual over the band") && svg.contains("optimum"));
 }
 
 #[test]

@@ -516,12 +516,12 @@ fn plots(plan: &ScenarioPlan, band: &dyn BandMap, plant: LinearRocking) -> PlanP
                 ..crate::output::plot::Decor::default()
             },
             title: format!(
-                "Residual over the band (tolerance {}°)",
+                "Linear-model residual over the band (tolerance {}°)",
                 crate::output::human_number(tolerance_deg)
             ),
             x_label: "frequency at the start of the move (Hz)".into(),
             // The linearised model's semi-amplitude after the stop (plan::residual_over_band).
-            y_label: "residual semi-amplitude, linear model (deg)".into(),
+            y_label: "semi-amplitude (deg)".into(),
             series: residuals,
         },
     }

@@ -375,6 +375,20 @@ fn draw_note<DB: DrawingBackend>(
     draw_centred(area, note, NOTE_SIZES, RGBColor(190, 0, 0), (0, 4))
 }
 
+/// Font size (px of the final image, 18 down to 12) at which the vertical `y_label`, centred
+/// on the plot, fits the height of the chart's `area` (less 8 px): a label too long for a
+/// short panel is shrunk rather than cut at the panel's edges.
+fn axis_desc_size<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, y_label: &str) -> i32 {
+    let room = area.dim_in_pixel().1.saturating_sub(upx(8));
+    (12..=18)
+        .rev()
+        .find(|&size| {
+            area.estimate_text_size(y_label, &TextStyle::from((FAMILY, px(size)).into_font()))
+                .is_ok_and(|(w, _)| w <= room)
+        })
+        .unwrap_or(12)
+}
+
 /// Maps a plotters drawing error into an `anyhow` error.
 pub fn drawing_error<E: std::error::Error + Send + Sync>(
     e: DrawingAreaErrorKind<E>,
@@ -482,6 +496,7 @@ impl Drawable for LinePlot {
             }
             LegendPlacement::Inside(_) => (body.clone(), None),
         };
+        let desc_size = axis_desc_size(&chart_area, &self.y_label);
         let mut chart = ChartBuilder::on(&chart_area)
             .margin(px(16))
             .margin_top(px(4))
@@ -504,7 +519,7 @@ impl Drawable for LinePlot {
             .x_label_formatter(&x_tick)
             .y_label_formatter(&y_tick)
             .label_style((FAMILY, px(15)))
-            .axis_desc_style((FAMILY, px(18)))
+            .axis_desc_style((FAMILY, px(desc_size)))
             .light_line_style(RGBColor(238, 238, 238).stroke_width(upx(1)))
             .bold_line_style(RGBColor(220, 220, 220).stroke_width(upx(1)))
             .axis_style(RGBColor(60, 60, 60).stroke_width(upx(1)));
@@ -1239,6 +1254,26 @@ mod tests {
         );
     }
 
+    /// A y label too long for a short panel is shrunk to fit the panel's height; one that
+    /// fits keeps 18 px.
+    #[test]
+    fn long_y_labels_shrink_to_the_panel_height() {
+        register_font();
+        let label = "deflection under the load, down (m)";
+        let mut svg = String::new();
+        let full = SVGBackend::with_string(&mut svg, (1000, 640)).into_drawing_area();
+        assert_eq!(axis_desc_size(&full, label), 18);
+        // A 240 px chart area (a short stacked panel less its title).
+        let mut svg = String::new();
+        let panel = SVGBackend::with_string(&mut svg, (1000, 240)).into_drawing_area();
+        let size = axis_desc_size(&panel, label);
+        assert!((12..18).contains(&size), "{size}");
+        let (w, _) = panel
+            .estimate_text_size(label, &TextStyle::from((FAMILY, size).into_font()))
+            .unwrap();
+        assert!(w + 8 <= 240, "{w} px on a 240 px panel");
+    }
+
     #[test]
     fn tick_labels_are_short() {
         for (v, want) in [
@@ -1505,6 +1540,7 @@ impl Drawable for Heatmap {
         }
         let width = body.dim_in_pixel().0;
         let (main, bar) = body.split_horizontally(width - upx(150));
+        let desc_size = axis_desc_size(&main, &self.y_label);
         // The cells tile the grid (see `cells`); the axes end at the outer cells' edges.
         let xc = cells(&self.x);
         let yc = cells(&self.y);
@@ -1549,7 +1585,7 @@ impl Drawable for Heatmap {
             .x_label_formatter(&x_tick)
             .y_label_formatter(&y_tick)
             .label_style((FAMILY, px(15)))
-            .axis_desc_style((FAMILY, px(18)))
+            .axis_desc_style((FAMILY, px(desc_size)))
             .draw()
             .map_err(err)?;
         let cells = self.z.iter().enumerate().flat_map(|(j, row)| {
