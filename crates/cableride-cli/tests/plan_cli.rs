@@ -130,7 +130,7 @@ fn out_writes_the_command_and_moves_csv_and_plot_draws() {
     }
     assert_eq!(count, 1 + v["candidates"].as_array().unwrap().len());
     let svg = std::fs::read_to_string(&plot).unwrap();
-    assert!(svg.contains("Residual over the band") && svg.contains("optimum"));
+    assert!(svg.contains("residual over the band") && svg.contains("optimum"));
 }
 
 #[test]

@@ -65,9 +65,18 @@ pub fn shaper_colour(label: &str) -> Option<RGBColor> {
         // Beyond Tableau-10: SI and custom impulse sets in black and dark olive.
         "si" => return Some(RGBColor(0, 0, 0)),
         "custom" => return Some(RGBColor(110, 110, 0)),
+        // The planner's optimum (`plan --plot`), beside the shapers it beats.
+        "optimum" => return Some(RGBColor(170, 0, 120)),
         _ => return None,
     };
     Some(PALETTE[index])
+}
+
+/// `c` at `opacity` over white, as an opaque colour (overlapping segments of one wide line
+/// then do not darken where they meet).
+fn blend_on_white(c: RGBColor, opacity: f64) -> RGBColor {
+    let mix = |v: u8| (255.0 - opacity * (255.0 - f64::from(v))).round() as u8;
+    RGBColor(mix(c.0), mix(c.1), mix(c.2))
 }
 
 /// CSS form `#rrggbb` of a colour (for the HTML/SVG animation).
@@ -120,6 +129,9 @@ pub struct Decor {
     pub x_lines: Vec<(f64, String)>,
     /// A warning drawn in red inside the plot (e.g. a model used outside its validity).
     pub note: Option<String>,
+    /// Indices of series that are measurements, drawn as a wide light band so that a fit
+    /// drawn over them (a normal line) leaves them visible on either side.
+    pub measured: Vec<usize>,
 }
 
 /// The output format, chosen by the file extension.
@@ -255,44 +267,79 @@ fn antialiased_png(plot: &impl Drawable, size: (u32, u32)) -> anyhow::Result<Vec
     Ok(png)
 }
 
-/// Draws `title` centred at the top of `area`, shrinking the font (24 px down to 16 px) and
-/// breaking it into two lines at a space if it does not fit the width; returns the area
-/// below it.
-pub fn draw_title<DB: DrawingBackend>(
+/// Font sizes, px, a centred text tries: one line from `one_line.0` down to `one_line.1` in
+/// steps of 2, then two lines (broken at the space nearest the middle) from `two_lines.0`
+/// down to `two_lines.1`.
+#[derive(Debug, Clone, Copy)]
+struct TextSizes {
+    one_line: (i32, i32),
+    two_lines: (i32, i32),
+}
+
+/// Titles: 24 px down to 16 px on one line, 20 px down to 14 px on two.
+const TITLE_SIZES: TextSizes = TextSizes {
+    one_line: (24, 16),
+    two_lines: (20, 14),
+};
+
+/// Notes under a title (a validity warning): 16 px down to 12 px on one line, 14 px down to
+/// 10 px on two.
+const NOTE_SIZES: TextSizes = TextSizes {
+    one_line: (16, 12),
+    two_lines: (14, 10),
+};
+
+/// The lines and font size (px of the final image) at which `text` fits `area`'s width less
+/// 24 px, trying `sizes` in order; the smallest two-line size when nothing fits.
+fn text_layout<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
-    title: &str,
-) -> anyhow::Result<DrawingArea<DB, Shift>> {
-    let err = drawing_error::<DB::ErrorType>;
-    let width = area.dim_in_pixel().0;
-    let room = width.saturating_sub(upx(24));
-    let fits = |text: &str, size: i32| {
-        area.estimate_text_size(text, &TextStyle::from((FAMILY, px(size)).into_font()))
+    text: &str,
+    sizes: TextSizes,
+) -> (Vec<String>, i32) {
+    let room = area.dim_in_pixel().0.saturating_sub(upx(24));
+    let fits = |line: &str, size: i32| {
+        area.estimate_text_size(line, &TextStyle::from((FAMILY, px(size)).into_font()))
             .is_ok_and(|(w, _)| w <= room)
     };
-    let mut lines = vec![title.to_string()];
-    let mut size = 24;
-    while size > 16 && !fits(title, size) {
+    let mut size = sizes.one_line.0;
+    while size > sizes.one_line.1 && !fits(text, size) {
         size -= 2;
     }
-    if !fits(title, size) {
-        // Two lines, broken at the space nearest the middle.
-        let middle = title.len() / 2;
-        if let Some(at) = title
-            .char_indices()
-            .filter(|(_, c)| *c == ' ')
-            .map(|(i, _)| i)
-            .min_by_key(|i| i.abs_diff(middle))
-        {
-            lines = vec![title[..at].to_string(), title[at + 1..].to_string()];
-        }
-        size = 20;
-        while size > 14 && !lines.iter().all(|l| fits(l, size)) {
-            size -= 2;
-        }
+    if fits(text, size) {
+        return (vec![text.to_string()], size);
     }
+    // Two lines, broken at the space nearest the middle.
+    let middle = text.len() / 2;
+    let lines = text
+        .char_indices()
+        .filter(|(_, c)| *c == ' ')
+        .map(|(i, _)| i)
+        .min_by_key(|i| i.abs_diff(middle))
+        .map_or_else(
+            || vec![text.to_string()],
+            |at| vec![text[..at].to_string(), text[at + 1..].to_string()],
+        );
+    let mut size = sizes.two_lines.0;
+    while size > sizes.two_lines.1 && !lines.iter().all(|l| fits(l, size)) {
+        size -= 2;
+    }
+    (lines, size)
+}
+
+/// Draws `text` centred at the top of `area` in `colour`, laid out by [`text_layout`], `top`
+/// px below the area's top; returns the area below it (`gap` px further down).
+fn draw_centred<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    text: &str,
+    sizes: TextSizes,
+    colour: RGBColor,
+    (top, gap): (i32, i32),
+) -> anyhow::Result<DrawingArea<DB, Shift>> {
+    let (lines, size) = text_layout(area, text, sizes);
+    let width = area.dim_in_pixel().0 as i32;
     let line_h = px(size) * 5 / 4;
     let style = TextStyle::from((FAMILY, px(size)).into_font())
-        .color(&BLACK)
+        .color(&colour)
         .pos(plotters::style::text_anchor::Pos::new(
             plotters::style::text_anchor::HPos::Center,
             plotters::style::text_anchor::VPos::Top,
@@ -300,13 +347,46 @@ pub fn draw_title<DB: DrawingBackend>(
     for (i, line) in lines.iter().enumerate() {
         area.draw(&Text::new(
             line.clone(),
-            (width as i32 / 2, px(10) + line_h * i as i32),
+            (width / 2, px(top) + line_h * i as i32),
             style.clone(),
         ))
-        .map_err(err)?;
+        .map_err(drawing_error::<DB::ErrorType>)?;
     }
-    let used = px(10) + line_h * lines.len() as i32 + px(4);
+    let used = px(top) + line_h * lines.len() as i32 + px(gap);
     Ok(area.split_vertically(used as u32).1)
+}
+
+/// Draws `title` centred at the top of `area`, shrinking the font (24 px down to 16 px) and
+/// breaking it into two lines at a space if it does not fit the width; returns the area
+/// below it.
+pub fn draw_title<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    title: &str,
+) -> anyhow::Result<DrawingArea<DB, Shift>> {
+    draw_centred(area, title, TITLE_SIZES, BLACK, (10, 4))
+}
+
+/// Draws `note` in red centred at the top of `area`, where no line or legend can hide it,
+/// shrunk or broken in two like a title to fit the width; returns the area below it.
+fn draw_note<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    note: &str,
+) -> anyhow::Result<DrawingArea<DB, Shift>> {
+    draw_centred(area, note, NOTE_SIZES, RGBColor(190, 0, 0), (0, 4))
+}
+
+/// Font size (px of the final image, 18 down to 12) at which the vertical `y_label`, centred
+/// on the plot, fits the height of the chart's `area` (less 8 px): a label too long for a
+/// short panel is shrunk rather than cut at the panel's edges.
+fn axis_desc_size<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, y_label: &str) -> i32 {
+    let room = area.dim_in_pixel().1.saturating_sub(upx(8));
+    (12..=18)
+        .rev()
+        .find(|&size| {
+            area.estimate_text_size(y_label, &TextStyle::from((FAMILY, px(size)).into_font()))
+                .is_ok_and(|(w, _)| w <= room)
+        })
+        .unwrap_or(12)
 }
 
 /// Maps a plotters drawing error into an `anyhow` error.
@@ -400,20 +480,12 @@ impl Drawable for LinePlot {
         root.fill(&WHITE).map_err(err)?;
         let (x_range, y_range) = self.ranges();
         let (x_span, y_span) = (x_range.end - x_range.start, y_range.end - y_range.start);
-        let placement = self.legend_placement();
+        let scale = SCALE.with(std::cell::Cell::get).max(1);
+        let (w, h) = root.dim_in_pixel();
+        let placement = self.legend_placement_on((w / scale, h / scale));
         let mut body = draw_title(root, &self.title)?;
         if let Some(note) = &self.decor.note {
-            // In red under the title, where no line or legend can hide it.
-            let style = TextStyle::from((FAMILY, px(16)).into_font())
-                .color(&RGBColor(190, 0, 0))
-                .pos(plotters::style::text_anchor::Pos::new(
-                    plotters::style::text_anchor::HPos::Center,
-                    plotters::style::text_anchor::VPos::Top,
-                ));
-            let width = body.dim_in_pixel().0 as i32;
-            body.draw(&Text::new(note.clone(), (width / 2, 0), style))
-                .map_err(err)?;
-            body = body.split_vertically(upx(24)).1;
+            body = draw_note(&body, note)?;
         }
         // An outside legend gets a panel on the right; the chart takes the rest.
         let (chart_area, legend_area) = match placement {
@@ -424,6 +496,7 @@ impl Drawable for LinePlot {
             }
             LegendPlacement::Inside(_) => (body.clone(), None),
         };
+        let desc_size = axis_desc_size(&chart_area, &self.y_label);
         let mut chart = ChartBuilder::on(&chart_area)
             .margin(px(16))
             .margin_top(px(4))
@@ -446,7 +519,7 @@ impl Drawable for LinePlot {
             .x_label_formatter(&x_tick)
             .y_label_formatter(&y_tick)
             .label_style((FAMILY, px(15)))
-            .axis_desc_style((FAMILY, px(18)))
+            .axis_desc_style((FAMILY, px(desc_size)))
             .light_line_style(RGBColor(238, 238, 238).stroke_width(upx(1)))
             .bold_line_style(RGBColor(220, 220, 220).stroke_width(upx(1)))
             .axis_style(RGBColor(60, 60, 60).stroke_width(upx(1)));
@@ -510,8 +583,14 @@ impl Drawable for LinePlot {
         }
         let colours = self.colours();
         for (k, s) in self.series.iter().enumerate() {
-            let color = colours[k];
-            let style = ShapeStyle::from(&color).stroke_width(upx(2));
+            let measured = self.decor.measured.contains(&k);
+            // A measured series: 6 px wide at 45 % opacity, its legend sample too.
+            let color = if measured {
+                blend_on_white(colours[k], 0.45)
+            } else {
+                colours[k]
+            };
+            let style = ShapeStyle::from(&color).stroke_width(upx(if measured { 6 } else { 2 }));
             let ys: Vec<f64> = s.y.iter().map(|&y| self.shown_y(y)).collect();
             let mut first = true;
             let marker = self.decor.markers.then_some(k % 4);
@@ -570,7 +649,11 @@ impl Drawable for LinePlot {
                     .enumerate()
                     .filter(|(_, s)| !s.label.is_empty());
                 for (row, (k, s)) in labelled.enumerate() {
-                    let color = colours[k];
+                    let color = if self.decor.measured.contains(&k) {
+                        blend_on_white(colours[k], 0.45)
+                    } else {
+                        colours[k]
+                    };
                     let y = px(24 + 22 * row as i32);
                     panel
                         .draw(&PathElement::new(
@@ -734,11 +817,27 @@ impl LinePlot {
         ((longest as f64 * 8.5 + 56.0) as u32).clamp(120, 360)
     }
 
-    /// The corner whose legend-sized box covers the least of the drawn lines (each segment
-    /// sampled at up to 32 points in axis-fraction coordinates; ties go to the earlier corner in
-    /// [`Corner`]'s order), or [`LegendPlacement::Outside`] when even that corner would hide
-    /// more than 0.2 % of the samples.
+    /// [`Self::legend_placement_on`] a figure of [`SIZE`].
     pub fn legend_placement(&self) -> LegendPlacement {
+        self.legend_placement_on(SIZE)
+    }
+
+    /// The plotting area, px, of this plot drawn on a figure (or panel) of `figure` px: the
+    /// figure less the axis-label areas, margins, title and note.
+    fn plotting_area_px(&self, figure: (u32, u32)) -> (f64, f64) {
+        let note = if self.decor.note.is_some() { 24.0 } else { 0.0 };
+        (
+            (f64::from(figure.0) - 84.0 - 32.0).max(100.0),
+            (f64::from(figure.1) - 44.0 - note - 56.0 - 20.0).max(60.0),
+        )
+    }
+
+    /// The corner whose legend-sized box covers the least of the drawn lines and reference
+    /// lines (each segment sampled at up to 32 points in axis-fraction coordinates; ties go to
+    /// the earlier corner in [`Corner`]'s order), or [`LegendPlacement::Outside`] when even
+    /// that corner would hide more than 0.2 % of the samples. `figure` is the size, px, of the
+    /// figure or panel the plot is drawn on: the legend's share of a short panel is larger.
+    pub fn legend_placement_on(&self, figure: (u32, u32)) -> LegendPlacement {
         let (xr, yr) = self.ranges();
         let labelled = self.legend_labels().count();
         if labelled == 0 {
@@ -746,9 +845,10 @@ impl LinePlot {
             return LegendPlacement::Inside(Corner::UpperRight);
         }
         // Legend box in axis fractions: its width (see legend_width_px) and 22 px per entry
-        // plus padding, on a plotting area of about 880 × 520 px.
-        let w = (f64::from(self.legend_width_px()) / 880.0).min(1.0);
-        let h = ((labelled as f64 * 22.0 + 16.0) / 520.0).min(1.0);
+        // plus padding, on the plotting area.
+        let (area_w, area_h) = self.plotting_area_px(figure);
+        let w = (f64::from(self.legend_width_px()) / area_w).min(1.0);
+        let h = ((labelled as f64 * 22.0 + 16.0) / area_h).min(1.0);
         let corners = [
             (Corner::UpperRight, 1.0 - w, 1.0, 1.0 - h, 1.0),
             (Corner::UpperLeft, 0.0, w, 1.0 - h, 1.0),
@@ -759,27 +859,50 @@ impl LinePlot {
         let mut total = 0usize;
         let fx = |x: f64| (x - xr.start) / (xr.end - xr.start);
         let fy = |y: f64| (y - yr.start) / (yr.end - yr.start);
-        for s in &self.series {
-            let ys: Vec<f64> = s.y.iter().map(|&y| self.shown_y(y)).collect();
-            for run in finite_runs(&s.x, &ys) {
-                // Up to 32 samples per segment on short runs, fewer on long ones (≥ 1).
+        // The reference lines (V_tol, a design frequency) are data a legend must not hide.
+        let reference_lines = self
+            .decor
+            .y_lines
+            .iter()
+            .map(|&(y, _)| vec![(xr.start, self.shown_y(y)), (xr.end, self.shown_y(y))])
+            .chain(
+                self.decor
+                    .x_lines
+                    .iter()
+                    .map(|&(x, _)| vec![(x, yr.start), (x, yr.end)]),
+            )
+            .filter(|line| line.iter().all(|p| p.0.is_finite() && p.1.is_finite()))
+            // A straight line across the plot weighs as much as a long curve: 2048 samples.
+            .map(|line| (line, 2048));
+        let lines = self
+            .series
+            .iter()
+            .flat_map(|s| {
+                let ys: Vec<f64> = s.y.iter().map(|&y| self.shown_y(y)).collect();
+                finite_runs(&s.x, &ys)
+            })
+            // Up to 32 samples per segment on short runs, fewer on long ones (≥ 1).
+            .map(|run| {
                 let per = (2048 / run.len()).clamp(1, 32);
-                let samples = run.windows(2).flat_map(move |p| {
-                    (0..per).map(move |k| {
-                        let t = k as f64 / per as f64;
-                        (
-                            p[0].0 + t * (p[1].0 - p[0].0),
-                            p[0].1 + t * (p[1].1 - p[0].1),
-                        )
-                    })
-                });
-                for (x, y) in samples.chain(run.last().copied()) {
-                    total += 1;
-                    let (u, v) = (fx(x), fy(y));
-                    for (count, &(_, u0, u1, v0, v1)) in counts.iter_mut().zip(&corners) {
-                        if u >= u0 && u <= u1 && v >= v0 && v <= v1 {
-                            *count += 1;
-                        }
+                (run, per)
+            })
+            .chain(reference_lines);
+        for (run, per) in lines {
+            let samples = run.windows(2).flat_map(move |p| {
+                (0..per).map(move |k| {
+                    let t = k as f64 / per as f64;
+                    (
+                        p[0].0 + t * (p[1].0 - p[0].0),
+                        p[0].1 + t * (p[1].1 - p[0].1),
+                    )
+                })
+            });
+            for (x, y) in samples.chain(run.last().copied()) {
+                total += 1;
+                let (u, v) = (fx(x), fy(y));
+                for (count, &(_, u0, u1, v0, v1)) in counts.iter_mut().zip(&corners) {
+                    if u >= u0 && u <= u1 && v >= v0 && v <= v1 {
+                        *count += 1;
                     }
                 }
             }
@@ -986,6 +1109,171 @@ mod tests {
         assert!(std::fs::read_to_string(&svg).unwrap().contains("series 7"));
     }
 
+    /// A legend must not hide a reference line (V_tol across the bottom of a sensitivity
+    /// plot, as `shaper --sensitivity --plot` had it), and a short panel (the plan figure's)
+    /// gives the legend a larger share of its height than a full figure does.
+    #[test]
+    fn legend_avoids_reference_lines_and_fits_short_panels() {
+        // Three sensitivity curves of 401 points, a V and two parabolas, as `shaper zv zvd ei
+        // --sensitivity` draws them: only the lower corners are free of them...
+        let curve = |label: &str, v: fn(f64) -> f64| {
+            let points: Vec<(f64, f64)> = (0..=400)
+                .map(|i| {
+                    let x = f64::from(i) / 400.0;
+                    (x, v(x))
+                })
+                .collect();
+            line(label, &points)
+        };
+        let curves = || {
+            vec![
+                curve("zv (0.475 Hz)", |x| 1.4 * (x - 0.5).abs()),
+                curve("zvd (0.475 Hz)", |x| 2.0 * (x - 0.5).powi(2)),
+                curve("ei (0.475 Hz)", |x| 1.9 * (x - 0.5).powi(2)),
+            ]
+        };
+        let bare = plot_of(curves());
+        assert!(matches!(
+            bare.legend_placement(),
+            LegendPlacement::Inside(Corner::LowerRight | Corner::LowerLeft)
+        ));
+        // ... until the dashed V_tol line runs through them.
+        let mut with_tolerance = plot_of(curves());
+        with_tolerance.decor.y_lines = vec![(0.05, "V_tol = 0.05".into())];
+        let placement = with_tolerance.legend_placement();
+        assert!(
+            !matches!(
+                placement,
+                LegendPlacement::Inside(Corner::LowerRight | Corner::LowerLeft)
+            ),
+            "legend over V_tol: {placement:?}"
+        );
+        // A line at 75 % of the height: clear of a three-entry legend in the top corners of a
+        // 1000 × 640 figure (legend ≈ 16 % of the plot height), covered by it on a 1000 × 352
+        // panel (≈ 35 %).
+        let three = plot_of(vec![
+            line("low", &[(0.0, 0.0), (1.0, 0.0)]),
+            line("mid", &[(0.0, 0.775), (1.0, 0.775)]),
+            line("top", &[(0.5, 1.0)]),
+        ]);
+        assert_eq!(
+            three.legend_placement_on(SIZE),
+            LegendPlacement::Inside(Corner::UpperRight)
+        );
+        assert_eq!(
+            three.legend_placement_on((1000, 352)),
+            LegendPlacement::Outside
+        );
+    }
+
+    /// No clipped titles or notes (issue 14: fig22, the `cable static` and `cable study`
+    /// plots): every line of a laid-out title or note is narrower than the figure less its
+    /// margins, on a full figure, a stacked panel's width and a narrow one, for texts as long
+    /// as the longest the tool writes and longer; the PNG's 3× canvas lays out the same.
+    #[test]
+    fn titles_and_notes_fit_the_figure_width() {
+        register_font();
+        let long_study = "aster570: crossing at 0.43 m/s, span 137.1 m (lumped mass: 200 \
+                          segments), two spring-mass as published and corrected against it";
+        let too_long_for_one_line = "Two spring-mass as published and corrected against the \
+             lumped-mass reference cable at 0.3, 0.38 and 0.43 m/s on the Table 1 rod, the \
+             Aster 570 and the Drake conductors";
+        let texts = [
+            "fig22: two spring-mass frequency ω(x)/2π, Table 1 (137 m, 2.5 m sag)",
+            "Static deflection under 90 kg moving along the span (137 m, sag 2.5 m)",
+            "fig29: Two spring-mass vs beam, Table 4 (131 m), 0.43 m/s — corrected beam",
+            "Outside the beam model's validity: it deflects 50.26 m, 38 % of the span \
+             (small-deflection theory: ≤ 2 %)",
+            long_study,
+        ];
+        let layout = |size: (u32, u32), scale: u32, text: &str, sizes: TextSizes| {
+            let mut svg = String::new();
+            let root = SVGBackend::with_string(&mut svg, (size.0 * scale, size.1 * scale))
+                .into_drawing_area();
+            SCALE.with(|s| s.set(scale));
+            let _guard = ScaleGuard;
+            let (lines, font) = text_layout(&root, text, sizes);
+            let widths: Vec<u32> = lines
+                .iter()
+                .map(|l| {
+                    root.estimate_text_size(l, &TextStyle::from((FAMILY, px(font)).into_font()))
+                        .unwrap()
+                        .0
+                })
+                .collect();
+            (lines, font, widths)
+        };
+        for size in [(1000, 640), (1000, 352), (700, 400)] {
+            for text in texts {
+                for sizes in [TITLE_SIZES, NOTE_SIZES] {
+                    let (lines, font, widths) = layout(size, 1, text, sizes);
+                    assert!(lines.len() <= 2 && font >= sizes.two_lines.1, "{text}");
+                    for (line, w) in lines.iter().zip(&widths) {
+                        assert!(w + 24 <= size.0, "{w} px of {}: {line:?}", size.0);
+                    }
+                    // The same lines and font size on the 3× canvas a PNG is drawn on.
+                    let (big_lines, big_font, _) = layout(size, SUPERSAMPLE, text, sizes);
+                    assert_eq!((big_lines, big_font), (lines, font), "{text} at 3×");
+                }
+            }
+        }
+        // A 170-character title does not fit a 1000 px figure on one line at 16 px: it is
+        // broken in two, each line within the width.
+        let (lines, _, widths) = layout((1000, 640), 1, too_long_for_one_line, TITLE_SIZES);
+        assert_eq!(lines.len(), 2);
+        assert!(widths.iter().all(|w| w + 24 <= 1000), "{widths:?}");
+    }
+
+    /// A measured series (identify's record under its fit) is drawn as a wide light band, so
+    /// the fit over it leaves it visible; the other series keep the normal line.
+    #[test]
+    fn measured_series_are_wide_light_bands() {
+        let mut plot = sample();
+        plot.decor.measured = vec![0];
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("fit.svg");
+        plot.render(&path).unwrap();
+        let svg = std::fs::read_to_string(&path).unwrap();
+        // Tableau blue (31, 119, 180) at 45 % over white: 255 − 0.45 (255 − v).
+        let band = blend_on_white(PALETTE[0], 0.45);
+        assert_eq!(band, RGBColor(154, 194, 221));
+        let stroke = |colour: RGBColor, width: u32| {
+            format!(
+                "stroke=\"#{:02X}{:02X}{:02X}\" stroke-width=\"{width}\"",
+                colour.0, colour.1, colour.2
+            )
+        };
+        assert!(svg.contains(&stroke(band, 6)), "no light band");
+        assert!(
+            svg.contains(&stroke(PALETTE[1], 2)),
+            "the second series is a normal line"
+        );
+        assert!(
+            !svg.contains(&stroke(PALETTE[0], 2)),
+            "the measured series drawn as a line"
+        );
+    }
+
+    /// A y label too long for a short panel is shrunk to fit the panel's height; one that
+    /// fits keeps 18 px.
+    #[test]
+    fn long_y_labels_shrink_to_the_panel_height() {
+        register_font();
+        let label = "deflection under the load, down (m)";
+        let mut svg = String::new();
+        let full = SVGBackend::with_string(&mut svg, (1000, 640)).into_drawing_area();
+        assert_eq!(axis_desc_size(&full, label), 18);
+        // A 240 px chart area (a short stacked panel less its title).
+        let mut svg = String::new();
+        let panel = SVGBackend::with_string(&mut svg, (1000, 240)).into_drawing_area();
+        let size = axis_desc_size(&panel, label);
+        assert!((12..18).contains(&size), "{size}");
+        let (w, _) = panel
+            .estimate_text_size(label, &TextStyle::from((FAMILY, size).into_font()))
+            .unwrap();
+        assert!(w + 8 <= 240, "{w} px on a 240 px panel");
+    }
+
     #[test]
     fn tick_labels_are_short() {
         for (v, want) in [
@@ -1035,6 +1323,9 @@ pub struct Heatmap {
     /// The colour scale's ends (z units); `None`: the finite extent of `z`. Panels that are
     /// compared share one.
     pub z_limits: Option<(f64, f64)>,
+    /// A warning drawn in red under the title (e.g. a comparison against a model used outside
+    /// its validity), as [`Decor::note`] on a line plot.
+    pub note: Option<String>,
 }
 
 /// Line plots stacked in one figure, each panel [`SIZE`]'s width and 55 % of its height.
@@ -1122,30 +1413,98 @@ fn viridis(t: f64) -> RGBColor {
     RGBColor(lerp(a.0, b.0), lerp(a.1, b.1), lerp(a.2, b.2))
 }
 
-/// Cell (from, to) for each grid value of `v`: centred on it, half the distance to its nearest
-/// neighbour on either side (a regular grid's cells tile; an irregular grid leaves gaps rather
-/// than moving a cell off its sample).
+/// Cell (from, to) for each grid value of `v`: the cells tile the axis, each inner boundary
+/// halfway between two neighbouring samples and the outer cells as wide on the outside as on
+/// the inside. On a regular grid every cell is centred on its sample; on an irregular one a
+/// point is coloured by its nearest sample (no white gaps, which would read as missing data),
+/// and the samples themselves are marked (see [`Heatmap::irregular`]).
 fn cells(v: &[f64]) -> Vec<(f64, f64)> {
     match v.len() {
         0 => vec![(0.0, 1.0)],
         1 => vec![(v[0] - 0.5, v[0] + 0.5)],
-        n => (0..n)
-            .map(|i| {
-                let left = if i > 0 {
-                    v[i] - v[i - 1]
-                } else {
-                    f64::INFINITY
-                };
-                let right = if i + 1 < n {
-                    v[i + 1] - v[i]
-                } else {
-                    f64::INFINITY
-                };
-                let half = 0.5 * left.min(right);
-                (v[i] - half, v[i] + half)
-            })
-            .collect(),
+        n => {
+            let mid: Vec<f64> = v.windows(2).map(|w| 0.5 * (w[0] + w[1])).collect();
+            (0..n)
+                .map(|i| {
+                    let from = if i > 0 {
+                        mid[i - 1]
+                    } else {
+                        v[0] - (mid[0] - v[0])
+                    };
+                    let to = if i + 1 < n {
+                        mid[i]
+                    } else {
+                        v[n - 1] + (v[n - 1] - mid[n - 2])
+                    };
+                    (from, to)
+                })
+                .collect()
+        }
     }
+}
+
+/// Most samples along a heat-map axis that are each given a tick (a coarse grid such as
+/// fig30's five spans): the ticks then sit at the cell centres, not at round values between
+/// them.
+const MAX_SAMPLE_TICKS: usize = 12;
+
+/// A linear f64 axis with ticks at given values (plotters' `WithKeyPoints` over f64 has no
+/// label formatter, so `configure_mesh` refuses it).
+struct TickedAxis {
+    linear: RangedCoordf64,
+    ticks: Vec<f64>,
+}
+
+impl TickedAxis {
+    fn new(range: std::ops::Range<f64>, ticks: Vec<f64>) -> Self {
+        Self {
+            linear: range.into(),
+            ticks,
+        }
+    }
+}
+
+impl plotters::coord::ranged1d::Ranged for TickedAxis {
+    type ValueType = f64;
+    type FormatOption = plotters::coord::ranged1d::DefaultFormatting;
+
+    fn range(&self) -> std::ops::Range<f64> {
+        self.linear.range()
+    }
+
+    fn map(&self, value: &f64, limit: (i32, i32)) -> i32 {
+        self.linear.map(value, limit)
+    }
+
+    fn key_points<Hint: plotters::coord::ranged1d::KeyPointHint>(&self, hint: Hint) -> Vec<f64> {
+        // Ticks only; the heat map draws no light mesh lines.
+        if hint.weight().allow_light_points() {
+            Vec::new()
+        } else {
+            self.ticks.clone()
+        }
+    }
+}
+
+/// Tick positions of a heat-map axis over `lo`..`hi` with grid values `samples`: the samples
+/// themselves on a coarse grid (at most [`MAX_SAMPLE_TICKS`]), else about eight round values
+/// (steps of 1, 2, 2.5 or 5 × 10ᵏ).
+fn heatmap_ticks(samples: &[f64], lo: f64, hi: f64) -> Vec<f64> {
+    if (1..=MAX_SAMPLE_TICKS).contains(&samples.len()) {
+        return samples.to_vec();
+    }
+    let raw = (hi - lo) / 8.0;
+    if !(raw.is_finite() && raw > 0.0) {
+        return vec![lo, hi];
+    }
+    let magnitude = 10f64.powf(raw.log10().floor());
+    let step = [1.0, 2.0, 2.5, 5.0, 10.0]
+        .into_iter()
+        .map(|m| m * magnitude)
+        .find(|&s| s >= raw)
+        .unwrap_or(10.0 * magnitude);
+    let (first, last) = ((lo / step).ceil() as i64, (hi / step).floor() as i64);
+    (first..=last).map(|k| k as f64 * step).collect()
 }
 
 impl Heatmap {
@@ -1175,10 +1534,14 @@ impl Drawable for Heatmap {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> anyhow::Result<()> {
         let err = drawing_error::<DB::ErrorType>;
         root.fill(&WHITE).map_err(err)?;
-        let body = draw_title(root, &self.title)?;
+        let mut body = draw_title(root, &self.title)?;
+        if let Some(note) = &self.note {
+            body = draw_note(&body, note)?;
+        }
         let width = body.dim_in_pixel().0;
         let (main, bar) = body.split_horizontally(width - upx(150));
-        // Each cell is centred on its sample; the axes end at the outer cells' edges.
+        let desc_size = axis_desc_size(&main, &self.y_label);
+        // The cells tile the grid (see `cells`); the axes end at the outer cells' edges.
         let xc = cells(&self.x);
         let yc = cells(&self.y);
         let (x0, x1) = (xc[0].0, xc[xc.len() - 1].1);
@@ -1204,7 +1567,10 @@ impl Drawable for Heatmap {
             .margin_top(px(4))
             .x_label_area_size(px(56))
             .y_label_area_size(px(84))
-            .build_cartesian_2d(x0..x1, y0..y1)
+            .build_cartesian_2d(
+                TickedAxis::new(x0..x1, heatmap_ticks(&self.x, x0, x1)),
+                TickedAxis::new(y0..y1, heatmap_ticks(&self.y, y0, y1)),
+            )
             .map_err(err)?;
         let (x_tick, y_tick) = (
             |v: &f64| tick_label(*v, x_span),
@@ -1219,7 +1585,7 @@ impl Drawable for Heatmap {
             .x_label_formatter(&x_tick)
             .y_label_formatter(&y_tick)
             .label_style((FAMILY, px(15)))
-            .axis_desc_style((FAMILY, px(18)))
+            .axis_desc_style((FAMILY, px(desc_size)))
             .draw()
             .map_err(err)?;
         let cells = self.z.iter().enumerate().flat_map(|(j, row)| {
@@ -1301,6 +1667,7 @@ mod heatmap_tests {
             .collect();
         let map = Heatmap {
             z_limits: None,
+            note: Some("a note under the title".into()),
             title: "test heatmap".into(),
             x_label: "distance (m)".into(),
             y_label: "speed (m/s)".into(),
@@ -1313,10 +1680,64 @@ mod heatmap_tests {
         let svg = dir.path().join("h.svg");
         map.render(&svg).unwrap();
         let text = std::fs::read_to_string(&svg).unwrap();
-        for label in ["distance (m)", "speed (m/s)", "residual (deg)"] {
+        for label in [
+            "distance (m)",
+            "speed (m/s)",
+            "residual (deg)",
+            "a note under the title",
+        ] {
             assert!(text.contains(label), "missing {label}");
         }
         map.render(&dir.path().join("h.png")).unwrap();
+    }
+
+    /// The cells tile the axis (no gaps, no overlaps), each sample lies inside its own cell,
+    /// and a regular grid's cells are centred on their samples.
+    #[test]
+    fn cells_tile_and_hold_their_samples() {
+        // fig30's irregular spans (m) and speeds (m/s).
+        for grid in [
+            vec![131.0, 200.0, 300.0, 400.0, 472.0],
+            vec![0.3, 0.34, 0.38, 0.43],
+            vec![2.0, 2.5, 3.0, 3.5],
+        ] {
+            let c = cells(&grid);
+            assert_eq!(c.len(), grid.len());
+            for pair in c.windows(2) {
+                assert_eq!(pair[0].1, pair[1].0, "gap or overlap in {grid:?}");
+            }
+            for (v, (from, to)) in grid.iter().zip(&c) {
+                assert!(from < v && v < to, "{v} outside its cell ({from}, {to})");
+            }
+        }
+        // Regular: centred, width 0.5 (exact in binary).
+        for ((from, to), v) in cells(&[2.0, 2.5, 3.0, 3.5])
+            .iter()
+            .zip([2.0, 2.5, 3.0, 3.5])
+        {
+            assert_eq!((*from, *to), (v - 0.25, v + 0.25));
+        }
+        // Irregular: the boundary between 0.38 and 0.43 is their midpoint 0.405, and the outer
+        // cells extend as far outside as inside (0.3 ± 0.02, 0.43 ± 0.025).
+        let c = cells(&[0.3, 0.34, 0.38, 0.43]);
+        assert!((c[2].1 - 0.405).abs() < 1e-12);
+        assert!((c[0].0 - 0.28).abs() < 1e-12 && (c[3].1 - 0.455).abs() < 1e-12);
+    }
+
+    /// A coarse grid's ticks are its samples (cell centres); a dense one's are round values
+    /// inside the axis.
+    #[test]
+    fn heatmap_ticks_mark_coarse_samples_and_round_dense_axes() {
+        let spans = [131.0, 200.0, 300.0, 400.0, 472.0];
+        assert_eq!(heatmap_ticks(&spans, 96.5, 507.5), spans.to_vec());
+        // fig65's 31 speeds 0.3 … 0.6 m/s, cells ± 0.005: steps of 0.05 from 0.3 to 0.6.
+        let speeds: Vec<f64> = (0..31).map(|i| 0.3 + 0.01 * f64::from(i)).collect();
+        let ticks = heatmap_ticks(&speeds, 0.295, 0.605);
+        assert_eq!(ticks.len(), 7, "{ticks:?}");
+        for (t, want) in ticks.iter().zip([0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6]) {
+            assert!((t - want).abs() < 1e-12, "{ticks:?}");
+        }
+        assert!(ticks.iter().all(|t| (0.295..=0.605).contains(t)));
     }
 
     #[test]
