@@ -35,6 +35,9 @@ enum Command {
     /// Rocking frequency and damping with 95 % intervals from a measured record; the shaper
     /// that follows; calibrating a scenario key.
     Identify(Box<commands::identify::Args>),
+    /// The scenario's robot linearised on its loaded conductor: rigid-path rocking, coupled
+    /// in-plane and out-of-plane modes with robot and cable participation (--along-span: a map).
+    Modes(commands::modes::Args),
     /// Every scenario key with its unit, default, allowed range and meaning (--markdown:
     /// docs/scenario.md).
     Keys(commands::keys::Args),
@@ -61,6 +64,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Catenary(a) => commands::catenary::run(a),
         Command::Keys(a) => commands::keys::run(&a),
+        Command::Modes(a) => commands::modes::run(a),
         Command::Cable(a) => commands::cable::run(*a),
         Command::Simulate(a) => commands::simulate::run(a),
         Command::Shaper(a) => commands::shaper::run(a),

@@ -6,6 +6,7 @@ pub mod cable_reference;
 pub mod catenary;
 pub mod identify;
 pub mod keys;
+pub mod modes;
 pub mod plan;
 pub mod reproduce;
 pub mod shaper;

@@ -54,9 +54,9 @@ pub mod simulate;
 pub use linear::{
     linear_residual, linear_residual_amplitude, linear_response, linear_transient_peak,
 };
-pub use loaded_path::LoadedPath;
+pub use loaded_path::{LoadedPath, MAX_LOADED_STRAIN};
 pub use metrics::{RunMetrics, RunOutput, TimeSeries};
-pub use parameters::RobotParameters;
+pub use parameters::{MAX_INERTIA, RobotParameters};
 pub use path::{Path, PathPoint, StraightPath};
 pub use ride::{Direction, PathModel, Placement, Ride, TravelPath};
 pub use simulate::{MAX_SAMPLES, SimulationOptions, simulate_ride};

@@ -28,6 +28,7 @@
 //! | `pulley_inertia` J_p | kg m² | [0, 1e9] | 0 (not in the thesis) |
 //! | `damping_ratio` ζ | – | [0, 1) | 0 (not in the thesis) |
 //! | `gravity` g | m/s² | (0, 1000] | 9.81 |
+//! | `roll_inertia` | kg m² | (0, 1e9] | unset: derived (physics.md §15; coupled modes only) |
 //!
 //! The damping is given as a ratio at the riding configuration and applied as the constant
 //! rotational damping c_θ = 2 ζ √(g D I_P) (N m s/rad), so it stays the same physical damper
@@ -87,6 +88,11 @@ pub struct RobotParameters {
     pub damping_ratio: f64,
     /// Gravitational acceleration g, m/s².
     pub gravity: f64,
+    /// Roll inertia about the cable axis through the pivot, kg m² (physics.md §15; read by
+    /// the coupled out-of-plane modes only). Unset: derived from the point masses at the
+    /// equilibrium angle plus J_p ([`RobotParameters::roll_inertia_model`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub roll_inertia: Option<f64>,
 }
 
 impl Default for RobotParameters {
@@ -108,6 +114,7 @@ impl RobotParameters {
             pulley_inertia: 0.0,
             damping_ratio: 0.0,
             gravity: STANDARD_GRAVITY,
+            roll_inertia: None,
         }
     }
 
@@ -141,6 +148,17 @@ impl RobotParameters {
                 "kg m²",
                 format!("[0, {MAX_INERTIA:e}]"),
             ));
+        }
+        if let Some(roll) = self.roll_inertia {
+            require_positive("roll_inertia", roll, "kg m²")?;
+            if roll > MAX_INERTIA {
+                return Err(ParameterError::new(
+                    "roll_inertia",
+                    roll,
+                    "kg m²",
+                    format!("(0, {MAX_INERTIA:e}]"),
+                ));
+            }
         }
         let z = self.damping_ratio;
         if !(z.is_finite() && (0.0..1.0).contains(&z)) {

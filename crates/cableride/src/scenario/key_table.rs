@@ -81,35 +81,35 @@ const ROWS: &[Row] = &[
     (
         "cable.conductor",
         "text",
-        "rod, table4, aster570, drake; loaded only",
+        "rod, table4, aster570, drake; loaded and `cableride modes`",
         "conductor preset of the elastic cable",
-        Some("rod (with cable.model = \"loaded\")"),
+        Some("rod (with cable.model = \"loaded\", and in `cableride modes`)"),
     ),
     (
         "cable.mass_per_length",
         "kg/m",
-        "(0, ∞); loaded only",
+        "(0, ∞); loaded and `cableride modes`",
         "mass per length μ of the elastic cable (replaces the preset's)",
         Some("the conductor's"),
     ),
     (
         "cable.axial_stiffness",
         "N",
-        "(0, ∞); loaded only",
+        "(0, ∞); loaded and `cableride modes`",
         "axial stiffness EA of the elastic cable (replaces the preset's)",
         Some("the conductor's"),
     ),
     (
         "cable.segments",
         "",
-        "refused until the coupled model exists",
-        "segments of the lumped-mass cable of the two-way coupled model",
-        Some("unset"),
+        "[8, 100000]; `cableride modes` only (simulate refuses it until the coupled ride exists)",
+        "segments of the lumped-mass cable of the coupled modes",
+        Some("100 (in `cableride modes`)"),
     ),
     (
         "cable.damping_ratio",
         "",
-        "refused until the coupled model exists",
+        "refused until the coupled ride exists (the coupled modes are undamped)",
         "damping ratio of the coupled model's lumped-mass cable",
         Some("unset"),
     ),
@@ -148,6 +148,13 @@ const ROWS: &[Row] = &[
         "[0, 1e9]",
         "pulley and frame inertia about the pivot",
         None,
+    ),
+    (
+        "robot.roll_inertia",
+        "kg m²",
+        "(0, 1e9], ≥ the centre of mass's own (D cos φ)²/M; `cableride modes` only",
+        "roll inertia about the cable axis through the pivot (coupled out-of-plane modes, physics.md §15)",
+        Some("derived: the point masses about the cable axis + robot.pulley_inertia"),
     ),
     (
         "robot.damping_ratio",
@@ -427,6 +434,7 @@ mod tests {
         full.cable.axial_stiffness = Some(1.0);
         full.cable.segments = Some(1);
         full.cable.damping_ratio = Some(0.01);
+        full.robot.roll_inertia = Some(30.0);
         full.command.start_arc_length = Some(1.0);
         full.shaper.frequency_hz = Some(1.0);
         full.shaper.damping = Some(0.0);

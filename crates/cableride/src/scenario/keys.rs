@@ -152,6 +152,7 @@ impl Scenario {
             "robot.l_low" => P(&mut r.l_low),
             "robot.l_act" => P(&mut r.l_act),
             "robot.pulley_inertia" => P(&mut r.pulley_inertia),
+            "robot.roll_inertia" => O(&mut r.roll_inertia),
             "robot.damping_ratio" => P(&mut r.damping_ratio),
             "robot.gravity" => P(&mut r.gravity),
             "command.distance" => P(&mut m.distance),

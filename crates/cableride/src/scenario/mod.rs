@@ -37,6 +37,7 @@
 
 pub mod key_table;
 pub mod keys;
+pub mod modes;
 pub mod resolve;
 pub mod ride_sweep;
 pub mod sections;

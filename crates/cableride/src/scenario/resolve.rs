@@ -128,6 +128,14 @@ pub fn design_shaper(kind: ShaperKind, mode: Mode, v_tol: f64) -> Result<Shaper,
 /// `[robot]`: the parameters as given, validated (names prefixed `robot.`).
 fn resolve_robot(robot: &RobotParameters) -> Result<RobotParameters, Error> {
     robot.validate().map_err(|e| e.prefixed("robot."))?;
+    if let Some(v) = robot.roll_inertia {
+        return Err(Error::InvalidValue {
+            key: "robot.roll_inertia".into(),
+            value: format_value(v),
+            reason: "used only by `cableride modes` (the ride is planar: the robot does not roll)"
+                .into(),
+        });
+    }
     Ok(*robot)
 }
 
@@ -900,8 +908,9 @@ fn resolve_cable_model(
             reason: reason.into(),
         })
     };
-    let coupled_only = "used by cable.model = \"coupled\" (the two-way lumped-mass model), \
-                        which is not built yet: the models are rigid and loaded";
+    let coupled_only = "used by `cableride modes` (the coupled modes) and by cable.model = \
+                        \"coupled\" (the two-way lumped-mass ride), which is not built yet: \
+                        the ride models are rigid and loaded";
     if let Some(n) = c.segments {
         return unused("cable.segments", n.to_string(), coupled_only);
     }
@@ -928,6 +937,35 @@ fn resolve_cable_model(
             "needs cable.kind = \"catenary\" (a straight path has no sag to load)",
         );
     };
+    let (_, elastic) = conductor_cable(c, robot, &cat)?;
+    let (mass_per_length, axial_stiffness) = (
+        elastic.properties().mass_per_length,
+        elastic.properties().axial_stiffness,
+    );
+    let weight = (robot.m_t + robot.m_act) * robot.gravity;
+    let path =
+        crate::robot::LoadedPath::new(&elastic, weight).map_err(|e| Error::InvalidValue {
+            key: "cable.model".into(),
+            value: "loaded".into(),
+            reason: format!(
+                "the elastic cable (μ = {} kg/m, EA = {} N) cannot carry the robot's {} N \
+                 within the model: {e}",
+                format_approx(mass_per_length),
+                format_approx(axial_stiffness),
+                format_approx(weight)
+            ),
+        })?;
+    Ok(PathModel::Loaded(path))
+}
+
+/// The conductor of `c` (`cable.conductor`, default the rod, with `cable.mass_per_length` and
+/// `cable.axial_stiffness` replacing the preset's) as the elastic cable on the supports of
+/// `cat` with its unloaded mid-span sag (physics.md §13), and the conductor's name.
+pub(super) fn conductor_cable(
+    c: &CableSection,
+    robot: &RobotParameters,
+    cat: &Catenary,
+) -> Result<(String, crate::cable::ElasticCatenary), Error> {
     let name = c.conductor.as_deref().unwrap_or("rod");
     let preset_name = if name == "rod" { "table1" } else { name };
     let conductor = match preset_name {
@@ -957,21 +995,7 @@ fn resolve_cable_model(
         axial_stiffness,
         gravity: robot.gravity,
     };
-    let elastic = matching_elastic_cable(&properties, &cat)?;
-    let weight = (robot.m_t + robot.m_act) * robot.gravity;
-    let path =
-        crate::robot::LoadedPath::new(&elastic, weight).map_err(|e| Error::InvalidValue {
-            key: "cable.model".into(),
-            value: "loaded".into(),
-            reason: format!(
-                "the elastic cable (μ = {} kg/m, EA = {} N) cannot carry the robot's {} N \
-                 within the model: {e}",
-                format_approx(mass_per_length),
-                format_approx(axial_stiffness),
-                format_approx(weight)
-            ),
-        })?;
-    Ok(PathModel::Loaded(path))
+    Ok((name.to_string(), matching_elastic_cable(&properties, cat)?))
 }
 
 /// The elastic cable of `properties` on the supports of `cat` whose unloaded mid-span sag is

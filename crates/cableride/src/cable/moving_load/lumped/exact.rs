@@ -94,7 +94,7 @@ impl LumpedCable {
     }
 
     /// Half-bandwidth of the matrices of `layout`.
-    fn chain_bandwidth(layout: &Layout) -> usize {
+    pub(super) fn chain_bandwidth(layout: &Layout) -> usize {
         if layout.split().is_some() {
             super::chain::CHAIN_BANDWIDTH
         } else {
@@ -116,7 +116,7 @@ impl LumpedCable {
     }
 
     /// Adds the chain's tangent stiffness at `q` to `m`.
-    fn add_chain_tangent(&self, layout: &Layout, q: &[f64], m: &mut BandedMatrix) {
+    pub(super) fn add_chain_tangent(&self, layout: &Layout, q: &[f64], m: &mut BandedMatrix) {
         for seg in self.chain_segments(layout) {
             let d = self.seg_vector(layout, q, seg);
             let len = d[0].hypot(d[1]);
@@ -220,42 +220,9 @@ impl LumpedCable {
             });
         }
         // Out of plane: one z per chain node (the load's own node in chain order), stiffness
-        // T/λ between neighbours; chain segment j joins interior chain nodes j − 1 and j.
-        let split = layout.split();
-        let chain_nodes = nodes + usize::from(split.is_some());
-        let mut kz = BandedMatrix::zeros(chain_nodes, 1);
-        let mut mz = BandedMatrix::zeros(chain_nodes, 1);
-        for (j, seg) in self.chain_segments(&layout).enumerate() {
-            let d = self.seg_vector(&layout, &q, seg);
-            let len = d[0].hypot(d[1]);
-            let (rest, stiffness) = self.seg_spring(seg);
-            let kg = stiffness * (len - rest).max(0.0) / len;
-            let (ia, ib) = (j.checked_sub(1), (j < chain_nodes).then_some(j));
-            if let Some(i) = ia {
-                kz.add(i, i, kg);
-            }
-            if let Some(i) = ib {
-                kz.add(i, i, kg);
-            }
-            if let (Some(i), Some(c)) = (ia, ib) {
-                kz.add(i, c, -kg);
-                kz.add(c, i, -kg);
-            }
-        }
-        let load_index = split.map(|(segment, _)| segment);
-        let mut grid = 1;
-        for c in 0..chain_nodes {
-            if Some(c) == load_index {
-                mz.add(c, c, layout.load_mass());
-            } else {
-                let extra = match layout.slot {
-                    LoadSlot::Merged { node, mass } if node == grid => mass,
-                    _ => 0.0,
-                };
-                mz.add(c, c, self.node_mass + extra);
-                grid += 1;
-            }
-        }
+        // T/λ between neighbours.
+        let (kz, mz, _) = self.chain_out_of_plane(&layout, &q);
+        let chain_nodes = kz.order();
         let out = lowest_eigenvalues(&kz, &mz, 1, count.min(chain_nodes), 0.0)
             .map_err(eigen_error)?
             .into_iter()
@@ -283,8 +250,11 @@ pub struct CoupledMode {
     /// Natural frequency, Hz.
     pub frequency_hz: f64,
     /// Fraction of the mode's kinetic energy in the robot (its translation with the pivot and
-    /// its rocking), in [0, 1]; the rest is in the cable.
+    /// its rocking, or its roll out of plane), in [0, 1].
     pub robot_energy_fraction: f64,
+    /// Fraction of the mode's kinetic energy in the cable (its nodes' masses), in [0, 1],
+    /// computed from the cable's own velocities: with the robot's share it sums to 1.
+    pub cable_energy_fraction: f64,
 }
 
 impl LumpedCable {
@@ -309,63 +279,12 @@ impl LumpedCable {
         };
         let state = self.static_state(Some(load))?;
         let layout = Layout::at(self, s, body.mass);
-        let p = state.load.map_or([0.0; 2], |l| l.position);
+        let p = match layout.slot {
+            LoadSlot::Merged { node, .. } => state.positions[node],
+            _ => state.load.map_or([0.0; 2], |l| l.position),
+        };
         let q = self.pack(&layout, &state.positions, p);
-        let n = self.n_dofs_of(&layout);
-        let bw = Self::chain_bandwidth(&layout);
-        let mut kb = BandedMatrix::zeros(n, bw);
-        self.add_chain_tangent(&layout, &q, &mut kb);
-        let mut mb = BandedMatrix::zeros(n, bw);
-        self.add_mass_of(&layout, 1.0, &mut mb);
-        // δ goes right after the block that carries the pivot (d when split, else the node).
-        let blocks = self.load_blocks(&layout);
-        let pivot = blocks[1].or(blocks[0]).unwrap_or(0);
-        let slot = pivot + 2;
-        let at = |i: usize| if i < slot { i } else { i + 1 };
-        let bw2 = bw + 1;
-        let (mut k, mut m) = (
-            BandedMatrix::zeros(n + 1, bw2),
-            BandedMatrix::zeros(n + 1, bw2),
-        );
-        for i in 0..n {
-            for j in i.saturating_sub(bw)..=(i + bw).min(n - 1) {
-                let (kv, mv) = (kb.get(i, j), mb.get(i, j));
-                if kv != 0.0 {
-                    k.add(at(i), at(j), kv);
-                }
-                if mv != 0.0 {
-                    m.add(at(i), at(j), mv);
-                }
-            }
-        }
-        k.add(slot, slot, self.params.gravity * body.moment);
-        m.add(slot, slot, body.inertia);
-        for b in blocks.iter().flatten() {
-            m.add(at(*b), slot, body.moment);
-            m.add(slot, at(*b), body.moment);
-        }
-        let omega2 = lowest_eigenvalues(&k, &m, bw2, count.min(n + 1), 0.0).map_err(eigen_error)?;
-        let mut out = Vec::with_capacity(omega2.len());
-        let mut mphi = vec![0.0; n + 1];
-        for &lam in &omega2 {
-            let phi = inverse_iteration(&k, &m, bw2, lam).map_err(eigen_error)?;
-            m.mul_vec(&phi, &mut mphi);
-            let total: f64 = phi.iter().zip(&mphi).map(|(a, b)| a * b).sum();
-            let mut vp = [0.0; 2];
-            for b in blocks.iter().flatten() {
-                vp[0] += phi[at(*b)];
-                vp[1] += phi[at(*b) + 1];
-            }
-            let delta = phi[slot];
-            let robot = body.mass * (vp[0] * vp[0] + vp[1] * vp[1])
-                + 2.0 * body.moment * vp[0] * delta
-                + body.inertia * delta * delta;
-            out.push(CoupledMode {
-                frequency_hz: lam.max(0.0).sqrt() / (2.0 * std::f64::consts::PI),
-                robot_energy_fraction: (robot / total).clamp(0.0, 1.0),
-            });
-        }
-        Ok(out)
+        self.in_plane_coupled(&layout, &q, body, count)
     }
 
     /// [`LumpedCable::coupled_in_plane_modes`] by a dense generalised eigen solve (Cholesky
@@ -435,9 +354,11 @@ impl LumpedCable {
             let robot = body.mass * (vp[0] * vp[0] + vp[1] * vp[1])
                 + 2.0 * body.moment * vp[0] * delta
                 + body.inertia * delta * delta;
+            let robot = (robot / phi.dot(&(&m * &phi))).clamp(0.0, 1.0);
             out.push(CoupledMode {
                 frequency_hz: eigen.eigenvalues[i].max(0.0).sqrt() / (2.0 * std::f64::consts::PI),
-                robot_energy_fraction: (robot / phi.dot(&(&m * &phi))).clamp(0.0, 1.0),
+                robot_energy_fraction: robot,
+                cable_energy_fraction: 1.0 - robot,
             });
         }
         Ok(out)

@@ -82,6 +82,7 @@
 //! ṡ(1 + T/EA), a 1e-3 difference for these conductors).
 
 mod chain;
+mod coupled;
 pub mod crossing;
 mod dynamics;
 mod exact;
@@ -89,6 +90,7 @@ mod load;
 mod modes;
 mod statics;
 
+pub use coupled::{CoupledModes, RollInertia};
 pub use crossing::{Crossing, CrossingSettings, LumpedDetails, simulate_crossing};
 pub use exact::{CoupledMode, RockingBody};
 

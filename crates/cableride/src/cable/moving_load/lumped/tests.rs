@@ -565,3 +565,205 @@ fn banded_coupled_modes_match_a_dense_eigen_solve() {
         }
     }
 }
+
+/// The Table 7 robot's rocking body and its derived roll inertia (scaled in mass by `scale`).
+fn table7_body(scale: f64) -> (RockingBody, RollInertia) {
+    let robot = crate::robot::RobotParameters::table7();
+    let body = RockingBody {
+        mass: scale * (robot.m_t + robot.m_act),
+        moment: scale * robot.restoring_moment(robot.l_act),
+        inertia: scale * robot.inertia(robot.l_act),
+    };
+    let roll = match robot.roll_inertia_model(crate::robot::Direction::Forward) {
+        RollInertia::Planar {
+            second_moment,
+            extra,
+        } => RollInertia::Planar {
+            second_moment: second_moment.map(|j| scale * j),
+            extra: scale * extra,
+        },
+        given @ RollInertia::Given(_) => given,
+    };
+    (body, roll)
+}
+
+/// The Table 7 body's roll inertia about the horizontal axis, kg m², by hand from physics.md
+/// §8's mass positions at θ_eq = atan2(C, B): Σ m_i y_i² (J_p = 0).
+fn table7_roll_inertia_about_horizontal() -> f64 {
+    let (m_t, m_act, l_up, l_low, l_act) = (10.0, 25.0, 0.125, 0.75, 0.75);
+    let theta = f64::atan2(m_act * l_act, m_act * l_low - m_t * l_up);
+    let y_t = l_up * theta.cos();
+    let y_act = -l_act * theta.sin() - l_low * theta.cos();
+    m_t * y_t * y_t + m_act * y_act * y_act
+}
+
+#[test]
+fn derived_roll_inertia_matches_the_point_masses_by_hand() {
+    // Reference: Σ m_i y_i² by hand (physics.md §8 positions); about a horizontal cable axis
+    // the roll inertia is the masses' squared heights. Tolerance 1e-12 relative (round-off).
+    let (_, roll) = table7_body(1.0);
+    let by_hand = table7_roll_inertia_about_horizontal();
+    assert!((roll.about([1.0, 0.0]) / by_hand - 1.0).abs() < 1e-12);
+    // About the vertical the masses' squared horizontal offsets: the pivot-below-CoM body has
+    // Σ m x² ≪ Σ m y² (0.116 against 28.17 kg m²).
+    assert!(roll.about([0.0, 1.0]) < 0.01 * by_hand);
+}
+
+#[test]
+fn participations_sum_to_one_and_lie_in_the_unit_interval() {
+    // The robot's and the cable's kinetic energies are computed from their own velocities
+    // (pivot + rocking/roll, and the grid nodes): their sum must be φᵀMφ of the assembled mass
+    // matrix. Table 7 robot on ASTER570, 60 segments, at mid-span (on a grid node) and at
+    // L₀/3 (its own node). Tolerance 1e-9 (round-off of the inverse iteration).
+    let (body, roll) = table7_body(1.0);
+    let elastic = preset_elastic("aster570");
+    let cable = LumpedCable::from_elastic(&elastic, 60, 0.0, 0.0).unwrap();
+    let unloaded = cable.static_state(None).unwrap();
+    for frac in [0.5, 1.0 / 3.0] {
+        let s = frac * elastic.unstretched_length();
+        let c = cable
+            .coupled_modes(&unloaded, &body, roll, s, 8, false)
+            .unwrap();
+        assert_eq!(c.in_plane.len(), 8);
+        assert_eq!(c.out_of_plane.len(), 8);
+        for m in c.in_plane.iter().chain(&c.out_of_plane) {
+            let (r, k) = (m.robot_energy_fraction, m.cable_energy_fraction);
+            assert!(
+                (0.0..=1.0).contains(&r) && (0.0..=1.0).contains(&k),
+                "{m:?}"
+            );
+            assert!((r + k - 1.0).abs() < 1e-9, "{m:?} at s/L0 = {frac}");
+        }
+        // The in-plane part is the same as coupled_in_plane_modes'.
+        let inp = cable.coupled_in_plane_modes(&body, s, 8).unwrap();
+        for (a, b) in c.in_plane.iter().zip(&inp) {
+            assert!((a.frequency_hz / b.frequency_hz - 1.0).abs() < 1e-12);
+        }
+    }
+}
+
+#[test]
+fn weakly_coupled_roll_splits_into_the_roll_pendulum_and_the_cable_swing() {
+    // Robot mass → 0 (the Table 7 robot scaled 1000× down; its roll frequency unchanged) at
+    // s = L₀/3 on the thesis rod (80 segments): the out-of-plane modes are the loaded cable's
+    // own sideways modes (`natural_modes`) plus the roll pendulum with the pivot held still,
+    // √(g D cos²φ / I_t)/2π, D, I_t from the body by hand and φ the elastic catenary's slope
+    // at s (closed form, physics.md §15). Mass ratio 35e-3 kg / 2100 kg ≈ 2e-5: tolerance
+    // 1e-4 relative; the discretised tangent at the kink differs from the catenary's by
+    // O(l_r²) (1e-5 here).
+    let (elastic, cable) = rod_cable(80);
+    let (body, roll) = table7_body(1e-3);
+    let s = elastic.unstretched_length() / 3.0;
+    let unloaded = cable.static_state(None).unwrap();
+    let c = cable
+        .coupled_modes(&unloaded, &body, roll, s, 5, true)
+        .unwrap();
+    let (a, b) = (elastic.position(s - 1e-4), elastic.position(s + 1e-4));
+    let phi = (b.1 - a.1).atan2(b.0 - a.0);
+    let robot = crate::robot::RobotParameters::table7();
+    let (_, roll1) = table7_body(1.0);
+    let i_t = roll1.about([phi.cos(), phi.sin()]);
+    let d = robot.restoring_moment(robot.l_act);
+    let f_roll = (9.81 * d * phi.cos().powi(2) / i_t).sqrt() / (2.0 * PI);
+    assert!((c.roll_fixed_pivot_hz / f_roll - 1.0).abs() < 1e-4, "{c:?}");
+    let (_, own) = c.cable_alone_hz.clone().unwrap();
+    let mut expected: Vec<(f64, bool)> = own.iter().map(|&f| (f, false)).collect();
+    expected.push((f_roll, true));
+    expected.sort_by(|a, b| a.0.total_cmp(&b.0));
+    for (mode, (f, is_robot)) in c.out_of_plane.iter().zip(&expected) {
+        assert!(
+            (mode.frequency_hz / f - 1.0).abs() < 1e-4,
+            "{:?} vs {expected:?}",
+            c.out_of_plane
+        );
+        if *is_robot {
+            assert!(mode.robot_energy_fraction > 0.99, "{mode:?}");
+        } else {
+            assert!(mode.robot_energy_fraction < 0.01, "{mode:?}");
+        }
+    }
+}
+
+#[test]
+fn robot_on_a_light_cable_swings_as_the_closed_form_double_pendulum() {
+    // A nearly massless cable (μ = 1e-4 kg/m, 137.5 m unstretched on a 137 m span, EA = 1e5 N
+    // so that the unloaded chain's axial and sideways stiffnesses stay within 1e6 of each other)
+    // carrying the Table 7 robot: the cable is two straight sides, so the pivot's sideways
+    // stiffness is exactly k = T_l/ℓ_l + T_r/ℓ_r (side tensions and stretched lengths from the
+    // exact elastic catenary with the point load, not from the lumped model) and the two
+    // lowest out-of-plane modes solve the 2-dof problem (physics.md §15)
+    //   (k − ω² M)(g D c² − ω² I_t) − ω⁴ (D c)² = 0,  c = cos φ of the roll axis.
+    // The cable's mass (μL/3 = 0.005 kg against 35 kg: ~1.3e-4) shifts them by 0.6e-4 and
+    // 1.4e-4 (seen): tolerance 5e-4.
+    // At mid-span (a grid node: the symmetric V, horizontal axis) and at L₀/3 (its own node).
+    let props = CableProperties {
+        mass_per_length: 1e-4,
+        axial_stiffness: 1e5,
+        gravity: 9.81,
+    };
+    let elastic = ElasticCatenary::from_unstretched_length(&props, 137.0, 0.0, 137.5).unwrap();
+    let cable = LumpedCable::from_elastic(&elastic, 40, 0.0, 0.0).unwrap();
+    let unloaded = cable.static_state(None).unwrap();
+    let (body, roll) = table7_body(1.0);
+    for frac in [0.5, 1.0 / 3.0] {
+        let s = frac * elastic.unstretched_length();
+        let loaded = elastic
+            .with_point_load_at_material(s, body.mass * 9.81)
+            .unwrap();
+        let p = loaded.position(s);
+        let (tl, tr) = loaded.support_tensions();
+        let (ll, lr) = (p.0.hypot(p.1), (137.0 - p.0).hypot(-p.1));
+        let k = tl / ll + tr / lr;
+        // The roll axis: the mean of the two sides' unit vectors.
+        let (ul, ur) = ([p.0 / ll, p.1 / ll], [(137.0 - p.0) / lr, -p.1 / lr]);
+        let t = [ul[0] + ur[0], ul[1] + ur[1]];
+        let tn = t[0].hypot(t[1]);
+        let t = [t[0] / tn, t[1] / tn];
+        let i_t = roll.about(t);
+        let (m, dc, kd) = (
+            body.mass,
+            body.moment * t[0],
+            9.81 * body.moment * t[0] * t[0],
+        );
+        // a ω⁴ + b ω² + c = 0 with a = M I − (Dc)², b = −(k I + kd M), c = k kd.
+        let (qa, qb, qc) = (m * i_t - dc * dc, -(k * i_t + kd * m), k * kd);
+        let disc = (qb * qb - 4.0 * qa * qc).sqrt();
+        let roots = [(-qb - disc) / (2.0 * qa), (-qb + disc) / (2.0 * qa)]
+            .map(|w2: f64| w2.sqrt() / (2.0 * PI));
+        let c = cable
+            .coupled_modes(&unloaded, &body, roll, s, 3, false)
+            .unwrap();
+        for (mode, f) in c.out_of_plane.iter().zip(roots) {
+            assert!(
+                (mode.frequency_hz / f - 1.0).abs() < 5e-4,
+                "s/L0 = {frac}: {:?} vs {roots:?}",
+                c.out_of_plane
+            );
+        }
+        // Both modes live in the robot (the cable has almost no mass).
+        assert!(c.out_of_plane[0].robot_energy_fraction > 0.999);
+        assert!(c.out_of_plane[1].robot_energy_fraction > 0.999);
+    }
+}
+
+#[test]
+fn a_roll_inertia_below_the_centre_of_mass_own_is_refused() {
+    // (D cos φ)²/M is the least inertia a body of moment D and mass M can have about an axis
+    // through the pivot: below it the mass matrix is not positive, and the error names it.
+    let (elastic, cable) = rod_cable(20);
+    let (body, _) = table7_body(1.0);
+    let unloaded = cable.static_state(None).unwrap();
+    let s = 0.5 * elastic.unstretched_length();
+    let least = body.moment * body.moment / body.mass;
+    let e = cable
+        .coupled_modes(
+            &unloaded,
+            &body,
+            RollInertia::Given(0.5 * least),
+            s,
+            3,
+            false,
+        )
+        .unwrap_err();
+    assert!(e.to_string().contains("roll_inertia"), "{e}");
+}

@@ -1,0 +1,420 @@
+//! The robot on its loaded lumped cable, linearised at one position: the coupled in-plane
+//! modes (its rocking with the cable's in-plane motion, physics.md §14) and out-of-plane modes
+//! (its roll about the cable axis with the cable's sideways swing, physics.md §15), with each
+//! mode's kinetic-energy shares of robot and cable.
+
+use super::chain::{Layout, LoadSlot};
+use super::exact::{CoupledMode, RockingBody};
+use super::{
+    BandedMatrix, CableState, Error, LumpedCable, StationaryMass, eigen_error, inverse_iteration,
+    lowest_eigenvalues,
+};
+use crate::error::ParameterError;
+use std::f64::consts::PI;
+
+/// The robot's moment of inertia about the cable axis through its pivot (the roll axis,
+/// physics.md §15), kg m².
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum RollInertia {
+    /// A value given, kg m², taken as the same about the cable axis at every slope.
+    Given(f64),
+    /// Derived from a body whose masses lie in the cable's plane: its second moment
+    /// J = Σ m_i r_i r_iᵀ about the pivot in world axes (x horizontal, y up) at its equilibrium
+    /// angle, `[J_xx, J_xy, J_yy]` kg m², plus `extra` (kg m²) counted about every axis.
+    Planar {
+        /// `[J_xx, J_xy, J_yy]`, kg m².
+        second_moment: [f64; 3],
+        /// Added to the point masses' value, kg m².
+        extra: f64,
+    },
+}
+
+impl RollInertia {
+    /// The inertia about the in-plane unit axis `t` = (t_x, t_y), kg m²: the given value, or
+    /// tr J − tᵀ J t + extra (each mass's squared distance from the axis, in the plane).
+    pub fn about(&self, t: [f64; 2]) -> f64 {
+        match *self {
+            Self::Given(value) => value,
+            Self::Planar {
+                second_moment: [xx, xy, yy],
+                extra,
+            } => {
+                let along = t[0] * t[0] * xx + 2.0 * t[0] * t[1] * xy + t[1] * t[1] * yy;
+                (xx + yy - along).max(0.0) + extra
+            }
+        }
+    }
+}
+
+/// The robot's coupled modes at one position (see [`LumpedCable::coupled_modes`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct CoupledModes {
+    /// In-plane modes (rocking and the cable's in-plane motion), ascending.
+    pub in_plane: Vec<CoupledMode>,
+    /// Out-of-plane modes (roll and the cable's sideways swing), ascending.
+    pub out_of_plane: Vec<CoupledMode>,
+    /// The pivot's position in the loaded static state, m (x from the left support, y up).
+    pub pivot: [f64; 2],
+    /// Slope φ of the roll axis: the mean direction of the two chain segments that meet at the
+    /// pivot, rad (positive uphill toward the right support).
+    pub axis_slope_rad: f64,
+    /// Roll inertia about that axis, kg m².
+    pub roll_inertia: f64,
+    /// Roll frequency with the pivot held still, √(g D cos²φ / I_roll) / 2π, Hz.
+    pub roll_fixed_pivot_hz: f64,
+    /// The loaded cable's own frequencies (the robot's mass on its node, no rocking, no roll),
+    /// in plane and out of plane, Hz, when asked for.
+    pub cable_alone_hz: Option<(Vec<f64>, Vec<f64>)>,
+}
+
+impl LumpedCable {
+    /// The robot `body` standing at material coordinate `s` (m), linearised about the static
+    /// equilibrium with its weight on its own node (physics.md §12), from the cable's
+    /// `unloaded` static state ([`LumpedCable::static_state`] without a load, computed once
+    /// for a map along the span): the lowest `count` in-plane modes (rocking, §14) and the
+    /// lowest `count` out-of-plane modes (roll about the cable axis with inertia `roll`,
+    /// §15), each with the kinetic-energy shares of robot and cable; and the loaded cable's own
+    /// frequencies if `with_cable_alone`.
+    ///
+    /// # Errors
+    /// A [`crate::Error::Parameter`] naming `mass`, `moment`, `inertia` or `roll_inertia` out
+    /// of range (a roll inertia below the centre of mass's own (D cos φ)²/M is no body);
+    /// the static solve's errors; [`Error::LumpedSingular`] / [`Error::LumpedNonFinite`] from
+    /// the eigen solves.
+    pub fn coupled_modes(
+        &self,
+        unloaded: &CableState,
+        body: &RockingBody,
+        roll: RollInertia,
+        s: f64,
+        count: usize,
+        with_cable_alone: bool,
+    ) -> Result<CoupledModes, Error> {
+        check_body(body)?;
+        let load = StationaryMass {
+            mass: body.mass,
+            material_position: s,
+        };
+        self.validate_stationary(Some(load))?;
+        if unloaded.positions.len() != self.n_nodes() {
+            return Err(ParameterError::new(
+                "unloaded",
+                unloaded.positions.len() as f64,
+                "nodes",
+                format!("{} nodes (this cable's)", self.n_nodes()),
+            )
+            .into());
+        }
+        let (q_grid, _) = self.split_state(unloaded);
+        let state = self.exact_static_state(&q_grid, load)?;
+        let layout = Layout::at(self, s, body.mass);
+        let pivot = Self::pivot_of(&layout, &state);
+        let q = self.pack(&layout, &state.positions, pivot);
+        let axis = Self::roll_axis(&layout, &state, pivot);
+        let roll_inertia = roll.about(axis);
+        let arm = body.moment * axis[0].abs();
+        // Parallel axes: the centre of mass alone has (D cos φ)²/M about the axis.
+        let least = arm * arm / body.mass;
+        if !(roll_inertia.is_finite()
+            && roll_inertia >= least * (1.0 - 1e-12)
+            && roll_inertia > 0.0)
+        {
+            return Err(ParameterError::new(
+                "roll_inertia",
+                roll_inertia,
+                "kg m²",
+                format!(
+                    "[{}, ∞) kg m² (the centre of mass's own (D cos φ)²/M about the cable axis)",
+                    crate::error::format_approx(least)
+                ),
+            )
+            .into());
+        }
+        let in_plane = self.in_plane_coupled(&layout, &q, body, count)?;
+        let out_of_plane =
+            self.out_of_plane_coupled(&layout, &q, body, arm, roll_inertia, count)?;
+        let cable_alone_hz = if with_cable_alone {
+            let (modes, out) = self.exact_modes(&state, load, count)?;
+            Some((modes.iter().map(|m| m.frequency_hz).collect(), out))
+        } else {
+            None
+        };
+        Ok(CoupledModes {
+            in_plane,
+            out_of_plane,
+            pivot,
+            axis_slope_rad: axis[1].atan2(axis[0]),
+            roll_inertia,
+            roll_fixed_pivot_hz: (self.params.gravity * body.moment * axis[0] * axis[0]
+                / roll_inertia)
+                .sqrt()
+                / (2.0 * PI),
+            cable_alone_hz,
+        })
+    }
+
+    /// The pivot's absolute position in the static `state` of `layout`.
+    fn pivot_of(layout: &Layout, state: &CableState) -> [f64; 2] {
+        match layout.slot {
+            LoadSlot::Merged { node, .. } => state.positions[node],
+            _ => state.load.map_or([0.0; 2], |l| l.position),
+        }
+    }
+
+    /// Unit direction of the roll axis at the pivot: the mean of the unit vectors of the two
+    /// chain segments that meet there (one at a support).
+    fn roll_axis(layout: &Layout, state: &CableState, pivot: [f64; 2]) -> [f64; 2] {
+        let p = &state.positions;
+        let (left, right) = match layout.slot {
+            LoadSlot::Split { segment, .. } => (Some(p[segment]), Some(p[segment + 1])),
+            LoadSlot::Merged { node, .. } => {
+                (node.checked_sub(1).map(|i| p[i]), p.get(node + 1).copied())
+            }
+            LoadSlot::None => (Some(p[0]), p.last().copied()),
+        };
+        let unit = |a: [f64; 2], b: [f64; 2]| {
+            let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+            let len = dx.hypot(dy);
+            if len > 0.0 {
+                [dx / len, dy / len]
+            } else {
+                [0.0; 2]
+            }
+        };
+        let mut t = [0.0; 2];
+        for u in [left.map(|a| unit(a, pivot)), right.map(|b| unit(pivot, b))]
+            .into_iter()
+            .flatten()
+        {
+            t[0] += u[0];
+            t[1] += u[1];
+        }
+        let len = t[0].hypot(t[1]);
+        if len > 0.0 {
+            [t[0] / len, t[1] / len]
+        } else {
+            [1.0, 0.0]
+        }
+    }
+
+    /// In-plane modes of `body` rocking on the chain of `layout` at `q` (physics.md §14).
+    pub(super) fn in_plane_coupled(
+        &self,
+        layout: &Layout,
+        q: &[f64],
+        body: &RockingBody,
+        count: usize,
+    ) -> Result<Vec<CoupledMode>, Error> {
+        let n = self.n_dofs_of(layout);
+        let bw = Self::chain_bandwidth(layout);
+        let mut kb = BandedMatrix::zeros(n, bw);
+        self.add_chain_tangent(layout, q, &mut kb);
+        let mut mb = BandedMatrix::zeros(n, bw);
+        self.add_mass_of(layout, 1.0, &mut mb);
+        // δ goes right after the block that carries the pivot (d when split, else the node).
+        let blocks = self.load_blocks(layout);
+        let pivot = blocks[1].or(blocks[0]).unwrap_or(0);
+        let slot = pivot + 2;
+        let at = |i: usize| if i < slot { i } else { i + 1 };
+        let bw2 = bw + 1;
+        let (mut k, mut m) = (
+            BandedMatrix::zeros(n + 1, bw2),
+            BandedMatrix::zeros(n + 1, bw2),
+        );
+        for i in 0..n {
+            for j in i.saturating_sub(bw)..=(i + bw).min(n - 1) {
+                let (kv, mv) = (kb.get(i, j), mb.get(i, j));
+                if kv != 0.0 {
+                    k.add(at(i), at(j), kv);
+                }
+                if mv != 0.0 {
+                    m.add(at(i), at(j), mv);
+                }
+            }
+        }
+        k.add(slot, slot, self.params.gravity * body.moment);
+        m.add(slot, slot, body.inertia);
+        for b in blocks.iter().flatten() {
+            m.add(at(*b), slot, body.moment);
+            m.add(slot, at(*b), body.moment);
+        }
+        let omega2 = lowest_eigenvalues(&k, &m, bw2, count.min(n + 1), 0.0).map_err(eigen_error)?;
+        let mut out = Vec::with_capacity(omega2.len());
+        let mut mphi = vec![0.0; n + 1];
+        for &lam in &omega2 {
+            let phi = inverse_iteration(&k, &m, bw2, lam).map_err(eigen_error)?;
+            m.mul_vec(&phi, &mut mphi);
+            let total: f64 = phi.iter().zip(&mphi).map(|(a, b)| a * b).sum();
+            let mut vp = [0.0; 2];
+            for b in blocks.iter().flatten() {
+                vp[0] += phi[at(*b)];
+                vp[1] += phi[at(*b) + 1];
+            }
+            let delta = phi[slot];
+            let robot = body.mass * (vp[0] * vp[0] + vp[1] * vp[1])
+                + 2.0 * body.moment * vp[0] * delta
+                + body.inertia * delta * delta;
+            // The cable's own kinetic energy, from the grid nodes' velocities alone: that the
+            // two shares add up to φᵀMφ checks the assembled mass matrix.
+            let cable: f64 = (1..self.params.segments)
+                .filter_map(|i| self.dof_of(layout, i))
+                .map(|d| self.node_mass * (phi[at(d)].powi(2) + phi[at(d) + 1].powi(2)))
+                .sum();
+            out.push(mode(lam, robot, cable, total));
+        }
+        Ok(out)
+    }
+
+    /// Out-of-plane modes: one sideways z per chain node (the pivot's node in chain order,
+    /// stiffness T/λ between neighbours) and the roll angle ψ (physics.md §15): the pivot's
+    /// z couples with ψ̇ through `arm` = D cos φ (kg m), K_ψψ = g D cos²φ, M_ψψ = `roll_inertia`.
+    fn out_of_plane_coupled(
+        &self,
+        layout: &Layout,
+        q: &[f64],
+        body: &RockingBody,
+        arm: f64,
+        roll_inertia: f64,
+        count: usize,
+    ) -> Result<Vec<CoupledMode>, Error> {
+        let (kz, mz, pivot) = self.chain_out_of_plane(layout, q);
+        let n = kz.order();
+        let slot = pivot.map_or(n, |p| p + 1);
+        let at = |i: usize| if i < slot { i } else { i + 1 };
+        let bw = 2;
+        let (mut k, mut m) = (
+            BandedMatrix::zeros(n + 1, bw),
+            BandedMatrix::zeros(n + 1, bw),
+        );
+        for i in 0..n {
+            for j in i.saturating_sub(1)..=(i + 1).min(n.saturating_sub(1)) {
+                let (kv, mv) = (kz.get(i, j), mz.get(i, j));
+                if kv != 0.0 {
+                    k.add(at(i), at(j), kv);
+                }
+                if mv != 0.0 {
+                    m.add(at(i), at(j), mv);
+                }
+            }
+        }
+        let g = self.params.gravity;
+        let cos2 = (arm / body.moment).powi(2);
+        k.add(slot, slot, g * body.moment * cos2);
+        m.add(slot, slot, roll_inertia);
+        if let Some(p) = pivot {
+            m.add(at(p), slot, arm);
+            m.add(slot, at(p), arm);
+        }
+        let omega2 = lowest_eigenvalues(&k, &m, bw, count.min(n + 1), 0.0).map_err(eigen_error)?;
+        let mut out = Vec::with_capacity(omega2.len());
+        let mut mphi = vec![0.0; n + 1];
+        for &lam in &omega2 {
+            let phi = inverse_iteration(&k, &m, bw, lam).map_err(eigen_error)?;
+            m.mul_vec(&phi, &mut mphi);
+            let total: f64 = phi.iter().zip(&mphi).map(|(a, b)| a * b).sum();
+            let psi = phi[slot];
+            let zp = pivot.map_or(0.0, |p| phi[at(p)]);
+            let robot = body.mass * zp * zp + 2.0 * arm * zp * psi + roll_inertia * psi * psi;
+            let cable: f64 = (0..n)
+                .filter(|&c| Some(c) != Self::split_pivot(layout))
+                .map(|c| self.node_mass * phi[at(c)].powi(2))
+                .sum();
+            out.push(mode(lam, robot, cable, total));
+        }
+        Ok(out)
+    }
+
+    /// The chain index of the load's own node, when it is one.
+    fn split_pivot(layout: &Layout) -> Option<usize> {
+        layout.split().map(|(segment, _)| segment)
+    }
+
+    /// The chain's out-of-plane stiffness and mass (one z per interior chain node, the load's
+    /// own node in chain order; the load's mass on its node) and the chain index of the node
+    /// the load stands on (None on a support or without a load).
+    pub(super) fn chain_out_of_plane(
+        &self,
+        layout: &Layout,
+        q: &[f64],
+    ) -> (BandedMatrix, BandedMatrix, Option<usize>) {
+        let nodes = self.params.segments - 1;
+        let split = layout.split();
+        let chain_nodes = nodes + usize::from(split.is_some());
+        let mut kz = BandedMatrix::zeros(chain_nodes, 1);
+        let mut mz = BandedMatrix::zeros(chain_nodes, 1);
+        // Chain segment j joins interior chain nodes j − 1 and j.
+        for (j, seg) in self.chain_segments(layout).enumerate() {
+            let d = self.seg_vector(layout, q, seg);
+            let len = d[0].hypot(d[1]);
+            let (rest, stiffness) = self.seg_spring(seg);
+            let kg = stiffness * (len - rest).max(0.0) / len;
+            let (ia, ib) = (j.checked_sub(1), (j < chain_nodes).then_some(j));
+            if let Some(i) = ia {
+                kz.add(i, i, kg);
+            }
+            if let Some(i) = ib {
+                kz.add(i, i, kg);
+            }
+            if let (Some(i), Some(c)) = (ia, ib) {
+                kz.add(i, c, -kg);
+                kz.add(c, i, -kg);
+            }
+        }
+        let load_index = split.map(|(segment, _)| segment);
+        let mut pivot = load_index;
+        let mut grid = 1;
+        for c in 0..chain_nodes {
+            if Some(c) == load_index {
+                mz.add(c, c, layout.load_mass());
+            } else {
+                let extra = match layout.slot {
+                    LoadSlot::Merged { node, mass } if node == grid => {
+                        pivot = Some(c);
+                        mass
+                    }
+                    _ => 0.0,
+                };
+                mz.add(c, c, self.node_mass + extra);
+                grid += 1;
+            }
+        }
+        (kz, mz, pivot)
+    }
+}
+
+/// A mode of eigenvalue `lam` (rad²/s²) with the robot's and the cable's kinetic energies
+/// (any common scale) out of `total` = φᵀMφ.
+fn mode(lam: f64, robot: f64, cable: f64, total: f64) -> CoupledMode {
+    let share = |e: f64| {
+        if total > 0.0 {
+            (e / total).clamp(0.0, 1.0)
+        } else {
+            0.0
+        }
+    };
+    CoupledMode {
+        frequency_hz: lam.max(0.0).sqrt() / (2.0 * PI),
+        robot_energy_fraction: share(robot),
+        cable_energy_fraction: share(cable),
+    }
+}
+
+/// Checks the body's mass, moment and inertia.
+fn check_body(body: &RockingBody) -> Result<(), ParameterError> {
+    crate::error::require_positive("mass", body.mass, "kg")?;
+    crate::error::require_positive("moment", body.moment, "kg m")?;
+    crate::error::require_positive("inertia", body.inertia, "kg m²")?;
+    let least = body.moment * body.moment / body.mass;
+    if body.inertia < least * (1.0 - 1e-12) {
+        return Err(ParameterError::new(
+            "inertia",
+            body.inertia,
+            "kg m²",
+            format!(
+                "[{}, ∞) kg m² (D²/M: the centre of mass's own)",
+                crate::error::format_approx(least)
+            ),
+        ));
+    }
+    Ok(())
+}
