@@ -110,5 +110,37 @@ fn standing_robot(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, lumped, standing_robot);
+/// Issue 17 item 3: `cableride modes --along-span 100` on ASTER570 (the Table 7 robot and span,
+/// 100 segments, 6 modes of each family): the coupled map of 100 positions, target ≤ 1 s.
+fn coupled_map(c: &mut Criterion) {
+    use cableride::scenario::Scenario;
+    use cableride::scenario::modes::{ModesRequest, coupled_modes_for_scenario};
+    let mut group = c.benchmark_group("coupled modes map (Table 7 robot and span)");
+    group.sample_size(10);
+    for (conductor, segments) in [("aster570", 100usize), ("aster570", 200), ("rod", 100)] {
+        let mut scenario = Scenario::default();
+        scenario
+            .apply_overrides(
+                [
+                    format!("cable.conductor={conductor}"),
+                    format!("cable.segments={segments}"),
+                ]
+                .iter()
+                .map(String::as_str),
+            )
+            .unwrap();
+        let request = ModesRequest {
+            at_x: None,
+            along_span: Some(100),
+            count: 6,
+        };
+        group.bench_function(
+            format!("100 positions, {conductor}, {segments} segments, 6+6 modes"),
+            |b| b.iter(|| coupled_modes_for_scenario(black_box(&scenario), &request).unwrap()),
+        );
+    }
+    group.finish();
+}
+
+criterion_group!(benches, lumped, standing_robot, coupled_map);
 criterion_main!(benches);

@@ -244,6 +244,181 @@ pub(crate) fn lowest_eigenvalues(
     Ok(values)
 }
 
+/// Width (relative) of the Sturm bracket below which [`lowest_eigenpairs`] hands an isolated
+/// eigenvalue to inverse iteration.
+const ISOLATION_WIDTH: f64 = 1e-4;
+
+/// The lowest `count` eigenpairs (λ = ω², φ) of K φ = λ M φ, ascending: each eigenvalue is
+/// bracketed alone by the Sturm count (the counts of every shift tried are kept, so later
+/// eigenvalues start from the tightest brackets known) to [`ISOLATION_WIDTH`] relative, then
+/// found by inverse iteration at the bracket's middle and again just below its Rayleigh
+/// quotient, whose error is the square of the vector's (round-off after the second pass),
+/// and checked by two Sturm counts to lie within 1e-12 (relative) of the idx-th eigenvalue.
+/// About 24 factorisations per eigenvalue instead of the 50 of bisection to 1e-13
+/// ([`lowest_eigenvalues`]); an eigenvalue that cannot be isolated (a cluster within 1e-13),
+/// or whose Rayleigh quotient fails the check, is bisected to 1e-13 as there.
+pub(crate) fn lowest_eigenpairs(
+    k: &BandedMatrix,
+    m: &BandedMatrix,
+    bandwidth: usize,
+    count: usize,
+    lower: f64,
+) -> Result<Vec<(f64, Vec<f64>)>, EigenFailure> {
+    if count == 0 {
+        return Ok(Vec::new());
+    }
+    let diag_ratio = (0..k.order())
+        .map(|i| k.get(i, i).abs() / m.get(i, i))
+        .fold(0.0, f64::max)
+        .max(1e-12);
+    if !diag_ratio.is_finite() {
+        return Err(EigenFailure::NonFinite);
+    }
+    // (shift, eigenvalues below it), sorted by shift.
+    let mut samples: Vec<(f64, usize)> = vec![(lower, count_below(k, m, bandwidth, lower)?)];
+    let mut hi = diag_ratio * 1e-6;
+    let mut guard = 0;
+    loop {
+        let c = count_below(k, m, bandwidth, hi)?;
+        samples.push((hi, c));
+        if c >= count {
+            break;
+        }
+        hi *= 4.0;
+        guard += 1;
+        if guard > 200 {
+            return Err(EigenFailure::Singular { row: 0 });
+        }
+    }
+    let record = |samples: &mut Vec<(f64, usize)>, sigma: f64, c: usize| {
+        let at = samples.partition_point(|s| s.0 < sigma);
+        samples.insert(at, (sigma, c));
+    };
+    let n = k.order();
+    let (mut kv, mut mv) = (vec![0.0; n], vec![0.0; n]);
+    let mut out = Vec::with_capacity(count);
+    for idx in 0..count {
+        // Tightest bracket known: the largest shift with ≤ idx below, the smallest with > idx.
+        let bracket = |samples: &[(f64, usize)]| {
+            let lo = samples
+                .iter()
+                .rev()
+                .find(|s| s.1 <= idx)
+                .copied()
+                .unwrap_or((lower, 0));
+            let up = samples
+                .iter()
+                .find(|s| s.1 > idx)
+                .copied()
+                .unwrap_or((hi, count));
+            (lo, up)
+        };
+        let ((mut lo, mut c_lo), (mut up, mut c_up)) = bracket(&samples);
+        loop {
+            let isolated = c_lo == idx && c_up == idx + 1;
+            if (isolated && up - lo <= ISOLATION_WIDTH * up) || up - lo <= 1e-13 * up {
+                break;
+            }
+            let mid = 0.5 * (lo + up);
+            let c = count_below(k, m, bandwidth, mid)?;
+            record(&mut samples, mid, c);
+            if c > idx {
+                (up, c_up) = (mid, c);
+            } else {
+                (lo, c_lo) = (mid, c);
+            }
+        }
+        let mut found = None;
+        if c_lo == idx && c_up == idx + 1 && up - lo > 1e-13 * up {
+            let rayleigh = |v: &[f64], kv: &mut [f64], mv: &mut [f64]| {
+                k.mul_vec(v, kv);
+                m.mul_vec(v, mv);
+                let num: f64 = v.iter().zip(kv.iter()).map(|(a, b)| a * b).sum();
+                let den: f64 = v.iter().zip(mv.iter()).map(|(a, b)| a * b).sum();
+                num / den
+            };
+            // A failed factorisation here (a shift landing on an eigenvalue) falls back below.
+            if let Ok(v) = inverse_iteration_at(k, m, bandwidth, 0.5 * (lo + up), 4) {
+                let first = rayleigh(&v, &mut kv, &mut mv);
+                if first > lo && first < up {
+                    if let Ok(v) = inverse_iteration_at(k, m, bandwidth, first * (1.0 - 1e-9), 2) {
+                        let lambda = rayleigh(&v, &mut kv, &mut mv);
+                        // Checked by the Sturm count: the idx-th eigenvalue lies within
+                        // 1e-12 of it (a vector spoilt by a close neighbour fails this).
+                        let (below, above) = (lambda * (1.0 - 1e-12), lambda * (1.0 + 1e-12));
+                        if below > lo
+                            && above < up
+                            && count_below(k, m, bandwidth, below)? == idx
+                            && count_below(k, m, bandwidth, above)? == idx + 1
+                        {
+                            found = Some((lambda, v));
+                        }
+                    }
+                }
+            }
+        }
+        let pair = match found {
+            Some(pair) => pair,
+            None => {
+                // Bisection to 1e-13, as lowest_eigenvalues.
+                for _ in 0..200 {
+                    if up - lo <= 1e-13 * up {
+                        break;
+                    }
+                    let mid = 0.5 * (lo + up);
+                    let c = count_below(k, m, bandwidth, mid)?;
+                    record(&mut samples, mid, c);
+                    if c > idx {
+                        up = mid;
+                    } else {
+                        lo = mid;
+                    }
+                }
+                let lambda = 0.5 * (lo + up);
+                (lambda, inverse_iteration(k, m, bandwidth, lambda)?)
+            }
+        };
+        out.push(pair);
+    }
+    Ok(out)
+}
+
+/// `iterations` steps of inverse iteration at `shift` (the vector normalised to unit length).
+fn inverse_iteration_at(
+    k: &BandedMatrix,
+    m: &BandedMatrix,
+    bandwidth: usize,
+    shift: f64,
+    iterations: usize,
+) -> Result<Vec<f64>, EigenFailure> {
+    let n = k.order();
+    let mut a = BandedMatrix::zeros(n, bandwidth);
+    for i in 0..n {
+        for j in i.saturating_sub(bandwidth)..=(i + bandwidth).min(n - 1) {
+            let v = k.get(i, j) - shift * m.get(i, j);
+            if v != 0.0 {
+                a.add(i, j, v);
+            }
+        }
+    }
+    a.factorize()
+        .map_err(|row| EigenFailure::Singular { row })?;
+    let mut x: Vec<f64> = (0..n).map(|i| 1.0 + (i as f64 * 0.7373).sin()).collect();
+    let mut y = vec![0.0; n];
+    for _ in 0..iterations {
+        m.mul_vec(&x, &mut y);
+        a.solve_in_place(&mut y);
+        let norm = y.iter().map(|v| v * v).sum::<f64>().sqrt();
+        if !(norm > 0.0 && norm.is_finite()) {
+            return Err(EigenFailure::NonFinite);
+        }
+        for (xi, yi) in x.iter_mut().zip(&y) {
+            *xi = yi / norm;
+        }
+    }
+    Ok(x)
+}
+
 /// Eigenvector for eigenvalue `lambda` of K φ = λ M φ by shifted inverse iteration.
 pub(crate) fn inverse_iteration(
     k: &BandedMatrix,
@@ -331,6 +506,56 @@ mod tests {
             }
             a.factorize().unwrap();
             assert_eq!(a.negative_pivots(), shift_index);
+        }
+    }
+
+    #[test]
+    fn eigenpairs_match_the_closed_form_and_bisection() {
+        // tridiag(−1, 2, −1) with M = diag(1 … ) : λ_k = 2 − 2 cos(kπ/(n+1)) (closed form).
+        // Tolerance 1e-12 relative on λ; each vector satisfies K φ = λ M φ to 1e-10 |φ|.
+        let n = 200;
+        let k = second_difference(n);
+        let mut m = BandedMatrix::zeros(n, 1);
+        for i in 0..n {
+            m.add(i, i, 1.0);
+        }
+        let pairs = lowest_eigenpairs(&k, &m, 1, 8, 0.0).unwrap();
+        let bisected = lowest_eigenvalues(&k, &m, 1, 8, 0.0).unwrap();
+        for (idx, (lambda, v)) in pairs.iter().enumerate() {
+            let exact =
+                2.0 - 2.0 * ((idx + 1) as f64 * std::f64::consts::PI / (n + 1) as f64).cos();
+            assert!(
+                (lambda / exact - 1.0).abs() < 1e-12,
+                "{idx}: {lambda} vs {exact}"
+            );
+            assert!((lambda / bisected[idx] - 1.0).abs() < 1e-12);
+            let (mut kv, mut mv) = (vec![0.0; n], vec![0.0; n]);
+            k.mul_vec(v, &mut kv);
+            m.mul_vec(v, &mut mv);
+            let residual = kv
+                .iter()
+                .zip(&mv)
+                .map(|(a, b)| (a - lambda * b).powi(2))
+                .sum::<f64>()
+                .sqrt();
+            let norm = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+            assert!(
+                residual < 1e-10 * norm * lambda.max(1.0),
+                "{idx}: {residual}"
+            );
+        }
+        // A near-degenerate pair (two decoupled blocks with eigenvalues 1 and 1 + 1e-9): the
+        // Rayleigh quotient of a vector spoilt by the neighbour fails the Sturm check, and the
+        // bisection still finds both (tolerance 1e-12).
+        let mut k2 = BandedMatrix::zeros(3, 1);
+        let mut m2 = BandedMatrix::zeros(3, 1);
+        for (i, v) in [1.0, 1.0 + 1e-9, 5.0].into_iter().enumerate() {
+            k2.add(i, i, v);
+            m2.add(i, i, 1.0);
+        }
+        let pairs = lowest_eigenpairs(&k2, &m2, 1, 3, 0.0).unwrap();
+        for (got, want) in pairs.iter().map(|p| p.0).zip([1.0, 1.0 + 1e-9, 5.0]) {
+            assert!((got - want).abs() < 1e-12 * want, "{got} vs {want}");
         }
     }
 

@@ -24,6 +24,7 @@ use crate::cable::ElasticCatenary;
 use crate::cable::lumped::{CoupledModes, LumpedCable, RockingBody, RollInertia};
 use crate::error::{Error, ParameterError, format_approx, format_value};
 use crate::robot::{Direction, MAX_LOADED_STRAIN, PathModel, RobotParameters};
+use rayon::prelude::*;
 
 /// Segments of the lumped cable when `cable.segments` is unset.
 pub const DEFAULT_MODES_SEGMENTS: usize = 100;
@@ -34,7 +35,7 @@ pub const MIN_MODES_SEGMENTS: usize = 8;
 pub const MAX_MODES_SEGMENTS: usize = 100_000;
 /// Most positions of a map along the span.
 pub const MAX_MODES_POSITIONS: usize = 10_000;
-/// Largest positions × segments of one request (about 10 µs each on one core: some 20 s).
+/// Largest positions × segments of one request (about 50 µs each on one core: 100 s at most).
 pub const MODES_WORK_BUDGET: usize = 2_000_000;
 /// Most modes of each family.
 pub const MAX_MODES_COUNT: usize = 50;
@@ -287,23 +288,29 @@ pub fn coupled_modes_for_scenario(
         .static_state(None)
         .map_err(|e| cannot_carry(0.5 * span, format!("no unloaded equilibrium: {e}")))?;
     let single = x.len() == 1;
-    let mut out = Vec::with_capacity(x.len());
-    for &xk in &x {
-        check_strain(&elastic, xk, mass * robot.gravity).map_err(|r| cannot_carry(xk, r))?;
-        let s = elastic.material_at_x(xk);
-        let modes = cable
-            .coupled_modes(&unloaded, &body, roll, s, count, single)
-            .map_err(|e| match e {
-                Error::Parameter(p) if p.name == "roll_inertia" => p.prefixed("robot.").into(),
-                Error::LumpedStaticNotConverged { .. } => cannot_carry(xk, e.to_string()),
-                other => other,
-            })?;
-        out.push(PositionModes {
-            x_m: xk,
-            material_position_m: s,
-            modes,
-        });
-    }
+    // Positions are independent: in parallel on the current rayon pool, in order.
+    let out = x
+        .par_iter()
+        .map(|&xk| {
+            check_strain(&elastic, xk, mass * robot.gravity).map_err(|r| cannot_carry(xk, r))?;
+            let s = elastic.material_at_x(xk);
+            let modes = cable
+                .coupled_modes(&unloaded, &body, roll, s, count, single)
+                .map_err(|e| match e {
+                    Error::Parameter(p) if p.name == "roll_inertia" => p.prefixed("robot.").into(),
+                    Error::LumpedStaticNotConverged { .. } => cannot_carry(xk, e.to_string()),
+                    other => other,
+                })?;
+            Ok(PositionModes {
+                x_m: xk,
+                material_position_m: s,
+                modes,
+            })
+        })
+        .collect::<Vec<Result<_, Error>>>()
+        .into_iter()
+        // The leftmost failure, whatever thread met it first.
+        .collect::<Result<Vec<_>, Error>>()?;
     Ok(ModesStudy {
         conductor: name,
         mass_per_length: elastic.properties().mass_per_length,

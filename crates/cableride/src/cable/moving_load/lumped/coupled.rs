@@ -5,11 +5,9 @@
 
 use super::chain::{Layout, LoadSlot};
 use super::exact::{CoupledMode, RockingBody};
-use super::{
-    BandedMatrix, CableState, Error, LumpedCable, StationaryMass, eigen_error, inverse_iteration,
-    lowest_eigenvalues,
-};
+use super::{BandedMatrix, CableState, Error, LumpedCable, StationaryMass, eigen_error};
 use crate::error::ParameterError;
+use crate::numerics::banded::lowest_eigenpairs;
 use std::f64::consts::PI;
 
 /// The robot's moment of inertia about the cable axis through its pivot (the roll axis,
@@ -238,11 +236,10 @@ impl LumpedCable {
             m.add(at(*b), slot, body.moment);
             m.add(slot, at(*b), body.moment);
         }
-        let omega2 = lowest_eigenvalues(&k, &m, bw2, count.min(n + 1), 0.0).map_err(eigen_error)?;
-        let mut out = Vec::with_capacity(omega2.len());
+        let pairs = lowest_eigenpairs(&k, &m, bw2, count.min(n + 1), 0.0).map_err(eigen_error)?;
+        let mut out = Vec::with_capacity(pairs.len());
         let mut mphi = vec![0.0; n + 1];
-        for &lam in &omega2 {
-            let phi = inverse_iteration(&k, &m, bw2, lam).map_err(eigen_error)?;
+        for (lam, phi) in pairs {
             m.mul_vec(&phi, &mut mphi);
             let total: f64 = phi.iter().zip(&mphi).map(|(a, b)| a * b).sum();
             let mut vp = [0.0; 2];
@@ -305,11 +302,10 @@ impl LumpedCable {
             m.add(at(p), slot, arm);
             m.add(slot, at(p), arm);
         }
-        let omega2 = lowest_eigenvalues(&k, &m, bw, count.min(n + 1), 0.0).map_err(eigen_error)?;
-        let mut out = Vec::with_capacity(omega2.len());
+        let pairs = lowest_eigenpairs(&k, &m, bw, count.min(n + 1), 0.0).map_err(eigen_error)?;
+        let mut out = Vec::with_capacity(pairs.len());
         let mut mphi = vec![0.0; n + 1];
-        for &lam in &omega2 {
-            let phi = inverse_iteration(&k, &m, bw, lam).map_err(eigen_error)?;
+        for (lam, phi) in pairs {
             m.mul_vec(&phi, &mut mphi);
             let total: f64 = phi.iter().zip(&mphi).map(|(a, b)| a * b).sum();
             let psi = phi[slot];
