@@ -340,43 +340,43 @@ pub(crate) fn lowest_eigenpairs(
             // A failed factorisation here (a shift landing on an eigenvalue) falls back below.
             if let Ok(v) = inverse_iteration_at(k, m, bandwidth, 0.5 * (lo + up), 4) {
                 let first = rayleigh(&v, &mut kv, &mut mv);
-                if first > lo && first < up {
-                    if let Ok(v) = inverse_iteration_at(k, m, bandwidth, first * (1.0 - 1e-9), 2) {
-                        let lambda = rayleigh(&v, &mut kv, &mut mv);
-                        // Checked by the Sturm count: the idx-th eigenvalue lies within
-                        // 1e-12 of it (a vector spoilt by a close neighbour fails this).
-                        let (below, above) = (lambda * (1.0 - 1e-12), lambda * (1.0 + 1e-12));
-                        if below > lo
-                            && above < up
-                            && count_below(k, m, bandwidth, below)? == idx
-                            && count_below(k, m, bandwidth, above)? == idx + 1
-                        {
-                            found = Some((lambda, v));
-                        }
+                if first > lo
+                    && first < up
+                    && let Ok(v) = inverse_iteration_at(k, m, bandwidth, first * (1.0 - 1e-9), 2)
+                {
+                    let lambda = rayleigh(&v, &mut kv, &mut mv);
+                    // Checked by the Sturm count: the idx-th eigenvalue lies within 1e-12 of it
+                    // (a vector spoilt by a close neighbour fails this).
+                    let (below, above) = (lambda * (1.0 - 1e-12), lambda * (1.0 + 1e-12));
+                    if below > lo
+                        && above < up
+                        && count_below(k, m, bandwidth, below)? == idx
+                        && count_below(k, m, bandwidth, above)? == idx + 1
+                    {
+                        found = Some((lambda, v));
                     }
                 }
             }
         }
-        let pair = match found {
-            Some(pair) => pair,
-            None => {
-                // Bisection to 1e-13, as lowest_eigenvalues.
-                for _ in 0..200 {
-                    if up - lo <= 1e-13 * up {
-                        break;
-                    }
-                    let mid = 0.5 * (lo + up);
-                    let c = count_below(k, m, bandwidth, mid)?;
-                    record(&mut samples, mid, c);
-                    if c > idx {
-                        up = mid;
-                    } else {
-                        lo = mid;
-                    }
+        let pair = if let Some(pair) = found {
+            pair
+        } else {
+            // Bisection to 1e-13, as lowest_eigenvalues.
+            for _ in 0..200 {
+                if up - lo <= 1e-13 * up {
+                    break;
                 }
-                let lambda = 0.5 * (lo + up);
-                (lambda, inverse_iteration(k, m, bandwidth, lambda)?)
+                let mid = 0.5 * (lo + up);
+                let c = count_below(k, m, bandwidth, mid)?;
+                record(&mut samples, mid, c);
+                if c > idx {
+                    up = mid;
+                } else {
+                    lo = mid;
+                }
             }
+            let lambda = 0.5 * (lo + up);
+            (lambda, inverse_iteration(k, m, bandwidth, lambda)?)
         };
         out.push(pair);
     }
