@@ -53,8 +53,8 @@ pub struct CoupledModes {
     pub out_of_plane: Vec<CoupledMode>,
     /// The pivot's position in the loaded static state, m (x from the left support, y up).
     pub pivot: [f64; 2],
-    /// Slope φ of the roll axis: the mean direction of the two chain segments that meet at the
-    /// pivot, rad (positive uphill toward the right support).
+    /// Slope φ of the roll axis: the bisector of the cable's tangents either side of the
+    /// pivot's kink, rad (positive uphill toward the right support; physics.md §15).
     pub axis_slope_rad: f64,
     /// Roll inertia about that axis, kg m².
     pub roll_inertia: f64,
@@ -159,40 +159,48 @@ impl LumpedCable {
         }
     }
 
-    /// Unit direction of the roll axis at the pivot: the mean of the unit vectors of the two
-    /// chain segments that meet there (one at a support).
+    /// Unit direction of the roll axis at the pivot: the bisector of the cable's tangents just
+    /// left and just right of the kink. Each side's tangent angle is extrapolated in arc length
+    /// to the pivot from the two grid chords nearest to it on that side (a chord's direction is
+    /// the tangent at its midpoint to O(l_r²), and the angle is linear to O(l_r²)): second order,
+    /// where the directions of the two sub-segments at the pivot would be first order (their
+    /// lengths vary with the pivot's place in its segment). Within two segments of a support a
+    /// side has one chord (first order) or none (the sub-segment itself).
     fn roll_axis(layout: &Layout, state: &CableState, pivot: [f64; 2]) -> [f64; 2] {
         let p = &state.positions;
-        let (left, right) = match layout.slot {
-            LoadSlot::Split { segment, .. } => (Some(p[segment]), Some(p[segment + 1])),
-            LoadSlot::Merged { node, .. } => {
-                (node.checked_sub(1).map(|i| p[i]), p.get(node + 1).copied())
-            }
-            LoadSlot::None => (Some(p[0]), p.last().copied()),
+        let last = p.len() - 1;
+        // The grid nodes that end the smooth cable on each side of the pivot.
+        let (gl, gr) = match layout.slot {
+            LoadSlot::Split { segment, .. } => (segment, segment + 1),
+            LoadSlot::Merged { node, .. } => (node, node),
+            LoadSlot::None => (0, last),
         };
-        let unit = |a: [f64; 2], b: [f64; 2]| {
-            let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
-            let len = dx.hypot(dy);
-            if len > 0.0 {
-                [dx / len, dy / len]
-            } else {
-                [0.0; 2]
-            }
-        };
-        let mut t = [0.0; 2];
-        for u in [left.map(|a| unit(a, pivot)), right.map(|b| unit(pivot, b))]
-            .into_iter()
-            .flatten()
-        {
-            t[0] += u[0];
-            t[1] += u[1];
-        }
-        let len = t[0].hypot(t[1]);
-        if len > 0.0 {
-            [t[0] / len, t[1] / len]
+        let angle = |a: [f64; 2], b: [f64; 2]| (b[1] - a[1]).atan2(b[0] - a[0]);
+        let dist = |a: [f64; 2], b: [f64; 2]| (b[0] - a[0]).hypot(b[1] - a[1]);
+        let left = if gl >= 2 {
+            let (c0, c1) = ((p[gl - 2], p[gl - 1]), (p[gl - 1], p[gl]));
+            let (t0, t1) = (angle(c0.0, c0.1), angle(c1.0, c1.1));
+            let spacing = 0.5 * (dist(c0.0, c0.1) + dist(c1.0, c1.1));
+            let reach = 0.5 * dist(c1.0, c1.1) + dist(p[gl], pivot);
+            t1 + (t1 - t0) * reach / spacing
+        } else if gl == 1 {
+            angle(p[0], p[1])
         } else {
-            [1.0, 0.0]
-        }
+            angle(p[0], pivot)
+        };
+        let right = if gr + 2 <= last {
+            let (c1, c2) = ((p[gr], p[gr + 1]), (p[gr + 1], p[gr + 2]));
+            let (t1, t2) = (angle(c1.0, c1.1), angle(c2.0, c2.1));
+            let spacing = 0.5 * (dist(c1.0, c1.1) + dist(c2.0, c2.1));
+            let reach = 0.5 * dist(c1.0, c1.1) + dist(pivot, p[gr]);
+            t1 - (t2 - t1) * reach / spacing
+        } else if gr + 1 == last {
+            angle(p[gr], p[last])
+        } else {
+            angle(pivot, p[last])
+        };
+        let axis = 0.5 * (left + right);
+        [axis.cos(), axis.sin()]
     }
 
     /// In-plane modes of `body` rocking on the chain of `layout` at `q` (physics.md §14).

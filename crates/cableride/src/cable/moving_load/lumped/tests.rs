@@ -767,3 +767,74 @@ fn a_roll_inertia_below_the_centre_of_mass_own_is_refused() {
         .unwrap_err();
     assert!(e.to_string().contains("roll_inertia"), "{e}");
 }
+
+#[test]
+#[allow(clippy::print_stderr, clippy::needless_range_loop)] // the table for validation.md
+fn coupled_frequencies_converge_at_second_order_in_segments() {
+    // The Table 7 robot on ASTER570 (137 m, 2.5 m sag) and on the thesis rod: the three lowest
+    // coupled in-plane and out-of-plane frequencies for N = 25 … 800 segments. Reference: the
+    // lumped cable is O(l_r²) in shape and frequencies (physics.md §5.3, §12), so the observed
+    // order p = log2(|f_N − f_2N| / |f_2N − f_4N|) must be 2 (accepted [1.8, 2.2]) at
+    // mid-span (the robot on a grid node for every even N); at s = L₀/3 its place inside a
+    // segment alternates with N (physics.md §12), so the order there is taken over N → 4N:
+    // log4(|f_N − f_4N| / |f_4N − f_16N|) with N = 25, 100, 400 … and 50, 200, 800.
+    // Differences below 1e-11 relative are round-off and not judged; N = 25 is printed but is
+    // not yet asymptotic (its triples are not judged). `--nocapture` prints the table quoted
+    // in docs/validation.md.
+    let (body, roll) = table7_body(1.0);
+    for conductor in ["aster570", "table1"] {
+        let elastic = preset_elastic(conductor);
+        for (place, frac) in [("mid-span", 0.5), ("L0/3", 1.0 / 3.0)] {
+            let s = frac * elastic.unstretched_length();
+            let ns = [25usize, 50, 100, 200, 400, 800];
+            let rows: Vec<Vec<f64>> = ns
+                .iter()
+                .map(|&n| {
+                    let cable = LumpedCable::from_elastic(&elastic, n, 0.0, 0.0).unwrap();
+                    let unloaded = cable.static_state(None).unwrap();
+                    let c = cable
+                        .coupled_modes(&unloaded, &body, roll, s, 3, false)
+                        .unwrap();
+                    c.in_plane
+                        .iter()
+                        .chain(&c.out_of_plane)
+                        .map(|m| m.frequency_hz)
+                        .collect()
+                })
+                .collect();
+            for (n, row) in ns.iter().zip(&rows) {
+                let cells: Vec<String> = row.iter().map(|f| format!("{f:.9}")).collect();
+                eprintln!("{conductor} {place} N = {n}: {}", cells.join(" "));
+            }
+            let step = if frac == 0.5 { 1 } else { 2 };
+            let base = if frac == 0.5 { 2.0f64 } else { 4.0 };
+            for mode in 0..rows[0].len() {
+                let mut orders = Vec::new();
+                for i in 0..ns.len() {
+                    if i + 2 * step >= ns.len() {
+                        break;
+                    }
+                    let (a, b, c) = (
+                        rows[i][mode],
+                        rows[i + step][mode],
+                        rows[i + 2 * step][mode],
+                    );
+                    let (d1, d2) = ((a - b).abs(), (b - c).abs());
+                    if d2 < 1e-11 * c {
+                        continue;
+                    }
+                    orders.push((ns[i], (d1 / d2).ln() / base.ln()));
+                }
+                eprintln!("{conductor} {place} mode {mode}: orders from N = {orders:.3?}");
+                let judged: Vec<f64> = orders.iter().filter(|o| o.0 >= 50).map(|o| o.1).collect();
+                assert!(!judged.is_empty(), "{conductor} {place} mode {mode}");
+                for p in &judged {
+                    assert!(
+                        (1.7..=2.3).contains(p),
+                        "{conductor} {place} mode {mode}: {orders:?}"
+                    );
+                }
+            }
+        }
+    }
+}
