@@ -77,6 +77,9 @@ __all__ = [
     "MovePlan",
     "PlannedMove",
     "plan",
+    "CoupledModes",
+    "ModesAtPosition",
+    "modes",
     "recommend",
     "residual_vibration",
     "shaper",
@@ -781,3 +784,114 @@ def plan(
         candidates=[PlannedMove(**c) for c in r.pop("candidates")],
         **r,
     )
+
+
+# ---------------------------------------------------------------------------- coupled modes
+
+
+@dataclass(frozen=True)
+class ModesAtPosition:
+    """The coupled modes with the robot at one position (physics.md §14, §15): frequencies
+    (Hz, ascending) of each family with the robot's and the cable's participation (their
+    kinetic-energy fractions of the mode, summing to 1), the loaded pivot, the roll axis's
+    slope, the roll inertia used, the roll frequency with the pivot held still and (one
+    position only, else empty) the loaded cable's own frequencies."""
+
+    at_x_m: float
+    material_position_m: float
+    pivot_x_m: float
+    pivot_y_m: float
+    axis_slope_deg: float
+    roll_inertia_kg_m2: float
+    roll_fixed_pivot_hz: float
+    coupled_in_plane_hz: FloatArray
+    in_plane_robot_participation: FloatArray
+    in_plane_cable_participation: FloatArray
+    coupled_out_of_plane_hz: FloatArray
+    out_of_plane_robot_participation: FloatArray
+    out_of_plane_cable_participation: FloatArray
+    cable_alone_in_plane_hz: FloatArray
+    cable_alone_out_of_plane_hz: FloatArray
+
+
+@dataclass(frozen=True)
+class CoupledModes:
+    """The CLI's ``modes``: the conductor and robot, the rigid-path rocking frequency and the
+    coupled modes at each position (one, or the map along the span)."""
+
+    rocking_rigid_path_hz: float
+    conductor: str
+    mass_per_length_kg_per_m: float
+    axial_stiffness_n: float
+    span_m: float
+    sag_m: float
+    unstretched_length_m: float
+    horizontal_tension_n: float
+    segments: int
+    robot_mass_kg: float
+    rocking_moment_kg_m: float
+    rocking_inertia_kg_m2: float
+    roll_inertia_source: str
+    position_source: str
+    positions: List[ModesAtPosition]
+
+    def to_pandas(self) -> "pd.DataFrame":
+        """One row per position, the columns of ``cableride modes --along-span --out``."""
+        import pandas as pd
+
+        rows: List[Dict[str, float]] = []
+        for p in self.positions:
+            row: Dict[str, float] = {
+                "x_m": p.at_x_m,
+                "material_position_m": p.material_position_m,
+                "pivot_y_m": p.pivot_y_m,
+                "axis_slope_deg": p.axis_slope_deg,
+                "roll_fixed_pivot_hz": p.roll_fixed_pivot_hz,
+            }
+            for family, f, r, c in (
+                ("in_plane", p.coupled_in_plane_hz, p.in_plane_robot_participation,
+                 p.in_plane_cable_participation),
+                ("out_of_plane", p.coupled_out_of_plane_hz, p.out_of_plane_robot_participation,
+                 p.out_of_plane_cable_participation),
+            ):
+                for k in range(len(f)):
+                    row[f"{family}_{k + 1}_hz"] = float(f[k])
+                    row[f"{family}_{k + 1}_robot"] = float(r[k])
+                    row[f"{family}_{k + 1}_cable"] = float(c[k])
+            rows.append(row)
+        return pd.DataFrame(rows)
+
+
+def _count_argument(name: str, value: Any) -> int:
+    """``value`` as a non-negative int; ValueError naming ``name`` otherwise."""
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
+        raise ValueError(f"{name} = {value!r} is not an integer")
+    if value < 0:
+        raise ValueError(f"{name} = {value} is outside [1, ∞)")
+    return int(value)
+
+
+def modes(
+    scenario: ScenarioLike = None,
+    *,
+    at_x: Optional[float] = None,
+    along_span: Optional[int] = None,
+    count: int = 6,
+    overrides: Optional[Mapping[str, Any]] = None,
+) -> CoupledModes:
+    """The CLI's ``modes``: the scenario's robot linearised on its loaded conductor
+    (``cable.conductor``, ``cable.mass_per_length``, ``cable.axial_stiffness``,
+    ``cable.segments`` default 100, ``robot.roll_inertia`` default derived) at ``at_x`` (m from
+    the left support), at ``along_span`` positions k L/(N + 1), or where the ride starts;
+    ``count`` modes of each family. Runs with the GIL released."""
+    sc = _scenario(scenario, overrides or {})
+    n = None if along_span is None else _count_argument("along_span", along_span)
+    x = None if at_x is None else float(at_x)
+    try:
+        r = _core.coupled_modes(
+            sc.text, list(sc.overrides), x, n, _count_argument("count", count)
+        )
+    except ValueError as exc:
+        raise _wrap_error(sc, exc) from None
+    positions = [ModesAtPosition(**p) for p in r.pop("positions")]
+    return CoupledModes(positions=positions, **r)

@@ -159,6 +159,13 @@ def plan_move(
     max_duration_s: Optional[float] = None,
     verify: bool = True,
 ) -> Dict[str, Any]: ...
+def coupled_modes(
+    text: Optional[str],
+    overrides: Sequence[str],
+    at_x: Optional[float] = None,
+    along_span: Optional[int] = None,
+    count: int = 6,
+) -> Dict[str, Any]: ...
 def cable_static(
     preset: str,
     parameters: Dict[str, float],

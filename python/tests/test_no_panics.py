@@ -38,6 +38,7 @@ CASES: List[tuple[str, Callable[..., Any], List[float]]] = [
     ("simulate robot", lambda m, z: cableride.simulate(**{"robot.m_act": m, "robot.damping_ratio": z}), [10.0, 0.0]),
     ("sweep", lambda d: cableride.sweep(axes={"command.distance": [d]}), [2.0]),
     ("plan", lambda lo, r: cableride.plan((lo, 0.52), residual_deg=r, verify=False), [0.43, 0.5]),
+    ("modes", lambda x, m: cableride.modes(at_x=x, count=2, overrides={"robot.m_act": m, "cable.segments": 20}), [100.0, 25.0]),
 ]
 
 

@@ -12,6 +12,7 @@ use pyo3::prelude::*;
 
 mod cable;
 mod identify;
+mod modes;
 mod plan;
 mod ride;
 mod shaping;
@@ -62,5 +63,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     ride::register(m)?;
     identify::register(m)?;
     plan::register(m)?;
+    modes::register(m)?;
     Ok(())
 }

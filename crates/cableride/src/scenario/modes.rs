@@ -355,13 +355,11 @@ fn positions(
         }
     };
     match (request.at_x, request.along_span) {
-        (Some(_), Some(_)) => Err(ParameterError::new(
+        (Some(_), Some(n)) => Err(refuse(
             "along_span",
-            request.along_span.unwrap_or(0) as f64,
-            "",
-            "unset when at_x is given (one position or a map)",
-        )
-        .into()),
+            n.to_string(),
+            "give at_x (one position) or along_span (a map), not both",
+        )),
         (Some(x), None) => Ok((vec![inside("at_x", x, "the span")?], PositionSource::Given)),
         (None, Some(n)) => {
             if !(1..=MAX_MODES_POSITIONS).contains(&n) {
