@@ -330,6 +330,7 @@ fn along_span_writes_the_map_as_csv_and_a_plot() {
     assert_eq!(lines.count(), 5);
     let plot = std::fs::read_to_string(&svg).unwrap();
     assert!(plot.contains("<svg") && plot.contains("rigid-path rocking"));
+    assert!(plot.contains("roll, pivot held still"));
     // The readable map lists the positions.
     let t = cableride(&["modes", "--along-span", "5", "--count", "3"]);
     assert!(t.status.success());

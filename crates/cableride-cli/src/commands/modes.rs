@@ -229,7 +229,7 @@ fn study_text(s: &ModesStudy) -> String {
             "  map at {} positions x = k L/(N + 1); lowest coupled frequencies (Hz):\n",
             s.positions.len()
         );
-        t += "       x (m)   in plane: 1st      2nd   robot share   out of plane: 1st      2nd   robot share\n";
+        t += "       x (m)   in plane: 1st      2nd   max robot   out of plane: 1st      2nd   max robot\n";
         let shown = s.positions.len().min(40);
         let stride = s.positions.len().div_ceil(shown);
         for p in s.positions.iter().step_by(stride) {
@@ -241,7 +241,7 @@ fn study_text(s: &ModesStudy) -> String {
             };
             let m = &p.modes;
             t += &format!(
-                "  {:10.3}   {:13.5} {:8.5}   {:11.3}   {:17.5} {:8.5}   {:11.3}\n",
+                "  {:10.3}   {:13.5} {:8.5}   {:9.3}   {:17.5} {:8.5}   {:9.3}\n",
                 p.x_m,
                 f(&m.in_plane, 0),
                 f(&m.in_plane, 1),
@@ -254,7 +254,7 @@ fn study_text(s: &ModesStudy) -> String {
         if stride > 1 {
             t += &format!("  (every {stride}th position shown; --json or --out for all)\n");
         }
-        t += "  robot share: the largest robot participation among the modes shown by --json\n";
+        t += "  max robot: the largest robot participation among the family's --count modes\n";
         return t;
     }
     let Some(p) = s.positions.first() else {
@@ -357,47 +357,62 @@ fn map_table(s: &ModesStudy) -> Table {
 }
 
 /// Two panels (in plane, out of plane): each mode's frequency along the span, one colour per
-/// mode number, the rigid-path rocking frequency dashed.
+/// mode number; the rigid-path rocking frequency dashed in plane, the fixed-pivot roll as a
+/// series out of plane.
 fn map_plot(s: &ModesStudy) -> LinePanels {
     let x: Vec<f64> = s.positions.iter().map(|p| p.x_m).collect();
-    let panel = |title: &str, pick: fn(&PositionModes) -> &Vec<CoupledMode>| {
+    let panel = |title: String, pick: fn(&PositionModes) -> &Vec<CoupledMode>, in_plane: bool| {
         let count = s.positions.iter().map(|p| pick(p).len()).min().unwrap_or(0);
+        let mut series: Vec<Series> = (0..count)
+            .map(|k| Series {
+                label: format!("mode {}", k + 1),
+                x: x.clone(),
+                y: s.positions
+                    .iter()
+                    .map(|p| pick(p)[k].frequency_hz)
+                    .collect(),
+            })
+            .collect();
+        let mut decor = Decor::default();
+        if in_plane {
+            decor.y_lines = vec![(
+                s.rocking_rigid_path_hz,
+                format!("rigid-path rocking {:.4} Hz", s.rocking_rigid_path_hz),
+            )];
+        } else {
+            series.push(Series {
+                label: "roll, pivot held still".into(),
+                x: x.clone(),
+                y: s.positions
+                    .iter()
+                    .map(|p| p.modes.roll_fixed_pivot_hz)
+                    .collect(),
+            });
+        }
         LinePlot {
-            title: title.into(),
+            title,
             x_label: "robot position x (m)".into(),
             y_label: "frequency (Hz)".into(),
-            series: (0..count)
-                .map(|k| Series {
-                    label: format!("mode {}", k + 1),
-                    x: x.clone(),
-                    y: s.positions
-                        .iter()
-                        .map(|p| pick(p)[k].frequency_hz)
-                        .collect(),
-                })
-                .collect(),
-            decor: Decor {
-                y_lines: vec![(
-                    s.rocking_rigid_path_hz,
-                    format!("rigid-path rocking {:.4} Hz", s.rocking_rigid_path_hz),
-                )],
-                ..Decor::default()
-            },
+            series,
+            decor,
         }
     };
     LinePanels {
         panels: vec![
             panel(
-                &format!(
-                    "Coupled in-plane modes (rocking + cable), {} on {}",
-                    crate::output::human_number(s.robot_mass_kg) + " kg",
+                format!(
+                    "Coupled in-plane modes (rocking + cable), {} kg on {}",
+                    crate::output::human_number(s.robot_mass_kg),
                     s.conductor
                 ),
                 |p| &p.modes.in_plane,
+                true,
             ),
-            panel("Coupled out-of-plane modes (roll + sideways swing)", |p| {
-                &p.modes.out_of_plane
-            }),
+            panel(
+                "Coupled out-of-plane modes (roll + sideways swing)".into(),
+                |p| &p.modes.out_of_plane,
+                false,
+            ),
         ],
     }
 }
