@@ -43,6 +43,12 @@ pub const MAX_MOVE_DURATION_S: f64 = 1e9;
 /// 3 m move at 3.3e-9 m/s came out 2.75 m long, issue 13).
 pub const MAX_DURATION_TO_RAMP: f64 = 1e7;
 
+/// Largest distance (m), speed (m/s) or acceleration (m/s²) of a [`Command::bang_coast_bang`]
+/// move: the position sums terms of size a T² and the triangular test squares the speed, which
+/// overflow to inf near f64's 1.8e308 (1e308 for all three returned an infinite position);
+/// below 1e100 every intermediate stays finite within the duration limits above.
+pub const MAX_MOVE_INPUT: f64 = 1e100;
+
 impl Command {
     /// A command from arbitrary steps: sorts them by time, merges coincident ones and drops
     /// zero jumps. Errors if any value is not finite or a time is negative.
@@ -80,9 +86,21 @@ impl Command {
         max_velocity: f64,
         max_acceleration: f64,
     ) -> Result<Self, ShapingError> {
-        require_positive("distance", distance, "m")?;
-        require_positive("max_velocity", max_velocity, "m/s")?;
-        require_positive("max_acceleration", max_acceleration, "m/s²")?;
+        for (name, value, unit) in [
+            ("distance", distance, "m"),
+            ("max_velocity", max_velocity, "m/s"),
+            ("max_acceleration", max_acceleration, "m/s²"),
+        ] {
+            require_positive(name, value, unit)?;
+            if value > MAX_MOVE_INPUT {
+                return Err(ShapingError::OutOfRange {
+                    name,
+                    value,
+                    unit,
+                    allowed: "(0, 1e100]",
+                });
+            }
+        }
         let a = max_acceleration;
         let triangular = distance < max_velocity * max_velocity / a;
         let (ramp, total) = if triangular {
@@ -345,8 +363,15 @@ mod tests {
                 other => panic!("{v} {a}: {other:?}"),
             }
         }
+        // Regression (found by tests/extreme_values.rs): 1e308 for all three gave a move whose
+        // position overflowed to inf; each input is capped at MAX_MOVE_INPUT by name.
+        match Command::bang_coast_bang(1e308, 1e308, 1e308) {
+            Err(ShapingError::OutOfRange { name, .. }) => assert_eq!(name, "distance"),
+            other => panic!("{other:?}"),
+        }
         // At the edges of the allowed ranges the move still reaches its distance.
         for (d, v, a) in [
+            (MAX_MOVE_INPUT, MAX_MOVE_INPUT, MAX_MOVE_INPUT),
             (3.0, 0.3, 0.3 / 1e-5),
             (3.0, 3.0 / 9e8, 3.0 / 9e8 / 1e2),
             (3.0, 0.3 / 1e3, 0.3 / 1e3 / (3.0 / (0.3 / 1e3) / 0.99e7)),

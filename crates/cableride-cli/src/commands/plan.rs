@@ -5,7 +5,7 @@
 use crate::args::flag_name;
 use crate::output::plot::{Drawable, LinePlot, Series, render_to_file};
 use crate::output::table::{Table, json_number};
-use crate::output::{emit, emit_json_allowing_null};
+use crate::output::{emit, emit_json_allowing_null, human_number};
 use anyhow::{Context, anyhow};
 use cableride::plan::{
     BandMap, BandTable, ConstantBand, LinearRocking, MoveLimits, NonlinearCheck, OptimumSource,
@@ -309,7 +309,7 @@ fn summary_text(plan: &ScenarioPlan, request: &PlanRequest<'_>) -> String {
     let (lo, hi) = request.band.band_hz(0.0);
     let p = &plan.plan;
     let mut s = format!(
-        "Move plan: {} m, |v| ≤ {} m/s, |a| ≤ {} m/s²{}; band {lo:.4}–{hi:.4} Hz at the start{}, ζ = {}\n",
+        "Move plan: {} m, |v| ≤ {} m/s, |a| ≤ {} m/s²{}; band {lo}–{hi} Hz at the start{}, ζ = {}\n",
         l.distance,
         l.max_velocity,
         l.max_acceleration,
@@ -323,11 +323,11 @@ fn summary_text(plan: &ScenarioPlan, request: &PlanRequest<'_>) -> String {
         request.damping
     );
     s += &format!(
-        "  tolerance {:.6}° residual at every band frequency ({} samples, checked on 10× more); \
-         rigid-body lower bound {:.4} s\n",
-        p.tolerance_rad.to_degrees(),
+        "  tolerance {}° residual at every band frequency ({} samples, checked on 10× more); \
+         rigid-body lower bound {} s\n",
+        human_number(p.tolerance_rad.to_degrees()),
         request.options.band_samples,
-        p.lower_bound_s
+        human_number(p.lower_bound_s)
     );
     s += &format!("  optimum: {}\n", source_text(&p.source));
     if let Some(c) = plan.optimum_check {
