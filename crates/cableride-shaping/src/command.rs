@@ -86,20 +86,13 @@ impl Command {
         max_velocity: f64,
         max_acceleration: f64,
     ) -> Result<Self, ShapingError> {
-        for (name, value, unit) in [
+        let inputs = [
             ("distance", distance, "m"),
             ("max_velocity", max_velocity, "m/s"),
             ("max_acceleration", max_acceleration, "m/s²"),
-        ] {
+        ];
+        for (name, value, unit) in inputs {
             require_positive(name, value, unit)?;
-            if value > MAX_MOVE_INPUT {
-                return Err(ShapingError::OutOfRange {
-                    name,
-                    value,
-                    unit,
-                    allowed: "(0, 1e100]",
-                });
-            }
         }
         let a = max_acceleration;
         let triangular = distance < max_velocity * max_velocity / a;
@@ -144,6 +137,15 @@ impl Command {
                 duration_s: total,
                 ramp_s: ramp,
                 max_ratio: MAX_DURATION_TO_RAMP,
+            });
+        }
+        // After the timing checks, so a phase too short is named by the limit that makes it so.
+        if let Some(&(name, value, unit)) = inputs.iter().find(|i| i.1 > MAX_MOVE_INPUT) {
+            return Err(ShapingError::OutOfRange {
+                name,
+                value,
+                unit,
+                allowed: "(0, 1e100]",
             });
         }
         let steps = if triangular {
