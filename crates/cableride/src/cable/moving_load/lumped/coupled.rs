@@ -404,7 +404,7 @@ fn mode(lam: f64, robot: f64, cable: f64, total: f64) -> CoupledMode {
 }
 
 /// Checks the body's mass, moment and inertia.
-fn check_body(body: &RockingBody) -> Result<(), ParameterError> {
+pub(super) fn check_body(body: &RockingBody) -> Result<(), ParameterError> {
     crate::error::require_positive("mass", body.mass, "kg")?;
     crate::error::require_positive("moment", body.moment, "kg m")?;
     crate::error::require_positive("inertia", body.inertia, "kg m²")?;

@@ -117,6 +117,17 @@ impl LumpedCable {
 
     /// Adds the chain's tangent stiffness at `q` to `m`.
     pub(super) fn add_chain_tangent(&self, layout: &Layout, q: &[f64], m: &mut BandedMatrix) {
+        self.add_chain_tangent_scaled(layout, q, 1.0, m);
+    }
+
+    /// Adds `scale` × the chain's tangent stiffness at `q` to `m`.
+    pub(super) fn add_chain_tangent_scaled(
+        &self,
+        layout: &Layout,
+        q: &[f64],
+        scale: f64,
+        m: &mut BandedMatrix,
+    ) {
         for seg in self.chain_segments(layout) {
             let d = self.seg_vector(layout, q, seg);
             let len = d[0].hypot(d[1]);
@@ -137,7 +148,7 @@ impl LumpedCable {
                 for (c, v) in row.iter_mut().enumerate() {
                     let nn = n[p] * n[c];
                     let eye = if p == c { 1.0 } else { 0.0 };
-                    *v = axial * nn + geo * (eye - nn);
+                    *v = scale * (axial * nn + geo * (eye - nn));
                 }
             }
             Self::add_seg_block(&self.seg_terms(layout, seg), m, &block);

@@ -88,11 +88,13 @@ mod dynamics;
 mod exact;
 mod load;
 mod modes;
+mod rocking;
 mod statics;
 
 pub use coupled::{CoupledModes, RollInertia};
 pub use crossing::{Crossing, CrossingSettings, LumpedDetails, simulate_crossing};
 pub use exact::{CoupledMode, RockingBody};
+pub use rocking::{CoupledInitial, CoupledResponse, CoupledSettings};
 
 use crate::cable::ElasticCatenary;
 use crate::cable::elastic::CableProperties;
