@@ -142,5 +142,49 @@ fn coupled_map(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, lumped, standing_robot, coupled_map);
+/// Issue 17, two-way coupled dynamics: one nonlinear free response of the Table 7 robot rocking
+/// on ASTER570 (137 m span, 2.5 m sag, robot at s = L0/3; 0.01 rad and a 30 N preload released;
+/// 20 s at 0.01 s steps).
+fn coupled_free_response(c: &mut Criterion) {
+    use cableride::cable::lumped::{CoupledInitial, CoupledSettings, RockingBody};
+    let elastic = ElasticCatenary::from_span_sag(&aster570(), 137.0, 2.5).unwrap();
+    let robot = cableride::robot::RobotParameters::table7();
+    let body = RockingBody {
+        mass: robot.m_t + robot.m_act,
+        moment: robot.restoring_moment(robot.l_act),
+        inertia: robot.inertia(robot.l_act),
+    };
+    let s = elastic.unstretched_length() / 3.0;
+    let initial = CoupledInitial {
+        rocking_angle_rad: 0.01,
+        pivot_preload_n: 30.0,
+        lock_rocking: false,
+    };
+    let settings = CoupledSettings {
+        duration: 20.0,
+        max_step: 0.01,
+        ..Default::default()
+    };
+    let mut group = c.benchmark_group("coupled free response (ASTER570, s = L0/3, 20 s)");
+    group.sample_size(10);
+    for n in [100usize, 200] {
+        let cable = LumpedCable::from_elastic(&elastic, n, 0.0, 0.0).unwrap();
+        group.bench_function(format!("2000 steps of 0.01 s, {n} segments"), |b| {
+            b.iter(|| {
+                cable
+                    .coupled_free_response(black_box(&body), s, &initial, &settings)
+                    .unwrap()
+            });
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(
+    benches,
+    lumped,
+    standing_robot,
+    coupled_map,
+    coupled_free_response
+);
 criterion_main!(benches);
