@@ -14,6 +14,7 @@
 //! | the robot standing on the lumped cable (its own node, second order): static state and loaded modes | [`cable::lumped::LumpedCable::static_state`], [`cable::lumped::LumpedCable::natural_modes`] with a [`cable::lumped::StationaryMass`] |
 //! | the robot rocking on the loaded lumped cable, linearised: coupled in-plane frequencies and each mode's robot share | [`cable::lumped::LumpedCable::coupled_in_plane_modes`] with a [`cable::lumped::RockingBody`] |
 //! | the robot's coupled in-plane (rocking) and out-of-plane (roll) modes at one position, with robot and cable participations | [`cable::lumped::LumpedCable::coupled_modes`] with a [`cable::lumped::RollInertia`] |
+//! | the robot standing on the lumped cable, rocking, nonlinear, in the time domain (two-way coupled free response) | [`cable::lumped::LumpedCable::coupled_free_response`] with a [`cable::lumped::CoupledInitial`] |
 //! | a scenario's robot on its conductor, at one position or mapped along the span (`cableride modes`) | [`scenario::modes::coupled_modes_for_scenario`] with a [`scenario::modes::ModesRequest`] |
 //! | the pivot's path on a cable that sinks under the robot (`cable.model = "loaded"`) | [`robot::LoadedPath`] in [`robot::PathModel::Loaded`] |
 //! | RMSE between two models' trajectories | [`cable::compare::compare`] |
