@@ -613,30 +613,60 @@ mod tests {
         let elastic = preset_elastic("aster570");
         let cable = LumpedCable::from_elastic(&elastic, 40, 0.0, 0.0).unwrap();
         let body = table7_body();
-        let s = elastic.unstretched_length() / 3.0;
         let initial = CoupledInitial {
             rocking_angle_rad: 0.3,
             pivot_preload_n: 30.0,
             lock_rocking: false,
         };
         let rocking_energy = 9.81 * body.moment * (1.0 - 0.3_f64.cos());
-        let drifts: Vec<f64> = [0.04, 0.02, 0.01]
-            .iter()
-            .map(|&h| {
-                let r = free(&cable, &body, s, initial, 10.0, h);
-                let e0 = r.energy[0];
-                r.energy.iter().map(|e| (e - e0).abs()).fold(0.0, f64::max)
-            })
-            .collect();
-        eprintln!("energy drifts at 0.04/0.02/0.01 s: {drifts:?} J of {rocking_energy} J");
-        for w in drifts.windows(2) {
-            let ratio = w[0] / w[1];
-            assert!((3.0..5.0).contains(&ratio), "drifts {drifts:?} J");
+        // At L₀/3 the pivot is its own node (split segment); at mid-span it is grid node 20.
+        for frac in [1.0 / 3.0, 0.5] {
+            let s = frac * elastic.unstretched_length();
+            let drifts: Vec<f64> = [0.04, 0.02, 0.01]
+                .iter()
+                .map(|&h| {
+                    let r = free(&cable, &body, s, initial, 10.0, h);
+                    let e0 = r.energy[0];
+                    r.energy.iter().map(|e| (e - e0).abs()).fold(0.0, f64::max)
+                })
+                .collect();
+            eprintln!(
+                "at {frac}: energy errors at 0.04/0.02/0.01 s: {drifts:?} J of {rocking_energy} J"
+            );
+            for w in drifts.windows(2) {
+                let ratio = w[0] / w[1];
+                assert!((3.0..5.0).contains(&ratio), "errors {drifts:?} J");
+            }
+            assert!(
+                drifts[2] < 1e-4 * rocking_energy,
+                "errors {drifts:?} J of {rocking_energy} J"
+            );
         }
-        assert!(
-            drifts[2] < 1e-4 * rocking_energy,
-            "drifts {drifts:?} J of {rocking_energy} J"
-        );
+    }
+
+    #[test]
+    fn pivot_on_a_support_rocks_as_on_a_fixed_pivot() {
+        // Reference: √(g D / I_P)/2π (physics.md §8); the support does not move, so the only
+        // error is the midpoint rule's −(ωΔt)²/12 (7.4e-5 at 0.01 s) and the amplitude's
+        // −δ₀²/16 (6e-6 at 0.01 rad): tolerance 2e-4 relative. Energy: the body alone, whose
+        // δ-dependent coupling is idle (v_P = 0), so the discrete gradient holds it to 1e-9.
+        let elastic = preset_elastic("aster570");
+        let cable = LumpedCable::from_elastic(&elastic, 20, 0.0, 0.0).unwrap();
+        let body = table7_body();
+        let robot = crate::robot::RobotParameters::table7();
+        let rigid = robot.natural_frequency_hz(robot.l_act);
+        let initial = CoupledInitial {
+            rocking_angle_rad: 0.01,
+            ..Default::default()
+        };
+        let r = free(&cable, &body, 0.0, initial, 20.0, 0.01);
+        assert!(r.pivot_displacement.iter().all(|p| *p == [0.0, 0.0]));
+        let f = frequencies(&r.time, &r.rocking_angle_rad, 1)[0];
+        let e0 = r.energy[0];
+        let drift = r.energy.iter().map(|e| (e - e0).abs()).fold(0.0, f64::max);
+        eprintln!("pivot on a support: {f} Hz vs {rigid} Hz, energy error {drift} J");
+        assert!((f - rigid).abs() < 2e-4 * rigid, "{f} Hz vs {rigid} Hz");
+        assert!(drift < 1e-9 * e0.abs().max(1.0), "{drift} J");
     }
 
     #[test]
