@@ -710,6 +710,44 @@ mod tests {
     }
 
     #[test]
+    fn large_rocking_on_a_support_has_the_pendulum_period() {
+        // Reference: the nonlinear pendulum, T = 4 K(k) / ω₀ with k = sin(δ₀/2) and K the
+        // complete elliptic integral of the first kind (K = π / (2 AGM(1, √(1 − k²)))),
+        // ω₀ = √(g D / I_P). δ₀ = 1 rad (the linear period is 6.6 % short). Period from the
+        // downward zero crossings of δ(t) (linear interpolation, error O(Δt²) ≪ the
+        // tolerance) over 20 s at Δt = 0.005 s; tolerance 2e-4 relative (the midpoint rule
+        // lengthens a period by about (ωΔt)²/12 = 1.6e-5 here).
+        let elastic = preset_elastic("aster570");
+        let cable = LumpedCable::from_elastic(&elastic, 20, 0.0, 0.0).unwrap();
+        let body = table7_body();
+        let omega0 = (9.81 * body.moment / body.inertia).sqrt();
+        let delta0: f64 = 1.0;
+        let k = (0.5 * delta0).sin();
+        let (mut a, mut b) = (1.0_f64, (1.0 - k * k).sqrt());
+        for _ in 0..30 {
+            (a, b) = (0.5 * (a + b), (a * b).sqrt());
+        }
+        let period = 4.0 * (std::f64::consts::PI / (2.0 * a)) / omega0;
+        let initial = CoupledInitial {
+            rocking_angle_rad: delta0,
+            ..Default::default()
+        };
+        let r = free(&cable, &body, 0.0, initial, 20.0, 0.005);
+        let d = &r.rocking_angle_rad;
+        let crossings: Vec<f64> = (1..d.len())
+            .filter(|&i| d[i - 1] > 0.0 && d[i] <= 0.0)
+            .map(|i| r.time[i - 1] + (r.time[i] - r.time[i - 1]) * d[i - 1] / (d[i - 1] - d[i]))
+            .collect();
+        let measured =
+            (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64;
+        eprintln!("pendulum δ₀ = 1 rad: period {measured} s vs {period} s");
+        assert!(
+            (measured - period).abs() < 2e-4 * period,
+            "{measured} s vs {period} s"
+        );
+    }
+
+    #[test]
     fn stiff_heavy_cable_gives_the_rigid_path_rocking() {
         // Reference: the robot on a fixed pivot, f = √(g D / I_P)/2π (physics.md §8), 0.4747 Hz
         // for Table 7. ASTER570's span with the mass per length ×1000 and EA ×1e4: the robot
