@@ -884,4 +884,44 @@ mod tests {
             .to_string();
         assert!(e.contains("inertia"), "{e}");
     }
+
+    #[test]
+    fn tuned_robot_splits_like_the_linear_coupled_modes() {
+        // Strong in-plane coupling, so that the comparison can tell coupled from uncoupled: a
+        // robot (35 kg, D = 10 kg m) whose rigid-path rocking is tuned to the loaded cable's
+        // lowest mode at L₀/3 on ASTER570 (0.6790 Hz, 100 segments). The linear coupled modes
+        // (`coupled_in_plane_modes`, §14) split into 0.6723 and 0.6858 Hz, each about 65 %
+        // robot: ±1 % from both uncoupled frequencies. The free response from δ₀ = 0.001 rad
+        // (no preload), 100 s at 0.01 s, two modes identified from δ(t): each within 5e-4 of its
+        // linear mode (the midpoint rule's (ωΔt)²/12 is 1.5e-4), and the splitting within 2 %.
+        let elastic = preset_elastic("aster570");
+        let cable = LumpedCable::from_elastic(&elastic, 100, 0.0, 0.0).unwrap();
+        let s = elastic.unstretched_length() / 3.0;
+        let tuned_hz = 0.6790;
+        let moment = 10.0;
+        let body = RockingBody {
+            mass: 35.0,
+            moment,
+            inertia: 9.81 * moment / (2.0 * std::f64::consts::PI * tuned_hz).powi(2),
+        };
+        let linear: Vec<f64> = cable
+            .coupled_in_plane_modes(&body, s, 2)
+            .unwrap()
+            .iter()
+            .map(|m| m.frequency_hz)
+            .collect();
+        assert!(linear[1] - linear[0] > 0.015 * tuned_hz, "{linear:?}");
+        let initial = CoupledInitial {
+            rocking_angle_rad: 0.001,
+            ..Default::default()
+        };
+        let r = free(&cable, &body, s, initial, 100.0, 0.01);
+        let found = frequencies(&r.time, &r.rocking_angle_rad, 2);
+        eprintln!("tuned robot: {found:?} Hz, linear {linear:?} Hz");
+        for (f, l) in found.iter().zip(&linear) {
+            assert!((f - l).abs() < 5e-4 * l, "{found:?} vs {linear:?}");
+        }
+        let split = (found[1] - found[0]) / (linear[1] - linear[0]);
+        assert!((split - 1.0).abs() < 0.02, "splitting ratio {split}");
+    }
 }
