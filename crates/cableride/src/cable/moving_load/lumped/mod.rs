@@ -4,7 +4,9 @@
 //! `impl LumpedCable` is split by concern: this file holds the types, construction and node
 //! bookkeeping; `statics` the equilibrium and tangent stiffness; `modes` the small-oscillation
 //! modes; `dynamics` the implicit time stepper and the runs; `load` the point mass's weights,
-//! forces and Jacobian; [`crossing`] a case's whole crossing with modal damping.
+//! forces and Jacobian; [`crossing`] a case's whole crossing with modal damping; `rocking` the
+//! robot standing on the cable and rocking, nonlinear, in the time domain
+//! ([`LumpedCable::coupled_free_response`], physics.md §16).
 //!
 //! # Model
 //!

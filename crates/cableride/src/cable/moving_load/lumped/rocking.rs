@@ -104,7 +104,7 @@ impl LumpedCable {
     ///
     /// # Errors
     /// [`Error::Parameter`] naming `mass`, `moment`, `inertia`, `load_material_position`,
-    /// `rocking_angle_rad`, `pivot_displacement`, `duration`, `max_step`, `segments` (the work
+    /// `rocking_angle_rad`, `pivot_preload_n`, `duration`, `max_step`, `segments` (the work
     /// budget segments × steps ≤ 2e9) or `mass_damping` / `axial_damping` (must be 0);
     /// [`Error::LumpedTooManySteps`]; the static solve's errors; [`Error::LumpedSingular`],
     /// [`Error::LumpedNonFinite`], [`Error::LumpedStepNotConverged`] from the steps.
