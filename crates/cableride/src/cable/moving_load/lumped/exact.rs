@@ -5,7 +5,7 @@
 use super::chain::{Layout, LoadSlot};
 use super::{
     BandedMatrix, CableState, Error, LoadState, LumpedCable, LumpedMode, ModeSymmetry,
-    StationaryMass, eigen_error, inverse_iteration, lowest_eigenvalues,
+    StationaryMass, backtracking_step, eigen_error, inverse_iteration, lowest_eigenvalues,
 };
 
 impl LumpedCable {
@@ -62,25 +62,7 @@ impl LumpedCable {
                 .map_err(|row| Error::LumpedSingular { time_s: 0.0, row })?;
             let mut dq = r.clone();
             k.solve_in_place(&mut dq);
-            let mut step = 1.0;
-            let mut trial = vec![0.0; n];
-            let mut accepted = false;
-            for _ in 0..40 {
-                for (t, (qi, di)) in trial.iter_mut().zip(q.iter().zip(&dq)) {
-                    *t = qi + step * di;
-                }
-                let mut rt = vec![0.0; n];
-                let nt = residual(&trial, &mut rt);
-                if nt.is_finite() && nt < norm {
-                    q.copy_from_slice(&trial);
-                    r = rt;
-                    norm = nt;
-                    accepted = true;
-                    break;
-                }
-                step *= 0.5;
-            }
-            if !accepted {
+            if !backtracking_step(&mut q, &dq, &mut r, &mut norm, residual) {
                 break;
             }
         }

@@ -681,3 +681,32 @@ fn eigen_error(e: EigenFailure) -> Error {
 
 #[cfg(test)]
 mod tests;
+
+/// One damped Newton step of the static solves: tries q + s·dq for s = 1, 1/2, … (40 halvings)
+/// and keeps the first whose residual max-norm is finite and below `norm`, updating `q`, `r`
+/// and `norm`; false when none is (the iteration has stalled).
+fn backtracking_step(
+    q: &mut [f64],
+    dq: &[f64],
+    r: &mut Vec<f64>,
+    norm: &mut f64,
+    residual: impl Fn(&[f64], &mut [f64]) -> f64,
+) -> bool {
+    let mut step = 1.0;
+    let mut trial = vec![0.0; q.len()];
+    for _ in 0..40 {
+        for (t, (qi, di)) in trial.iter_mut().zip(q.iter().zip(dq)) {
+            *t = qi + step * di;
+        }
+        let mut rt = vec![0.0; r.len()];
+        let nt = residual(&trial, &mut rt);
+        if nt.is_finite() && nt < *norm {
+            q.copy_from_slice(&trial);
+            *r = rt;
+            *norm = nt;
+            return true;
+        }
+        step *= 0.5;
+    }
+    false
+}
