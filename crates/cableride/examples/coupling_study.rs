@@ -8,9 +8,7 @@
 
 use cableride::scenario::Scenario;
 use cableride::scenario::modes::{ModesRequest, coupled_modes_for_scenario};
-use cableride::scenario::rigid_path::{
-    ROBOT_MODE_SHARE, SECOND_MODE_SHARE, rigid_path_check,
-};
+use cableride::scenario::rigid_path::{ROBOT_MODE_SHARE, SECOND_MODE_SHARE, rigid_path_check};
 
 /// Sag over span.
 const SAG_RATIO: f64 = 0.02;

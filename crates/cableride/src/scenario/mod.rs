@@ -39,8 +39,8 @@ pub mod key_table;
 pub mod keys;
 pub mod modes;
 pub mod resolve;
-pub mod rigid_path;
 pub mod ride_sweep;
+pub mod rigid_path;
 pub mod sections;
 pub mod sweep_file;
 

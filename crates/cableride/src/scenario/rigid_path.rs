@@ -159,7 +159,11 @@ mod tests {
         assert_eq!(checks.len(), 5);
         for c in &checks {
             let f_c = c.robot_mode.frequency_hz;
-            assert!((f_c / f_r - 1.0).abs() < 1e-3, "x {}: f_c {f_c} f_r {f_r}", c.x_m);
+            assert!(
+                (f_c / f_r - 1.0).abs() < 1e-3,
+                "x {}: f_c {f_c} f_r {f_r}",
+                c.x_m
+            );
             assert!(c.robot_mode.robot_share > 0.99, "{c:?}");
             assert!(!c.multi_mode(), "{c:?}");
             let v = c.robot_mode.residual[0];

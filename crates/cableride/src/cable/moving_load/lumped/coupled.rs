@@ -265,7 +265,8 @@ impl LumpedCable {
                 .filter_map(|i| self.dof_of(layout, i))
                 .map(|d| self.node_mass * (phi[at(d)].powi(2) + phi[at(d) + 1].powi(2)))
                 .sum();
-            out.push(mode(lam, robot, cable, total));
+            let rocking = mphi[slot] * mphi[slot] / body.inertia;
+            out.push(mode(lam, [robot, cable, rocking], total));
         }
         Ok(out)
     }
@@ -323,7 +324,8 @@ impl LumpedCable {
                 .filter(|&c| Some(c) != Self::split_pivot(layout))
                 .map(|c| self.node_mass * phi[at(c)].powi(2))
                 .sum();
-            out.push(mode(lam, robot, cable, total));
+            let roll = mphi[slot] * mphi[slot] / roll_inertia;
+            out.push(mode(lam, [robot, cable, roll], total));
         }
         Ok(out)
     }
@@ -386,9 +388,9 @@ impl LumpedCable {
     }
 }
 
-/// A mode of eigenvalue `lam` (rad²/s²) with the robot's and the cable's kinetic energies
-/// (any common scale) out of `total` = φᵀMφ.
-fn mode(lam: f64, robot: f64, cable: f64, total: f64) -> CoupledMode {
+/// A mode of eigenvalue `lam` (rad²/s²) with the robot's and the cable's kinetic energies and
+/// the angle's (φᵀ M e)²/I (any common scale) out of `total` = φᵀMφ.
+fn mode(lam: f64, [robot, cable, angle]: [f64; 3], total: f64) -> CoupledMode {
     let share = |e: f64| {
         if total > 0.0 {
             (e / total).clamp(0.0, 1.0)
@@ -400,6 +402,7 @@ fn mode(lam: f64, robot: f64, cable: f64, total: f64) -> CoupledMode {
         frequency_hz: lam.max(0.0).sqrt() / (2.0 * PI),
         robot_energy_fraction: share(robot),
         cable_energy_fraction: share(cable),
+        rocking_share: share(angle),
     }
 }
 

@@ -248,6 +248,11 @@ pub struct CoupledMode {
     /// Fraction of the mode's kinetic energy in the cable (its nodes' masses), in [0, 1],
     /// computed from the cable's own velocities: with the robot's share it sums to 1.
     pub cable_energy_fraction: f64,
+    /// Effective-mass fraction of the robot's rocking angle (its roll angle out of plane) in
+    /// this mode, (φᵀ M e_δ)² / (I φᵀ M φ) with I the angle's own inertia, in [0, 1]: the
+    /// share of a pure rocking motion (δ̇ alone, the pivot still, as on the rigid path) that
+    /// lies in this mode. Over all modes of a family the shares sum to 1 (physics.md §17).
+    pub rocking_share: f64,
 }
 
 impl LumpedCable {
@@ -347,11 +352,14 @@ impl LumpedCable {
             let robot = body.mass * (vp[0] * vp[0] + vp[1] * vp[1])
                 + 2.0 * body.moment * vp[0] * delta
                 + body.inertia * delta * delta;
-            let robot = (robot / phi.dot(&(&m * &phi))).clamp(0.0, 1.0);
+            let m_phi = &m * &phi;
+            let total = phi.dot(&m_phi);
+            let robot = (robot / total).clamp(0.0, 1.0);
             out.push(CoupledMode {
                 frequency_hz: eigen.eigenvalues[i].max(0.0).sqrt() / (2.0 * std::f64::consts::PI),
                 robot_energy_fraction: robot,
                 cable_energy_fraction: 1.0 - robot,
+                rocking_share: (m_phi[n] * m_phi[n] / (body.inertia * total)).clamp(0.0, 1.0),
             });
         }
         Ok(out)

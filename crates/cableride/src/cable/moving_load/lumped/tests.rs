@@ -562,7 +562,39 @@ fn banded_coupled_modes_match_a_dense_eigen_solve() {
                 (a.robot_energy_fraction - b.robot_energy_fraction).abs() < 1e-6,
                 "{banded:?} {dense:?}"
             );
+            assert!(
+                (a.rocking_share - b.rocking_share).abs() < 1e-6,
+                "{banded:?} {dense:?}"
+            );
         }
+    }
+}
+
+#[test]
+fn rocking_shares_over_all_modes_sum_to_one() {
+    // Completeness of M-orthogonal modes: for any vector e, Σ_k (φ_kᵀ M e)² / (φ_kᵀ M φ_k)
+    // = eᵀ M e; with e the rocking (roll) unit vector eᵀ M e = I, so the shares of all
+    // n + 1 modes sum to 1 (a closed form, independent of the eigen solver). Table 7 robot
+    // on ASTER570 with 8 segments (every mode computed), at mid-span and at L₀/3.
+    // Tolerance 1e-9 (round-off of the inverse iteration).
+    let (body, roll) = table7_body(1.0);
+    let elastic = preset_elastic("aster570");
+    let cable = LumpedCable::from_elastic(&elastic, 8, 0.0, 0.0).unwrap();
+    let unloaded = cable.static_state(None).unwrap();
+    for frac in [0.5, 1.0 / 3.0] {
+        let s = frac * elastic.unstretched_length();
+        let c = cable
+            .coupled_modes(&unloaded, &body, roll, s, 50, false)
+            .unwrap();
+        for family in [&c.in_plane, &c.out_of_plane] {
+            let sum: f64 = family.iter().map(|m| m.rocking_share).sum();
+            assert!(
+                (sum - 1.0).abs() < 1e-9,
+                "{sum} at s/L0 = {frac}: {family:?}"
+            );
+        }
+        // Every mode of the in-plane family: the chain's 2 (N − 1) or 2 N unknowns + δ.
+        assert!(c.in_plane.len() >= 2 * 7 + 1, "{}", c.in_plane.len());
     }
 }
 
