@@ -8,7 +8,9 @@
 
 use cableride::scenario::Scenario;
 use cableride::scenario::modes::{ModesRequest, coupled_modes_for_scenario};
-use cableride::scenario::rigid_path::{ROBOT_MODE_SHARE, SECOND_MODE_SHARE, rigid_path_check};
+use cableride::scenario::rigid_path::{
+    ROBOT_MODE_SHARE, RobotModeShare, SECOND_MODE_SHARE, rigid_path_check,
+};
 
 /// Sag over span.
 const SAG_RATIO: f64 = 0.02;
@@ -33,10 +35,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         100.0 * SAG_RATIO,
         positions + 1
     );
-    println!(
-        "| conductor | span (m) | sag (m) | f_r (Hz) | robot mode f_c (Hz), min–max | (f_c/f_r − 1) worst | robot share, min | worst V at f_c: ZV / ZVD / EI | second mode: largest robot share (at x, f) | multi-mode positions | worst V at the second mode there: ZV / ZVD / EI |"
-    );
-    println!("|---|---|---|---|---|---|---|---|---|---|---|");
+    let mut first_table = vec![
+        "| conductor | span (m) | sag (m) | f_r (Hz) | robot mode f_c (Hz), min–max | (f_c/f_r − 1) worst | robot share, min | rocking share, min | worst V at f_c: ZV / ZVD / EI |".to_string(),
+        "|---|---|---|---|---|---|---|---|---|".to_string(),
+    ];
+    let mut second_table = vec![
+        "| conductor | span (m) | second mode: largest robot share (x m, f Hz) | multi-mode positions | worst V at the second mode there: ZV / ZVD / EI | other mode: largest rocking share (x m, f Hz) | V at that mode: ZV / ZVD / EI |".to_string(),
+        "|---|---|---|---|---|---|---|".to_string(),
+    ];
     for conductor in ["rod", "aster570", "drake"] {
         for span in [100.0, 200.0, 300.0, 400.0] {
             let mut raw = base.clone();
@@ -65,10 +71,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 );
             }
             let checks = rigid_path_check(&study, damping, v_tol)?;
-            let (mut lo, mut hi, mut dev, mut share) =
-                (f64::INFINITY, 0.0_f64, 0.0_f64, f64::INFINITY);
+            let (mut lo, mut hi, mut dev) = (f64::INFINITY, 0.0_f64, 0.0_f64);
+            let (mut share, mut rocking) = (f64::INFINITY, f64::INFINITY);
             let mut worst = [0.0_f64; 3];
-            let mut second = (0.0_f64, 0.0, 0.0);
+            let mut second: Option<(f64, RobotModeShare)> = None;
+            let mut other_rocking: Option<(f64, RobotModeShare)> = None;
             let mut multi = 0;
             let mut worst_second = [0.0_f64; 3];
             for c in &checks {
@@ -80,43 +87,57 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     dev = d;
                 }
                 share = share.min(m.robot_share);
+                rocking = rocking.min(m.rocking_share);
                 for i in 0..3 {
                     worst[i] = worst[i].max(m.residual[i]);
                 }
-                if let Some(s) = c.second_mode {
-                    if s.robot_share > second.0 {
-                        second = (s.robot_share, c.x_m, s.frequency_hz);
-                    }
-                    if c.multi_mode() {
-                        multi += 1;
+                if let Some(s) = c.second_mode
+                    && second.is_none_or(|(_, b)| s.robot_share > b.robot_share)
+                {
+                    second = Some((c.x_m, s));
+                }
+                if let Some(s) = c.second_rocking_mode
+                    && other_rocking.is_none_or(|(_, b)| s.rocking_share > b.rocking_share)
+                {
+                    other_rocking = Some((c.x_m, s));
+                }
+                if c.multi_mode() {
+                    multi += 1;
+                    if let Some(s) = c.second_mode {
                         for i in 0..3 {
                             worst_second[i] = worst_second[i].max(s.residual[i]);
                         }
                     }
-                } else if c.multi_mode() {
-                    multi += 1;
                 }
             }
-            let second_v = if multi > 0 {
-                format!(
-                    "{:.3} / {:.3} / {:.3}",
-                    worst_second[0], worst_second[1], worst_second[2]
-                )
-            } else {
-                "–".into()
+            let v3 = |v: [f64; 3]| format!("{:.3} / {:.3} / {:.3}", v[0], v[1], v[2]);
+            let at = |m: Option<(f64, RobotModeShare)>, pick: fn(&RobotModeShare) -> f64| {
+                m.map_or("–".into(), |(x, s)| {
+                    format!("{:.3} ({x:.1}, {:.4})", pick(&s), s.frequency_hz)
+                })
             };
-            println!(
-                "| {conductor} | {span:.0} | {:.1} | {f_r:.5} | {lo:.5}–{hi:.5} | {dev:+.1e} | {share:.4} | {:.1e} / {:.1e} / {:.1e} | {:.3} (x = {:.1} m, {:.4} Hz) | {multi}/{} | {second_v} |",
+            first_table.push(format!(
+                "| {conductor} | {span:.0} | {:.1} | {f_r:.5} | {lo:.5}–{hi:.5} | {dev:+.1e} | {share:.4} | {rocking:.4} | {:.1e} / {:.1e} / {:.1e} |",
                 SAG_RATIO * span,
                 worst[0],
                 worst[1],
                 worst[2],
-                second.0,
-                second.1,
-                second.2,
-                checks.len()
-            );
+            ));
+            second_table.push(format!(
+                "| {conductor} | {span:.0} | {} | {multi}/{} | {} | {} | {} |",
+                at(second, |s| s.robot_share),
+                checks.len(),
+                if multi > 0 {
+                    v3(worst_second)
+                } else {
+                    "–".into()
+                },
+                at(other_rocking, |s| s.rocking_share),
+                other_rocking.map_or("–".into(), |(_, s)| v3(s.residual)),
+            ));
         }
     }
+    println!("{}\n", first_table.join("\n"));
+    println!("{}", second_table.join("\n"));
     Ok(())
 }

@@ -9,6 +9,7 @@
 //! construction; V on that second mode is reported too.
 
 use super::modes::ModesStudy;
+use crate::cable::lumped::CoupledMode;
 use crate::error::Error;
 use cableride_shaping::{Mode, Shaper, ShaperKind};
 
@@ -27,6 +28,9 @@ pub struct RobotModeShare {
     /// The robot's share of the mode's kinetic energy (its translation with the pivot and its
     /// rocking, physics.md §14), in [0, 1].
     pub robot_share: f64,
+    /// The effective-mass fraction of the robot's rocking angle in the mode
+    /// ([`crate::cable::lumped::CoupledMode::rocking_share`]), in [0, 1].
+    pub rocking_share: f64,
     /// Residual V of the rigid-path ZV, ZVD, EI ([`RIGID_PATH_SHAPERS`]) at this frequency.
     pub residual: [f64; 3],
 }
@@ -40,6 +44,8 @@ pub struct RigidPathCheck {
     pub robot_mode: RobotModeShare,
     /// The other mode with the robot's largest share, if any mode was computed besides.
     pub second_mode: Option<RobotModeShare>,
+    /// The mode other than `robot_mode` with the largest rocking share, if any.
+    pub second_rocking_mode: Option<RobotModeShare>,
 }
 
 impl RigidPathCheck {
@@ -76,11 +82,12 @@ pub fn rigid_path_check(
     v_tol: f64,
 ) -> Result<Vec<RigidPathCheck>, Error> {
     let shapers = rigid_path_shapers(study.rocking_rigid_path_hz, damping, v_tol)?;
-    let share = |frequency_hz: f64, robot_share: f64| -> Result<RobotModeShare, Error> {
-        let mode = Mode::new(frequency_hz, damping)?;
+    let share = |m: &CoupledMode| -> Result<RobotModeShare, Error> {
+        let mode = Mode::new(m.frequency_hz, damping)?;
         Ok(RobotModeShare {
-            frequency_hz,
-            robot_share,
+            frequency_hz: m.frequency_hz,
+            robot_share: m.robot_energy_fraction,
+            rocking_share: m.rocking_share,
             residual: [0, 1, 2].map(|i| shapers[i].residual_vibration(mode)),
         })
     };
@@ -95,13 +102,14 @@ pub fn rigid_path_check(
                 value: "0".into(),
                 reason: "the check needs at least one in-plane mode".into(),
             })?;
+            let rocking = by_share[1..]
+                .iter()
+                .max_by(|a, b| a.rocking_share.total_cmp(&b.rocking_share));
             Ok(RigidPathCheck {
                 x_m: p.x_m,
-                robot_mode: share(first.frequency_hz, first.robot_energy_fraction)?,
-                second_mode: match by_share.get(1) {
-                    Some(m) => Some(share(m.frequency_hz, m.robot_energy_fraction)?),
-                    None => None,
-                },
+                robot_mode: share(first)?,
+                second_mode: by_share.get(1).map(|m| share(m)).transpose()?,
+                second_rocking_mode: rocking.map(|m| share(m)).transpose()?,
             })
         })
         .collect()
@@ -165,6 +173,7 @@ mod tests {
                 c.x_m
             );
             assert!(c.robot_mode.robot_share > 0.99, "{c:?}");
+            assert!(c.robot_mode.rocking_share > 0.99, "{c:?}");
             assert!(!c.multi_mode(), "{c:?}");
             let v = c.robot_mode.residual[0];
             assert!((v - zv_closed_form(f_c, f_r)).abs() < 1e-12, "{v}");
