@@ -88,8 +88,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 }
                 share = share.min(m.robot_share);
                 rocking = rocking.min(m.rocking_share);
-                for i in 0..3 {
-                    worst[i] = worst[i].max(m.residual[i]);
+                for (w, v) in worst.iter_mut().zip(m.residual) {
+                    *w = w.max(v);
                 }
                 if let Some(s) = c.second_mode
                     && second.is_none_or(|(_, b)| s.robot_share > b.robot_share)
@@ -104,8 +104,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 if c.multi_mode() {
                     multi += 1;
                     if let Some(s) = c.second_mode {
-                        for i in 0..3 {
-                            worst_second[i] = worst_second[i].max(s.residual[i]);
+                        for (w, v) in worst_second.iter_mut().zip(s.residual) {
+                            *w = w.max(v);
                         }
                     }
                 }

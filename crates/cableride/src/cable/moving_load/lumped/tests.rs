@@ -593,8 +593,8 @@ fn rocking_shares_over_all_modes_sum_to_one() {
                 "{sum} at s/L0 = {frac}: {family:?}"
             );
         }
-        // Every mode of the in-plane family: the chain's 2 (N − 1) or 2 N unknowns + δ.
-        assert!(c.in_plane.len() >= 2 * 7 + 1, "{}", c.in_plane.len());
+        // Every mode of the in-plane family: at least the chain's 2 (N − 1) = 14 unknowns + δ.
+        assert!(c.in_plane.len() >= 15, "{}", c.in_plane.len());
     }
 }
 
