@@ -1,4 +1,4 @@
-//! Generates the table of physics.md §17: does the rigid-path shaper survive the conductor's
+//! Generates the two tables of physics.md §17: does the rigid-path shaper survive the conductor's
 //! coupling? The Table 7 robot on the rod, ASTER570 and Drake, spans 100–400 m with a sag of
 //! 2 % of the span, 200 segments, the coupled in-plane modes at 40 positions along the span
 //! (`cableride::scenario::rigid_path`). Prints Markdown.
