@@ -793,7 +793,8 @@ def plan(
 class ModesAtPosition:
     """The coupled modes with the robot at one position (physics.md §14, §15): frequencies
     (Hz, ascending) of each family with the robot's and the cable's participation (their
-    kinetic-energy fractions of the mode, summing to 1), the loaded pivot, the roll axis's
+    kinetic-energy fractions of the mode, summing to 1), the rocking (roll) share of each mode
+    (the fraction of a pure rocking motion in it; physics.md §17), the loaded pivot, the roll axis's
     slope, the roll inertia used, the roll frequency with the pivot held still and (one
     position only, else empty) the loaded cable's own frequencies."""
 
@@ -807,9 +808,11 @@ class ModesAtPosition:
     coupled_in_plane_hz: FloatArray
     in_plane_robot_participation: FloatArray
     in_plane_cable_participation: FloatArray
+    in_plane_rocking_share: FloatArray
     coupled_out_of_plane_hz: FloatArray
     out_of_plane_robot_participation: FloatArray
     out_of_plane_cable_participation: FloatArray
+    out_of_plane_rocking_share: FloatArray
     cable_alone_in_plane_hz: FloatArray
     cable_alone_out_of_plane_hz: FloatArray
 

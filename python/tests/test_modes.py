@@ -30,6 +30,8 @@ def _same_position(p: cableride.ModesAtPosition, ref: dict) -> None:  # type: ig
         cable = getattr(p, f"{family}_cable_participation").tolist()
         assert robot == [m["robot_participation"] for m in modes]
         assert cable == [m["cable_participation"] for m in modes]
+        share = getattr(p, f"{family}_rocking_share").tolist()
+        assert share == [m["rocking_share"] for m in modes]
 
 
 def test_modes_at_one_position_match_cli(cli: Cli) -> None:

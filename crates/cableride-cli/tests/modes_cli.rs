@@ -112,7 +112,24 @@ fn weak_coupling_splits_into_the_rigid_path_rocking_and_the_cable_with_load() {
     expected.sort_by(|a, b| a.0.total_cmp(&b.0));
     let modes = v["in_plane_modes"].as_array().unwrap();
     assert_eq!(modes.len(), 5);
+    // Weak coupling: the rocking lies (almost) wholly in the robot's mode; the listed shares
+    // are a part of a sum that is 1 over every mode, so they cannot exceed it.
+    let shares: Vec<f64> = modes
+        .iter()
+        .map(|m| m["rocking_share"].as_f64().unwrap())
+        .collect();
+    assert!(shares.iter().all(|s| (0.0..=1.0).contains(s)), "{shares:?}");
+    assert!(shares.iter().sum::<f64>() <= 1.0 + 1e-9, "{shares:?}");
     for (m, (f, is_robot)) in modes.iter().zip(&expected) {
+        let share = m["rocking_share"].as_f64().unwrap();
+        assert!(
+            if *is_robot {
+                share > 0.999
+            } else {
+                share < 1e-3
+            },
+            "{m}"
+        );
         let fm = m["frequency_hz"].as_f64().unwrap();
         assert_close(fm, *f, 1e-5, "in plane");
         let robot = m["robot_participation"].as_f64().unwrap();

@@ -8,7 +8,8 @@ use cableride::scenario::modes::{ModesRequest, coupled_modes_for_scenario};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
-/// Frequencies (Hz), robot and cable participations of `modes` as three arrays in `d`.
+/// Frequencies (Hz), robot and cable participations and rocking shares of `modes` as four
+/// arrays in `d`.
 fn put_modes<'py>(
     py: Python<'py>,
     d: &Bound<'py, PyDict>,
@@ -26,6 +27,10 @@ fn put_modes<'py>(
     d.set_item(
         format!("{family}_cable_participation"),
         array(py, modes.iter().map(|m| m.cable_energy_fraction).collect()),
+    )?;
+    d.set_item(
+        format!("{family}_rocking_share"),
+        array(py, modes.iter().map(|m| m.rocking_share).collect()),
     )?;
     Ok(())
 }

@@ -17,7 +17,9 @@ use std::path::{Path, PathBuf};
 /// How a mode's participation is measured (written into the JSON and the help).
 pub const PARTICIPATION_RULE: &str = "kinetic-energy fractions of the mode shape under the mass \
 matrix: robot = its translation with the pivot and its rocking (in plane) or roll (out of \
-plane), cable = its nodes' masses; the two sum to 1";
+plane), cable = its nodes' masses; the two sum to 1. rocking_share: the fraction of a pure \
+rocking (roll) motion with the pivot still that lies in the mode (over all modes of a family \
+the shares sum to 1; physics.md §17)";
 
 /// Flags of `cableride modes`.
 #[derive(clap::Args, Debug)]
@@ -116,6 +118,7 @@ fn modes_json(modes: &[CoupledMode]) -> Value {
                     "frequency_hz": json_number(m.frequency_hz),
                     "robot_participation": json_number(m.robot_energy_fraction),
                     "cable_participation": json_number(m.cable_energy_fraction),
+                    "rocking_share": json_number(m.rocking_share),
                 })
             })
             .collect(),
