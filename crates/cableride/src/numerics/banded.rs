@@ -403,6 +403,7 @@ fn inverse_iteration_at(
     }
     a.factorize()
         .map_err(|row| EigenFailure::Singular { row })?;
+    // A start vector with no special symmetry.
     let mut x: Vec<f64> = (0..n).map(|i| 1.0 + (i as f64 * 0.7373).sin()).collect();
     let mut y = vec![0.0; n];
     for _ in 0..iterations {
@@ -419,41 +420,15 @@ fn inverse_iteration_at(
     Ok(x)
 }
 
-/// Eigenvector for eigenvalue `lambda` of K φ = λ M φ by shifted inverse iteration.
+/// Eigenvector for eigenvalue `lambda` of K φ = λ M φ by shifted inverse iteration: four
+/// steps at a shift just below λ (1e-7 relative, so K − shift·M stays factorisable).
 pub(crate) fn inverse_iteration(
     k: &BandedMatrix,
     m: &BandedMatrix,
     bandwidth: usize,
     lambda: f64,
 ) -> Result<Vec<f64>, EigenFailure> {
-    let n = k.order();
-    let shift = lambda * (1.0 - 1e-7);
-    let mut a = BandedMatrix::zeros(n, bandwidth);
-    for i in 0..n {
-        for j in i.saturating_sub(bandwidth)..=(i + bandwidth).min(n - 1) {
-            let v = k.get(i, j) - shift * m.get(i, j);
-            if v != 0.0 {
-                a.add(i, j, v);
-            }
-        }
-    }
-    a.factorize()
-        .map_err(|row| EigenFailure::Singular { row })?;
-    // A start vector with no special symmetry.
-    let mut x: Vec<f64> = (0..n).map(|i| 1.0 + (i as f64 * 0.7373).sin()).collect();
-    let mut y = vec![0.0; n];
-    for _ in 0..4 {
-        m.mul_vec(&x, &mut y);
-        a.solve_in_place(&mut y);
-        let norm = y.iter().map(|v| v * v).sum::<f64>().sqrt();
-        if !(norm > 0.0 && norm.is_finite()) {
-            return Err(EigenFailure::NonFinite);
-        }
-        for (xi, yi) in x.iter_mut().zip(&y) {
-            *xi = yi / norm;
-        }
-    }
-    Ok(x)
+    inverse_iteration_at(k, m, bandwidth, lambda * (1.0 - 1e-7), 4)
 }
 
 #[cfg(test)]
