@@ -851,16 +851,17 @@ class CoupledModes:
                 "axis_slope_deg": p.axis_slope_deg,
                 "roll_fixed_pivot_hz": p.roll_fixed_pivot_hz,
             }
-            for family, f, r, c in (
+            for family, f, r, c, share in (
                 ("in_plane", p.coupled_in_plane_hz, p.in_plane_robot_participation,
-                 p.in_plane_cable_participation),
+                 p.in_plane_cable_participation, p.in_plane_rocking_share),
                 ("out_of_plane", p.coupled_out_of_plane_hz, p.out_of_plane_robot_participation,
-                 p.out_of_plane_cable_participation),
+                 p.out_of_plane_cable_participation, p.out_of_plane_rocking_share),
             ):
                 for k in range(len(f)):
                     row[f"{family}_{k + 1}_hz"] = float(f[k])
                     row[f"{family}_{k + 1}_robot"] = float(r[k])
                     row[f"{family}_{k + 1}_cable"] = float(c[k])
+                    row[f"{family}_{k + 1}_rocking"] = float(share[k])
             rows.append(row)
         return pd.DataFrame(rows)
 

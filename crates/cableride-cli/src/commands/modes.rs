@@ -353,6 +353,11 @@ fn map_table(s: &ModesStudy) -> Table {
                     &format!("{family}_{n}_cable"),
                     "",
                     col(&|p| pick(p)[k].cable_energy_fraction),
+                )
+                .with_f64(
+                    &format!("{family}_{n}_rocking"),
+                    "",
+                    col(&|p| pick(p)[k].rocking_share),
                 );
         }
     }
