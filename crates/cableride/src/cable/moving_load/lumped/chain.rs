@@ -62,6 +62,15 @@ pub(super) enum Seg {
 }
 
 impl Layout {
+    /// The pivot's absolute position (m) in a static `state` of this layout: its merged node,
+    /// or the load's own position.
+    pub(super) fn pivot_in(&self, state: &super::CableState) -> [f64; 2] {
+        match self.slot {
+            LoadSlot::Merged { node, .. } => state.positions[node],
+            _ => state.load.map_or([0.0; 2], |l| l.position),
+        }
+    }
+
     /// No load.
     pub(super) const UNLOADED: Self = Self {
         slot: LoadSlot::None,

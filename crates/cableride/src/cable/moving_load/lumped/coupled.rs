@@ -106,7 +106,7 @@ impl LumpedCable {
         let (q_grid, _) = self.split_state(unloaded);
         let state = self.exact_static_state(&q_grid, load)?;
         let layout = Layout::at(self, s, body.mass);
-        let pivot = Self::pivot_of(&layout, &state);
+        let pivot = layout.pivot_in(&state);
         let q = self.pack(&layout, &state.positions, pivot);
         let axis = Self::roll_axis(&layout, &state, pivot);
         let roll_inertia = roll.about(axis);
@@ -149,14 +149,6 @@ impl LumpedCable {
                 / (2.0 * PI),
             cable_alone_hz,
         })
-    }
-
-    /// The pivot's absolute position in the static `state` of `layout`.
-    fn pivot_of(layout: &Layout, state: &CableState) -> [f64; 2] {
-        match layout.slot {
-            LoadSlot::Merged { node, .. } => state.positions[node],
-            _ => state.load.map_or([0.0; 2], |l| l.position),
-        }
     }
 
     /// Unit direction of the roll axis at the pivot: the bisector of the cable's tangents just

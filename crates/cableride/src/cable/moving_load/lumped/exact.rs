@@ -277,11 +277,7 @@ impl LumpedCable {
         };
         let state = self.static_state(Some(load))?;
         let layout = Layout::at(self, s, body.mass);
-        let p = match layout.slot {
-            LoadSlot::Merged { node, .. } => state.positions[node],
-            _ => state.load.map_or([0.0; 2], |l| l.position),
-        };
-        let q = self.pack(&layout, &state.positions, p);
+        let q = self.pack(&layout, &state.positions, layout.pivot_in(&state));
         self.in_plane_coupled(&layout, &q, body, count)
     }
 
@@ -301,8 +297,7 @@ impl LumpedCable {
         };
         let state = self.static_state(Some(load))?;
         let layout = Layout::at(self, s, body.mass);
-        let p = state.load.map_or([0.0; 2], |l| l.position);
-        let q = self.pack(&layout, &state.positions, p);
+        let q = self.pack(&layout, &state.positions, layout.pivot_in(&state));
         let n = self.n_dofs_of(&layout);
         let bw = Self::chain_bandwidth(&layout);
         let mut kb = BandedMatrix::zeros(n, bw);

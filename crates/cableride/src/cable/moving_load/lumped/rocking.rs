@@ -212,12 +212,8 @@ impl LumpedCable {
         let state = self.static_state(Some(preloaded))?;
         let static_pivot = self.static_state(Some(load))?;
         let layout = Layout::at(self, s, body.mass);
-        let pivot_in = |state: &CableState| match layout.slot {
-            LoadSlot::Merged { node, .. } => state.positions[node],
-            _ => state.load.map_or([0.0; 2], |l| l.position),
-        };
-        let static_pivot = pivot_in(&static_pivot);
-        let mut q = self.pack(&layout, &state.positions, pivot_in(&state));
+        let static_pivot = layout.pivot_in(&static_pivot);
+        let mut q = self.pack(&layout, &state.positions, layout.pivot_in(&state));
         let body = Body {
             mass: body.mass,
             moment: body.moment,
