@@ -1,6 +1,7 @@
 //! Time integration of the lumped-mass cable: free vibration and the moving-mass run, one
 //! implicit step at a time (Newton on the end velocities), with the step breakpoints.
 
+use super::ride::{RideRocking, dot};
 use super::{
     CableState, Error, FreeResponse, LoadMotion, LumpedCable, MovingMassResponse, REFRESH_RATIO,
     ROUNDOFF_TOLERANCE, STEP_TOLERANCE, SegmentLoad, ShapeSnapshot, SimulationSettings,
@@ -51,7 +52,7 @@ impl LumpedCable {
         let mut work = StepWork::new(self.n_dofs());
         for k in 0..steps {
             let t0 = k as f64 * dt;
-            self.step(&mut q, &mut v, t0, dt, seg_load, &mut work)?;
+            self.step(&mut q, &mut v, t0, dt, seg_load, &mut work, None)?;
             let state = self.to_state(&q, &v);
             out.time.push(t0 + dt);
             out.energy.push(self.energy(&state, load));
@@ -73,6 +74,7 @@ impl LumpedCable {
         dt: f64,
         load: Option<SegmentLoad>,
         work: &mut StepWork,
+        mut rocking: Option<&mut RideRocking>,
     ) -> Result<usize, Error> {
         let n = self.n_dofs();
         let StepWork {
@@ -98,7 +100,18 @@ impl LumpedCable {
         let beta = self.params.axial_damping;
         let g = self.params.gravity;
         self.generalized_momentum(q, v, load, 0, p0);
-        let vscale = v.iter().fold(g * dt, |m, x| m.max(x.abs())).max(1e-9);
+        // The rocking body (physics.md §18): its momentum p_δ at the start, its end rate ω₁.
+        let (mut omega1, mut p_delta0, mut arm) = (0.0, 0.0, 0.0);
+        if let (Some(rk), Some(l)) = (rocking.as_deref(), load) {
+            p_delta0 = self.add_rocking_momentum(q, v, l, rk, rk.delta, rk.omega, 0, p0);
+            omega1 = rk.omega;
+            arm = rk.inertia / rk.moment;
+        }
+        let vscale = v
+            .iter()
+            .fold(g * dt, |m, x| m.max(x.abs()))
+            .max(omega1.abs() * arm)
+            .max(1e-9);
         const MAX_ITER: usize = 30;
         let mut last_update = f64::INFINITY;
         let mut refresh = false;
@@ -125,10 +138,21 @@ impl LumpedCable {
             if let Some(l) = load {
                 self.add_load_forces(q, q1, v, v1, l, f);
             }
+            let mut r_delta = 0.0;
+            if let (Some(rk), Some(l)) = (rocking.as_deref(), load) {
+                let delta1 = rk.delta + 0.5 * dt * (rk.omega + omega1);
+                let p_delta1 = self.add_rocking_momentum(q1, v1, l, rk, delta1, omega1, 2, p1);
+                // p₁ − p₀ was formed before the body's share of p₁ was added: add it now.
+                for i in 0..n {
+                    r[i] = p1[i] - p0[i];
+                }
+                let q_delta = self.add_rocking_forces(q, q1, v, v1, l, rk, delta1, omega1, f);
+                r_delta = p_delta1 - p_delta0 - dt * q_delta;
+            }
             for i in 0..n {
                 r[i] -= dt * f[i];
             }
-            if r.iter().any(|x| !x.is_finite()) {
+            if r.iter().any(|x| !x.is_finite()) || !r_delta.is_finite() {
                 return Err(Error::LumpedNonFinite { time_s: t0 });
             }
             // Modified Newton: one factorisation per step, refreshed when the last update
@@ -148,9 +172,22 @@ impl LumpedCable {
                 }
                 jac.factorize()
                     .map_err(|row| Error::LumpedSingular { time_s: t0, row })?;
+                if let (Some(rk), Some(l)) = (rocking.as_deref_mut(), load) {
+                    let delta1 = rk.delta + 0.5 * dt * (rk.omega + omega1);
+                    rk.border(self, l, jac, delta1, dt, g, t0, n)?;
+                }
             }
             jac.solve_in_place(r);
             let mut update: f64 = 0.0;
+            if let Some(rk) = rocking.as_deref() {
+                // The bordered system [J b; bᵀ c] by its Schur complement (as §16).
+                let d_omega = (r_delta - dot(&rk.border_column, r)) / rk.schur;
+                for (ri, zi) in r.iter_mut().zip(&rk.border_solved) {
+                    *ri -= zi * d_omega;
+                }
+                omega1 -= d_omega;
+                update = (d_omega * arm).abs();
+            }
             for i in 0..n {
                 v1[i] -= r[i];
                 update = update.max(r[i].abs());
@@ -168,6 +205,10 @@ impl LumpedCable {
                     q[i] += 0.5 * dt * (v[i] + v1[i]);
                 }
                 v.copy_from_slice(v1);
+                if let Some(rk) = rocking.as_deref_mut() {
+                    rk.delta += 0.5 * dt * (rk.omega + omega1);
+                    rk.omega = omega1;
+                }
                 return Ok(iter + 1);
             }
         }
@@ -275,31 +316,7 @@ impl LumpedCable {
         let clamp_s = |s: f64| s.clamp(0.0, self.params.unstretched_length);
         let t_motion = motion.end_time();
         let t_end = t_motion + settings.settle_time;
-        let estimate = t_end / settings.max_step + self.params.segments as f64;
-        // Work budget before the first step: each step costs a banded solve over every node,
-        // so steps × segments is bounded too (a million segments fit the step limit and ran
-        // for days).
-        let segments = self.params.segments as f64;
-        if estimate <= settings.max_steps as f64 && estimate * segments > MAX_NODE_STEPS {
-            let most = (MAX_NODE_STEPS / estimate).floor().max(2.0);
-            return Err(crate::error::ParameterError::new(
-                "segments",
-                segments,
-                "",
-                format!(
-                    "[2, {}] for this run of about {} steps (segments × steps ≤ {MAX_NODE_STEPS:e})",
-                    crate::error::format_value(most),
-                    crate::error::format_approx(estimate)
-                ),
-            )
-            .into());
-        }
-        if estimate > settings.max_steps as f64 {
-            return Err(Error::LumpedTooManySteps {
-                steps: estimate,
-                limit: settings.max_steps,
-            });
-        }
+        self.check_run_budget(t_end, settings.max_step, settings.max_steps)?;
         let unloaded = self.static_state(None)?;
         let start = clamp_s(motion.start());
         let (q_unloaded, _) = self.split_state(&unloaded);
@@ -369,28 +386,9 @@ impl LumpedCable {
             for k in 0..pieces {
                 let t0 = ta + k as f64 * dt;
                 let t1 = if k + 1 == pieces { tb } else { t0 + dt };
-                let times = [t0, 0.5 * (t0 + t1), t1];
-                let mut s_pos = [0.0; 3];
-                let mut s_dot = [0.0; 3];
-                for c in 0..3 {
-                    s_pos[c] = clamp_s(motion.position(times[c]));
-                    // One-sided speeds at the step ends keep a jump inside the step out.
-                    let tc = match c {
-                        0 => times[0] + 1e-9 * dt,
-                        2 => times[2] - 1e-9 * dt,
-                        _ => times[1],
-                    };
-                    s_dot[c] = motion.velocity(tc);
-                }
-                let load = SegmentLoad {
-                    mass,
-                    cell,
-                    s: s_pos,
-                    s_dot,
-                    kink_scale: self.kink_scale(&q, s_pos[0], weight),
-                };
+                let load = self.segment_load(motion, &q, (t0, t1), cell, mass);
                 out.newton_iterations +=
-                    self.step(&mut q, &mut v, t0, t1 - t0, Some(load), &mut work)?;
+                    self.step(&mut q, &mut v, t0, t1 - t0, Some(load), &mut work, None)?;
                 let state = self.to_state(&q, &v);
                 record(&mut out, t1, &state);
                 if t1 >= next_snapshot {

@@ -90,12 +90,14 @@ mod dynamics;
 mod exact;
 mod load;
 mod modes;
+mod ride;
 mod rocking;
 mod statics;
 
 pub use coupled::{CoupledModes, RollInertia};
 pub use crossing::{Crossing, CrossingSettings, LumpedDetails, simulate_crossing};
 pub use exact::{CoupledMode, RockingBody};
+pub use ride::{CoupledRide, CoupledRideSettings};
 pub use rocking::{CoupledInitial, CoupledResponse, CoupledSettings};
 
 use crate::cable::ElasticCatenary;
