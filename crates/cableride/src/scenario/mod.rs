@@ -36,6 +36,7 @@
 //! ```
 
 pub mod key_table;
+pub mod coupled;
 pub mod keys;
 pub mod modes;
 pub mod resolve;
@@ -148,6 +149,8 @@ pub struct ResolvedScenario {
     pub method: SolverMethod,
     /// Simulation options.
     pub options: SimulationOptions,
+    /// The coupled lumped cable that carries the rides (`cable.model = "coupled"`).
+    pub coupled: Option<coupled::CoupledCable>,
 }
 
 /// One simulated command of a scenario.
@@ -314,6 +317,13 @@ impl ResolvedScenario {
                 Statistics::default(),
                 None,
             )
+        } else if let Some(c) = &self.coupled {
+            coupled::run_coupled(
+                c,
+                ride,
+                self.options.residual_window_periods,
+                self.options.sample_interval,
+            )?
         } else {
             let out = simulate_ride(ride, &self.options).map_err(|e| self.budget_error(ride, e))?;
             (out.metrics, out.statistics, out.series)

@@ -893,14 +893,16 @@ fn check_time_scale(
     .into())
 }
 
-/// `cable.model` and the conductor keys: the rigid path as it is, or the loaded path of the
-/// elastic cable that has the same span, supports and mid-span sag unloaded (physics.md §13).
+/// `cable.model` and the conductor keys: the rigid path as it is, the loaded path of the
+/// elastic cable that has the same span, supports and mid-span sag unloaded (physics.md §13),
+/// or the rigid path for drawing with the coupled lumped cable that carries the ride (§18).
 /// A key that the chosen model does not use is refused, not ignored.
 fn resolve_cable_model(
     c: &CableSection,
     robot: &RobotParameters,
     rigid: &PathModel,
-) -> Result<PathModel, Error> {
+    direction: crate::robot::Direction,
+) -> Result<(PathModel, Option<super::coupled::CoupledCable>), Error> {
     let unused = |key: &str, value: String, reason: &str| {
         Err(Error::InvalidValue {
             key: key.into(),
@@ -908,17 +910,19 @@ fn resolve_cable_model(
             reason: reason.into(),
         })
     };
-    let coupled_only = "used by `cableride modes` (the coupled modes) and by cable.model = \
-                        \"coupled\" (the two-way lumped-mass ride), which is not built yet: \
-                        the ride models are rigid and loaded";
-    if let Some(n) = c.segments {
-        return unused("cable.segments", n.to_string(), coupled_only);
-    }
-    if let Some(z) = c.damping_ratio {
-        return unused("cable.damping_ratio", format_value(z), coupled_only);
+    if c.model != CableModel::Coupled {
+        let coupled_only = "used by cable.model = \"coupled\" (the two-way lumped-mass ride) \
+                            and by `cableride modes`";
+        if let Some(n) = c.segments {
+            return unused("cable.segments", n.to_string(), coupled_only);
+        }
+        if let Some(z) = c.damping_ratio {
+            return unused("cable.damping_ratio", format_value(z), coupled_only);
+        }
     }
     if c.model == CableModel::Rigid {
-        let loaded_only = "used only by cable.model = \"loaded\" (the rigid path has no conductor)";
+        let loaded_only = "used only by cable.model = \"loaded\" or \"coupled\" (the rigid path \
+                           has no conductor)";
         if let Some(name) = &c.conductor {
             return unused("cable.conductor", name.clone(), loaded_only);
         }
@@ -928,12 +932,13 @@ fn resolve_cable_model(
         if let Some(v) = c.axial_stiffness {
             return unused("cable.axial_stiffness", format_value(v), loaded_only);
         }
-        return Ok(*rigid);
+        return Ok((*rigid, None));
     }
+    let model_name = c.model.name();
     let PathModel::Catenary(cat) = *rigid else {
         return unused(
             "cable.model",
-            "loaded".into(),
+            model_name.into(),
             "needs cable.kind = \"catenary\" (a straight path has no sag to load)",
         );
     };
@@ -943,10 +948,12 @@ fn resolve_cable_model(
         elastic.properties().axial_stiffness,
     );
     let weight = (robot.m_t + robot.m_act) * robot.gravity;
+    // The loaded locus also checks that the cable carries the robot everywhere within the
+    // model (strain ≤ 1 %): the coupled model needs the same.
     let path =
         crate::robot::LoadedPath::new(&elastic, weight).map_err(|e| Error::InvalidValue {
             key: "cable.model".into(),
-            value: "loaded".into(),
+            value: model_name.into(),
             reason: format!(
                 "the elastic cable (μ = {} kg/m, EA = {} N) cannot carry the robot's {} N \
                  within the model: {e}",
@@ -955,7 +962,11 @@ fn resolve_cable_model(
                 format_approx(weight)
             ),
         })?;
-    Ok(PathModel::Loaded(path))
+    if c.model == CableModel::Coupled {
+        let coupled = super::coupled::resolve_coupled(c, robot, &cat, direction)?;
+        return Ok((*rigid, Some(coupled)));
+    }
+    Ok((PathModel::Loaded(path), None))
 }
 
 /// The conductor of `c` (`cable.conductor`, default the rod, with `cable.mass_per_length` and
@@ -1037,7 +1048,8 @@ pub(super) fn resolve(raw: &Scenario) -> Result<ResolvedScenario, Error> {
     let mut filled = raw.clone();
     let robot = resolve_robot(&raw.robot)?;
     let (model, cable) = resolve_cable(&raw.cable, &mut filled.cable)?;
-    let model = resolve_cable_model(&raw.cable, &robot, &model)?;
+    let (model, coupled) =
+        resolve_cable_model(&raw.cable, &robot, &model, raw.command.direction)?;
     let path = TravelPath::new(model, raw.command.direction);
     let (start, command) = resolve_command(&raw.command, &path)?;
     let counterweight = resolve_counterweight(&raw.counterweight, &robot)?;
@@ -1050,6 +1062,15 @@ pub(super) fn resolve(raw: &Scenario) -> Result<ResolvedScenario, Error> {
         raw.shaper.v_tol,
     )?;
     let options = resolve_solver(&raw.solver, &raw.counterweight)?;
+    if coupled.is_some() && raw.solver.method == SolverMethod::Linear {
+        return Err(Error::InvalidValue {
+            key: "solver.method".into(),
+            value: "linear".into(),
+            reason: "the closed form rides the rigid path; cable.model = \"coupled\" is \
+                     integrated by its own implicit scheme (use the default method)"
+                .into(),
+        });
+    }
     check_time_scale(raw, &robot, &command, &counterweight, &shaper)?;
     check_reaches_distance(&raw.command, &command)?;
     Ok(ResolvedScenario {
@@ -1068,5 +1089,6 @@ pub(super) fn resolve(raw: &Scenario) -> Result<ResolvedScenario, Error> {
         shaped_counterweight,
         method: raw.solver.method,
         options,
+        coupled,
     })
 }

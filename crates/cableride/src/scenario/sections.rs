@@ -57,11 +57,11 @@ pub struct CableSection {
     /// Axial stiffness EA of the elastic cable, N (`loaded`; replaces the preset's).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub axial_stiffness: Option<f64>,
-    /// Segments of the lumped-mass cable (the two-way `coupled` model, not built yet).
+    /// Segments of the lumped-mass cable (`coupled`, default 100, and `cableride modes`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub segments: Option<usize>,
-    /// Damping ratio of the lumped-mass cable's first mode (the `coupled` model, not built
-    /// yet).
+    /// Damping ratio of the lumped-mass cable's first unloaded mode (`coupled`, in [0, 1),
+    /// default 0), applied as mass-proportional damping.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub damping_ratio: Option<f64>,
 }
@@ -75,6 +75,9 @@ pub enum CableModel {
     Rigid,
     /// The elastic catenary's locus of the robot's own loaded point (the moving kink).
     Loaded,
+    /// Two-way dynamics: the robot rocking on the lumped-mass cable that it loads
+    /// (physics.md §18).
+    Coupled,
 }
 
 impl CableModel {
@@ -82,6 +85,15 @@ impl CableModel {
     #[allow(clippy::trivially_copy_pass_by_ref)] // serde's skip_serializing_if passes &T
     pub fn is_rigid(&self) -> bool {
         *self == Self::Rigid
+    }
+
+    /// The name as `cable.model` spells it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Rigid => "rigid",
+            Self::Loaded => "loaded",
+            Self::Coupled => "coupled",
+        }
     }
 }
 
