@@ -10,6 +10,15 @@
 //! cable. The cable is built in the robot's travel frame (mirrored when it travels toward
 //! the left support), so the pivot's x is the robot's forward direction, as in §8.
 //!
+//! **Segments.** The spread load (§5.3) forces the cable slightly at the rate v/l_r at which
+//! it passes nodes (its static deflection varies within a cell at first order), and the
+//! harmonics of that rate that fall near the rocking frequency pollute small (shaped)
+//! residuals: on the thesis ride on the rod the ZV residual reads 0.0026–0.0038° at 50–400
+//! segments (v/l_r = 0.05–0.44 Hz) and 0.00188 / 0.00186° at 600 / 800 (0.66 / 0.88 Hz).
+//! Unless `cable.segments` is given, the cable therefore gets
+//! N = ⌈[`NODE_PASSING_RATIO`] f_r L₀ / v⌉ segments (v = `command.max_velocity`), at least
+//! [`DEFAULT_COUPLED_SEGMENTS`] and at most [`MAX_DEFAULT_COUPLED_SEGMENTS`].
+//!
 //! **Metrics.** The rocking is no longer conservative on its own after the ride (it trades
 //! energy with the cable), so the residual is the largest |δ| over the window of
 //! `solver.residual_window_periods` rigid-path periods after the quiet time (at least 1.5),
@@ -28,15 +37,21 @@ use crate::robot::{Direction, Ride, RobotParameters, RunMetrics, TimeSeries};
 use cableride_shaping::{AccelerationStep, Command};
 use core::f64::consts::PI;
 
-/// Segments of the coupled cable when `cable.segments` is unset.
+/// Fewest segments of the coupled cable when `cable.segments` is unset.
 pub const DEFAULT_COUPLED_SEGMENTS: usize = 100;
+/// Most segments of the coupled cable when `cable.segments` is unset.
+pub const MAX_DEFAULT_COUPLED_SEGMENTS: usize = 2000;
+/// The default segments put the node-passing frequency v/l_r at this multiple of the
+/// rigid-path rocking frequency (module docs): the spread load's small periodic forcing at
+/// v/l_r and its harmonics then stays above the rocking.
+pub const NODE_PASSING_RATIO: f64 = 2.0;
 /// Fewest segments of the coupled cable (fewer do not resolve a sagging cable's first modes
 /// to a percent).
 pub const MIN_COUPLED_SEGMENTS: usize = 8;
 /// Most segments of the coupled cable.
 pub const MAX_COUPLED_SEGMENTS: usize = 100_000;
 /// Time step of the coupled ride, s: the implicit midpoint rule lowers a frequency f by
-/// (2π f Δt)²/24 relative, 3.7e-5 at the rocking's 0.47 Hz.
+/// (2π f Δt)²/12 relative, 7.4e-5 at the rocking's 0.47 Hz.
 pub const COUPLED_TIME_STEP: f64 = 0.01;
 /// Shortest residual window of the coupled ride, rigid-path periods.
 pub const MIN_COUPLED_WINDOW_PERIODS: f64 = 1.5;
@@ -54,6 +69,10 @@ pub struct CoupledCable {
     pub damping_ratio: f64,
     /// The unloaded cable's first frequency f₁, Hz (sets α = 2ζ 2π f₁).
     pub fundamental_frequency_hz: f64,
+    /// Segments of the lumped cable (`cable.segments` or the default, module docs).
+    pub segments: usize,
+    /// Node-passing frequency at `command.max_velocity`, v/l_r, Hz.
+    pub node_passing_frequency_hz: f64,
 }
 
 /// The coupled cable for `c` on the rigid path `cat`, travelled in `direction`.
@@ -62,8 +81,18 @@ pub(super) fn resolve_coupled(
     robot: &RobotParameters,
     cat: &Catenary,
     direction: Direction,
+    max_velocity: f64,
 ) -> Result<CoupledCable, Error> {
-    let segments = c.segments.unwrap_or(DEFAULT_COUPLED_SEGMENTS);
+    let (_, elastic) = conductor_cable(c, robot, cat)?;
+    let rocking_hz = robot.natural_frequency_hz(robot.l_act);
+    let default_segments = (NODE_PASSING_RATIO * rocking_hz * elastic.unstretched_length()
+        / max_velocity)
+        .ceil();
+    let segments = c.segments.unwrap_or(if default_segments.is_finite() {
+        (default_segments as usize).clamp(DEFAULT_COUPLED_SEGMENTS, MAX_DEFAULT_COUPLED_SEGMENTS)
+    } else {
+        MAX_DEFAULT_COUPLED_SEGMENTS
+    });
     if !(MIN_COUPLED_SEGMENTS..=MAX_COUPLED_SEGMENTS).contains(&segments) {
         return Err(ParameterError::new(
             "cable.segments",
@@ -77,7 +106,6 @@ pub(super) fn resolve_coupled(
     if !(zeta.is_finite() && (0.0..1.0).contains(&zeta)) {
         return Err(ParameterError::new("cable.damping_ratio", zeta, "", "[0, 1)").into());
     }
-    let (_, elastic) = conductor_cable(c, robot, cat)?;
     let elastic = match direction {
         Direction::Forward => elastic,
         Direction::Backward => ElasticCatenary::from_unstretched_length(
@@ -106,6 +134,8 @@ pub(super) fn resolve_coupled(
         material_per_travel: elastic.unstretched_length() / cat.length(),
         damping_ratio: zeta,
         fundamental_frequency_hz: f1,
+        segments,
+        node_passing_frequency_hz: max_velocity * segments as f64 / elastic.unstretched_length(),
     })
 }
 

@@ -902,6 +902,7 @@ fn resolve_cable_model(
     robot: &RobotParameters,
     rigid: &PathModel,
     direction: crate::robot::Direction,
+    max_velocity: f64,
 ) -> Result<(PathModel, Option<super::coupled::CoupledCable>), Error> {
     let unused = |key: &str, value: String, reason: &str| {
         Err(Error::InvalidValue {
@@ -963,7 +964,7 @@ fn resolve_cable_model(
             ),
         })?;
     if c.model == CableModel::Coupled {
-        let coupled = super::coupled::resolve_coupled(c, robot, &cat, direction)?;
+        let coupled = super::coupled::resolve_coupled(c, robot, &cat, direction, max_velocity)?;
         return Ok((*rigid, Some(coupled)));
     }
     Ok((PathModel::Loaded(path), None))
@@ -1049,7 +1050,13 @@ pub(super) fn resolve(raw: &Scenario) -> Result<ResolvedScenario, Error> {
     let robot = resolve_robot(&raw.robot)?;
     let (model, cable) = resolve_cable(&raw.cable, &mut filled.cable)?;
     let (model, coupled) =
-        resolve_cable_model(&raw.cable, &robot, &model, raw.command.direction)?;
+        resolve_cable_model(
+            &raw.cable,
+            &robot,
+            &model,
+            raw.command.direction,
+            raw.command.max_velocity,
+        )?;
     let path = TravelPath::new(model, raw.command.direction);
     let (start, command) = resolve_command(&raw.command, &path)?;
     let counterweight = resolve_counterweight(&raw.counterweight, &robot)?;
