@@ -171,3 +171,180 @@ fn unknown_figure_is_rejected() {
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.contains("fig999") && err.contains("fig54"), "{err}");
 }
+
+/// The column `name` of a CSV text, as numbers.
+fn csv_column(csv: &str, name: &str) -> Vec<f64> {
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let j = header
+        .iter()
+        .position(|h| *h == name)
+        .unwrap_or_else(|| panic!("no column {name} in {header:?}"));
+    lines
+        .map(|l| l.split(',').nth(j).unwrap().parse().unwrap())
+        .collect()
+}
+
+/// Issue 17, item 5: the coupled frequency map (beyond the thesis). Its mid-span row is the
+/// `modes --at-x 150` of the same case, run separately through the scenario file and `--set`
+/// (the same solver at the same x: agreement to 1e-12, rounding only); its mid-span numbers are
+/// physics.md §17's (printed to 5 digits for frequencies, 3 for shares: half the last digit);
+/// the in-plane map is mirror-symmetric about mid-span (level supports, and the in-plane body
+/// does not depend on which way the robot faces; out of plane it does: physics.md §15); and the
+/// report's computed numbers are the CSV's.
+#[test]
+fn coupled_frequency_map_matches_the_modes_command_and_physics_17() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = cableride(&[
+        "reproduce",
+        "--only",
+        "coupled-frequency-map",
+        "--out",
+        dir.path().to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    for file in [
+        "coupled-frequency-map.csv",
+        "coupled-frequency-map.png",
+        "coupled-frequency-map.svg",
+        "coupled-frequency-map-shares.png",
+        "coupled-frequency-map-shares.svg",
+    ] {
+        assert!(dir.path().join(file).is_file(), "missing {file}");
+    }
+    let csv = std::fs::read_to_string(dir.path().join("coupled-frequency-map.csv")).unwrap();
+    let x = csv_column(&csv, "x_m");
+    // 41 positions k L/42 on the 300 m span: the 21st is mid-span.
+    assert_eq!(x.len(), 41);
+    let mid = 20;
+    assert!((x[mid] - 150.0).abs() < 1e-9, "{}", x[mid]);
+    let scenario = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../scenarios/table7-ride.toml"
+    );
+    let at_mid = common::json(&[
+        "modes",
+        scenario,
+        "--set",
+        "cable.conductor=aster570",
+        "--set",
+        "cable.span=300",
+        "--set",
+        "cable.sag=6",
+        "--set",
+        "cable.segments=200",
+        "--at-x",
+        "150",
+        "--count",
+        "4",
+        "--json",
+    ]);
+    let close = |a: f64, b: f64, tol: f64, what: &str| {
+        assert!((a - b).abs() <= tol, "{what}: {a} vs {b} (tolerance {tol})");
+    };
+    close(
+        csv_column(&csv, "rigid_path_rocking_hz")[mid],
+        at_mid["rocking_rigid_path_hz"].as_f64().unwrap(),
+        1e-12,
+        "f_r",
+    );
+    for (family, key, angle) in [
+        ("in_plane", "in_plane_modes", "rocking"),
+        ("out_of_plane", "out_of_plane_modes", "roll"),
+    ] {
+        let modes = at_mid[key].as_array().unwrap();
+        assert_eq!(modes.len(), 4);
+        for (k, m) in modes.iter().enumerate() {
+            let n = k + 1;
+            for (column, field) in [
+                (format!("{family}_{n}_hz"), "frequency_hz"),
+                (format!("{family}_{n}_robot"), "robot_participation"),
+                (format!("{family}_{n}_{angle}"), "rocking_share"),
+            ] {
+                close(
+                    csv_column(&csv, &column)[mid],
+                    m[field].as_f64().unwrap(),
+                    1e-12,
+                    &column,
+                );
+            }
+        }
+    }
+    // physics.md §17: f_r = 0.47471 Hz; at mid-span the least robot share 0.802, the pair
+    // 0.46747 / 0.47635 Hz (from its 299-position map at 200 segments).
+    close(
+        csv_column(&csv, "rigid_path_rocking_hz")[0],
+        0.47471,
+        5e-6,
+        "f_r (§17)",
+    );
+    close(
+        csv_column(&csv, "in_plane_2_hz")[mid],
+        0.46747,
+        5e-6,
+        "pair, lower (§17)",
+    );
+    close(
+        csv_column(&csv, "in_plane_3_hz")[mid],
+        0.47635,
+        5e-6,
+        "pair, upper (§17)",
+    );
+    close(
+        csv_column(&csv, "in_plane_3_robot")[mid],
+        0.802,
+        5e-4,
+        "robot share (§17)",
+    );
+    // In plane the map is its own mirror image, x ↔ L − x (the solver's rounding: 1e-9).
+    let columns: Vec<String> = csv
+        .lines()
+        .next()
+        .unwrap()
+        .split(',')
+        .map(String::from)
+        .collect();
+    for column in columns.iter().filter(|c| c.starts_with("in_plane_")) {
+        let v = csv_column(&csv, column);
+        for k in 0..v.len() {
+            let mirror = v[v.len() - 1 - k];
+            close(v[k], mirror, 1e-9 * v[k].abs().max(1.0), column);
+        }
+    }
+    // The report's computed numbers, recomputed from the CSV: per position the in-plane mode
+    // with the largest robot share (the robot mode, §17), its least share and its largest
+    // relative distance from f_r.
+    let f_r = csv_column(&csv, "rigid_path_rocking_hz")[0];
+    let hz: Vec<Vec<f64>> = (1..=4)
+        .map(|n| csv_column(&csv, &format!("in_plane_{n}_hz")))
+        .collect();
+    let robot: Vec<Vec<f64>> = (1..=4)
+        .map(|n| csv_column(&csv, &format!("in_plane_{n}_robot")))
+        .collect();
+    let (mut least, mut deviation) = (f64::INFINITY, 0.0_f64);
+    for i in 0..x.len() {
+        let best = (0..4)
+            .max_by(|&a, &b| robot[a][i].total_cmp(&robot[b][i]))
+            .unwrap();
+        least = least.min(robot[best][i]);
+        let d = hz[best][i] / f_r - 1.0;
+        if d.abs() > deviation.abs() {
+            deviation = d;
+        }
+    }
+    let report = std::fs::read_to_string(dir.path().join("REPORT.md")).unwrap();
+    let section = report
+        .split("## coupled-frequency-map:")
+        .nth(1)
+        .expect("no report section");
+    assert!(
+        section.contains("- **Verdict:** beyond the thesis"),
+        "{section}"
+    );
+    for text in [
+        format!("its least robot share is {least:.3}"),
+        format!("f_c/f_r − 1 at most {deviation:+.1e}"),
+    ] {
+        assert!(section.contains(&text), "{text:?} not in {section}");
+    }
+}

@@ -366,8 +366,8 @@ fn map_table(s: &ModesStudy) -> Table {
 
 /// Two panels (in plane, out of plane): each mode's frequency along the span, one colour per
 /// mode number; the rigid-path rocking frequency dashed in plane, the fixed-pivot roll as a
-/// series out of plane.
-fn map_plot(s: &ModesStudy) -> LinePanels {
+/// series out of plane. Also the main plot of `reproduce`'s `coupled-frequency-map`.
+pub(crate) fn map_plot(s: &ModesStudy) -> LinePanels {
     let x: Vec<f64> = s.positions.iter().map(|p| p.x_m).collect();
     let panel = |title: String, pick: fn(&PositionModes) -> &Vec<CoupledMode>, in_plane: bool| {
         let count = s.positions.iter().map(|p| pick(p).len()).min().unwrap_or(0);

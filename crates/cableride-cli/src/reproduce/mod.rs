@@ -8,12 +8,13 @@ pub mod ch2;
 pub mod ch3;
 pub mod claims;
 pub mod ours;
+pub mod ours_coupled;
 pub mod verdict;
 
 pub use verdict::{Assessment, Check, Finding, Tolerance, Verdict};
 
 use crate::output::atomic::write_atomic;
-use crate::output::plot::{Heatmap, LinePlot};
+use crate::output::plot::{Heatmap, LinePanels, LinePlot};
 use crate::output::table::Table;
 use anyhow::Context;
 use rayon::prelude::*;
@@ -27,6 +28,8 @@ pub enum Plot {
     Line(LinePlot),
     /// Heatmap.
     Heat(Heatmap),
+    /// Line plots stacked in one image.
+    Panels(LinePanels),
 }
 
 impl Plot {
@@ -34,6 +37,7 @@ impl Plot {
         match self {
             Self::Line(p) => p.render(path),
             Self::Heat(h) => h.render(path),
+            Self::Panels(p) => p.render(path),
         }
     }
 }
@@ -76,6 +80,7 @@ pub fn registry() -> Vec<(&'static str, &'static [&'static str], Generator)> {
     all.extend(ch2::figures());
     all.extend(ch3::figures());
     all.extend(ours::figures());
+    all.extend(ours_coupled::figures());
     all
 }
 
