@@ -21,8 +21,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let figures = reproduce(&args.out, &args.only)?;
     let mut text = String::new();
     for f in &figures {
-        // The same word as the report's, from the same computed verdict.
-        text += &format!("{:<20} {:<28} {}\n", f.id, f.verdict().label(), f.title);
+        // The same word as the report's, from the same computed verdict; ids up to 21
+        // characters (`coupled-frequency-map`) keep the columns aligned.
+        text += &format!("{:<21} {:<28} {}\n", f.id, f.verdict().label(), f.title);
     }
     text += &format!(
         "\n{} figures in {:.1} s -> {} (open index.html or REPORT.md)",

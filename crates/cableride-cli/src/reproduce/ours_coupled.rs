@@ -90,7 +90,7 @@ fn shares_plot(study: &ModesStudy) -> LinePanels {
     let panel = |title: &str, pick: Pick| LinePlot {
         title: title.into(),
         x_label: "robot position x (m)".into(),
-        y_label: "robot's energy share".into(),
+        y_label: "robot's energy share (0–1)".into(),
         series: (0..MODES)
             .map(|k| Series {
                 label: format!("mode {}", k + 1),
