@@ -85,9 +85,8 @@ pub(super) fn resolve_coupled(
 ) -> Result<CoupledCable, Error> {
     let (_, elastic) = conductor_cable(c, robot, cat)?;
     let rocking_hz = robot.natural_frequency_hz(robot.l_act);
-    let default_segments = (NODE_PASSING_RATIO * rocking_hz * elastic.unstretched_length()
-        / max_velocity)
-        .ceil();
+    let default_segments =
+        (NODE_PASSING_RATIO * rocking_hz * elastic.unstretched_length() / max_velocity).ceil();
     let segments = c.segments.unwrap_or(if default_segments.is_finite() {
         (default_segments as usize).clamp(DEFAULT_COUPLED_SEGMENTS, MAX_DEFAULT_COUPLED_SEGMENTS)
     } else {

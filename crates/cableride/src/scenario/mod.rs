@@ -35,8 +35,8 @@
 //!                  # residual_window_periods, sample_interval
 //! ```
 
-pub mod key_table;
 pub mod coupled;
+pub mod key_table;
 pub mod keys;
 pub mod modes;
 pub mod resolve;

@@ -194,7 +194,7 @@ pub fn coupled_modes_for_scenario(
             "cable.damping_ratio",
             format_value(z),
             "the coupled modes are undamped (the key belongs to cable.model = \"coupled\", \
-             not built yet)",
+             the damped ride)",
         ));
     }
     let segments = c.segments.unwrap_or(DEFAULT_MODES_SEGMENTS);

@@ -1049,14 +1049,13 @@ pub(super) fn resolve(raw: &Scenario) -> Result<ResolvedScenario, Error> {
     let mut filled = raw.clone();
     let robot = resolve_robot(&raw.robot)?;
     let (model, cable) = resolve_cable(&raw.cable, &mut filled.cable)?;
-    let (model, coupled) =
-        resolve_cable_model(
-            &raw.cable,
-            &robot,
-            &model,
-            raw.command.direction,
-            raw.command.max_velocity,
-        )?;
+    let (model, coupled) = resolve_cable_model(
+        &raw.cable,
+        &robot,
+        &model,
+        raw.command.direction,
+        raw.command.max_velocity,
+    )?;
     let path = TravelPath::new(model, raw.command.direction);
     let (start, command) = resolve_command(&raw.command, &path)?;
     let counterweight = resolve_counterweight(&raw.counterweight, &robot)?;
