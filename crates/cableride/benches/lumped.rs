@@ -180,11 +180,49 @@ fn coupled_free_response(c: &mut Criterion) {
     group.finish();
 }
 
+/// Issue 17's target: one coupled ride (`cable.model = "coupled"`, physics.md §18) of the
+/// Table 7 robot, the thesis's 3 m move (0.3 m/s, 1 m/s², unshaped) ending at the far clamp of
+/// the Table 7 cable (273.08 m span, 9.7 m sag) in ASTER570, 200 segments, 0.01 s steps, with
+/// 3.2 s (1.5 rocking periods) after the move: ≤ 1 s.
+fn coupled_ride(c: &mut Criterion) {
+    use cableride::cable::lumped::{CoupledRideSettings, RockingBody};
+    let elastic = ElasticCatenary::from_span_sag(&aster570(), 273.08, 9.7).unwrap();
+    let robot = cableride::robot::RobotParameters::table7();
+    let body = RockingBody {
+        mass: robot.m_t + robot.m_act,
+        moment: robot.restoring_moment(robot.l_act),
+        inertia: robot.inertia(robot.l_act),
+    };
+    let command = cableride_shaping::Command::bang_coast_bang(3.0, 0.3, 1.0).unwrap();
+    let motion = LoadMotion::Command {
+        start: elastic.unstretched_length() - 3.0,
+        command,
+    };
+    let settings = CoupledRideSettings {
+        settle_time: 3.2,
+        ..Default::default()
+    };
+    let mut group = c.benchmark_group("coupled ride (Table 7 ride, ASTER570)");
+    group.sample_size(10);
+    for n in [200usize, 800] {
+        let cable = LumpedCable::from_elastic(&elastic, n, 0.0, 0.0).unwrap();
+        group.bench_function(format!("3 m ride + 3.2 s, {n} segments"), |b| {
+            b.iter(|| {
+                cable
+                    .coupled_ride(black_box(&body), &motion, &settings)
+                    .unwrap()
+            });
+        });
+    }
+    group.finish();
+}
+
 criterion_group!(
     benches,
     lumped,
     standing_robot,
     coupled_map,
-    coupled_free_response
+    coupled_free_response,
+    coupled_ride
 );
 criterion_main!(benches);
