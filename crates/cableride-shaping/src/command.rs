@@ -284,6 +284,62 @@ impl Command {
             steps: merge_steps(steps),
         }
     }
+
+    /// This command with each step convolved with its own shaper, `shaper_for(step)` (a shaper
+    /// scheduled on where the robot is at the step, e.g. its frequency at the start of a move
+    /// for the acceleration and at its end for the deceleration). Each step is then delayed
+    /// by D − d_i, d_i = Σ A_j τ_j the mean delay of its shaper and D the largest, so every step
+    /// keeps the same mean delay and a rest-to-rest command still ends at rest; and the
+    /// accelerations are scaled by the ratio of the unshaped and shaped final displacements
+    /// (the shapers' spreads, their second moments, differ and move the end point by a little;
+    /// a shaper is linear in the amplitude, so the scale changes no cancellation). With one
+    /// shaper for every step this is [`Command::shaped`] (to round-off).
+    ///
+    /// # Errors
+    /// [`ShapingError`] if a step list cannot be built (non-finite times).
+    pub fn shaped_scheduled(
+        &self,
+        mut shaper_for: impl FnMut(&AccelerationStep) -> Shaper,
+    ) -> Result<Self, ShapingError> {
+        let shapers: Vec<Shaper> = self.steps.iter().map(&mut shaper_for).collect();
+        let mean_delay = |sh: &Shaper| -> f64 {
+            sh.impulses()
+                .iter()
+                .map(|i| i.amplitude * i.time_s)
+                .sum::<f64>()
+        };
+        let largest = shapers.iter().map(mean_delay).fold(0.0, f64::max);
+        let mut steps = Vec::with_capacity(self.steps.len() * 4);
+        for (s, sh) in self.steps.iter().zip(&shapers) {
+            let shift = largest - mean_delay(sh);
+            for imp in sh.impulses() {
+                steps.push(AccelerationStep {
+                    time_s: s.time_s + shift + imp.time_s,
+                    delta_acceleration: s.delta_acceleration * imp.amplitude,
+                });
+            }
+        }
+        steps.sort_by(|a, b| a.time_s.total_cmp(&b.time_s));
+        let shaped = Self::from_steps(merge_steps(steps))?;
+        let (target, got) = (
+            self.position(self.end_time()),
+            shaped.position(shaped.end_time()),
+        );
+        if got == 0.0 || target == got {
+            return Ok(shaped);
+        }
+        let k = target / got;
+        Ok(Self {
+            steps: shaped
+                .steps
+                .iter()
+                .map(|s| AccelerationStep {
+                    delta_acceleration: k * s.delta_acceleration,
+                    ..*s
+                })
+                .collect(),
+        })
+    }
 }
 
 /// Merges time-sorted steps closer than [`MERGE_TIME_TOLERANCE_S`] and drops zero jumps.
@@ -382,5 +438,70 @@ mod tests {
             let reached = c.position(c.end_time());
             assert!((reached - d).abs() <= 1e-6 * d, "{d} {v} {a}: {reached}");
         }
+    }
+}
+
+#[cfg(test)]
+mod scheduled_tests {
+    use super::*;
+    use crate::Mode;
+
+    #[test]
+    fn one_shaper_for_every_step_is_plain_shaping() {
+        let cmd = Command::bang_coast_bang(3.0, 0.3, 1.0).unwrap();
+        let zv = Shaper::zv(Mode::new(0.4747, 0.0).unwrap());
+        let plain = cmd.shaped(&zv);
+        let scheduled = cmd.shaped_scheduled(|_| zv.clone()).unwrap();
+        assert_eq!(plain.steps().len(), scheduled.steps().len());
+        for (a, b) in plain.steps().iter().zip(scheduled.steps()) {
+            assert!((a.time_s - b.time_s).abs() <= 1e-12, "{a:?} vs {b:?}");
+            let tol = 1e-12 * a.delta_acceleration.abs().max(1.0);
+            assert!((a.delta_acceleration - b.delta_acceleration).abs() <= tol);
+        }
+    }
+
+    #[test]
+    fn a_scheduled_shaper_keeps_the_move_and_cancels_each_steps_own_mode() {
+        // Acceleration shaped at 0.47 Hz, deceleration at 0.50 Hz: the move still covers its
+        // distance and ends at rest, and each pair of steps leaves no vibration at its own
+        // frequency (each step's impulses are its ZV's, so V = 0 at that frequency by the ZV's
+        // closed form), while the plain ZV at 0.47 Hz leaves some at 0.50 Hz.
+        let cmd = Command::bang_coast_bang(3.0, 0.3, 1.0).unwrap();
+        let (fa, fd) = (0.47, 0.50);
+        let t_half = 0.5 * cmd.end_time();
+        let scheduled = cmd
+            .shaped_scheduled(|s| {
+                let f = if s.time_s < t_half { fa } else { fd };
+                Shaper::zv(Mode::new(f, 0.0).unwrap())
+            })
+            .unwrap();
+        let end = scheduled.end_time();
+        assert!((scheduled.position(end) - 3.0).abs() <= 1e-12);
+        assert!(scheduled.velocity(end).abs() <= 1e-12);
+        assert!(scheduled.acceleration(end).abs() <= 1e-12);
+        // What the deceleration's steps (those after the coast) leave on an undamped mode of
+        // frequency f, |Σ Δa_i e^{iωt_i}| relative to the unshaped deceleration's.
+        let excitation = |c: &Command, f: f64| {
+            let w = 2.0 * core::f64::consts::PI * f;
+            let (mut re, mut im) = (0.0, 0.0);
+            for s in c.steps().iter().filter(|s| s.time_s > t_half) {
+                re += s.delta_acceleration * (w * s.time_s).cos();
+                im += s.delta_acceleration * (w * s.time_s).sin();
+            }
+            re.hypot(im)
+        };
+        let v = excitation(&scheduled, fd) / excitation(&cmd, fd);
+        assert!(
+            v < 1e-12,
+            "residual of the deceleration at its own frequency: {v}"
+        );
+        let plain = cmd.shaped(&Shaper::zv(Mode::new(fa, 0.0).unwrap()));
+        let v_plain = excitation(&plain, fd) / excitation(&cmd, fd);
+        // ZV closed form: |cos(π f / 2 f_a)| = 0.050 at 0.50 Hz for a 0.47 Hz design.
+        let closed = (core::f64::consts::FRAC_PI_2 * fd / fa).cos().abs();
+        assert!(
+            (v_plain - closed).abs() < 1e-9,
+            "plain ZV at {fd} Hz: {v_plain} vs {closed}"
+        );
     }
 }
