@@ -339,6 +339,16 @@ impl ResolvedScenario {
         })
     }
 
+    /// Simulates `command` (absolute time, shaped or not, e.g. by
+    /// [`Command::shaped_scheduled`]) on this scenario's robot, cable model and counterweight
+    /// phases, as one unshaped-labelled run.
+    ///
+    /// # Errors
+    /// As [`ResolvedScenario::simulate`].
+    pub fn simulate_command(&self, command: Command) -> Result<Run, Error> {
+        self.run(None, &self.ride(command)?)
+    }
+
     /// Simulates every run (unshaped if compared or unshaped only, then shaped).
     ///
     /// # Errors
