@@ -348,3 +348,192 @@ fn coupled_frequency_map_matches_the_modes_command_and_physics_17() {
         assert!(section.contains(&text), "{text:?} not in {section}");
     }
 }
+
+/// The rows of a CSV text as (first column, the row's cells).
+fn csv_rows(csv: &str) -> (Vec<String>, Vec<Vec<String>>) {
+    let mut lines = csv.lines();
+    let header = lines.next().unwrap().split(',').map(String::from).collect();
+    let rows = lines
+        .map(|l| l.split(',').map(String::from).collect())
+        .collect();
+    (header, rows)
+}
+
+/// The scenario keys of `coupled-shaper-residuals` (its note prints them), without the model:
+/// the Table 7 ride (the scenario defaults) centred on mid-span of ASTER570, 300 m, sag 6 m.
+const SHAPER_CASE: [&str; 6] = [
+    "--set",
+    "cable.span=300",
+    "--set",
+    "cable.sag=6",
+    "--set",
+    "command.placement=mid_span",
+];
+
+/// Issue 17, item 5: the residuals of rigid-path vs coupling-aware shapers (beyond the
+/// thesis). References:
+/// - the coupled column's unshaped and ZV-at-f_r rows are `simulate --set cable.model=coupled`'s
+///   two runs of the same case, run separately (the same computation by another path: the
+///   scenario's own ZV design; 1e-9° allows the CSV's and JSON's decimal round trips only);
+/// - the rigid column's unshaped, ZV, ZVD and EI rows are `simulate`'s on the rigid path with
+///   `shaper.kind` = zv, zvd, ei (1e-9°, likewise);
+/// - closed forms on the rigid path: EI leaves V_tol = 0.05 of the unshaped residual at its
+///   design frequency (linear theory; tolerance 0.001, five times the relative nonlinear floor
+///   that the ZV leaves, 0.0013° of 7.25°); a ZV designed at f_c leaves
+///   |cos(π f_r / (2 f_c))| of it (undamped ZV, impulses ½ at 0 and T_c/2), with f_c from an
+///   independent `modes` run at the move's end (400 segments, as the design), within twice the
+///   ZV-at-f_r residual (the nonlinear part the closed form omits);
+/// - the report's ratio, rigid-path ZV over the best coupling-aware residual on the coupled
+///   ride, recomputed from the CSV.
+#[test]
+fn coupled_shaper_residuals_match_simulate_and_the_closed_forms() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = cableride(&[
+        "reproduce",
+        "--only",
+        "coupled-shaper-residuals",
+        "--out",
+        dir.path().to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    for file in [
+        "coupled-shaper-residuals.csv",
+        "coupled-shaper-residuals.png",
+        "coupled-shaper-residuals.svg",
+    ] {
+        assert!(dir.path().join(file).is_file(), "missing {file}");
+    }
+    let csv = std::fs::read_to_string(dir.path().join("coupled-shaper-residuals.csv")).unwrap();
+    let (header, rows) = csv_rows(&csv);
+    assert_eq!(
+        header,
+        ["shaper", "rigid_residual_deg", "coupled_residual_deg"]
+    );
+    let names: Vec<&str> = rows.iter().map(|r| r[0].as_str()).collect();
+    assert_eq!(
+        names,
+        [
+            "unshaped",
+            "ZV f_r",
+            "ZVD f_r",
+            "EI f_r",
+            "ZV f_c",
+            "scheduled ZV f_c ⊗ ZV f₂"
+        ]
+    );
+    let value = |shaper: &str, column: usize| -> f64 {
+        rows.iter().find(|r| r[0] == shaper).unwrap()[column]
+            .parse()
+            .unwrap()
+    };
+    let (rigid, coupled) = (1, 2);
+    let close = |a: f64, b: f64, tol: f64, what: &str| {
+        assert!((a - b).abs() <= tol, "{what}: {a} vs {b} (tolerance {tol})");
+    };
+    let simulate = |extra: &[&str]| {
+        let mut args = vec!["simulate"];
+        args.extend_from_slice(&SHAPER_CASE);
+        args.extend_from_slice(extra);
+        args.push("--json");
+        common::json(&args)
+    };
+    let residual =
+        |runs: &serde_json::Value, k: usize| runs["runs"][k]["residual_amplitude_deg"].as_f64();
+    let on_coupled = simulate(&[
+        "--set",
+        "cable.model=coupled",
+        "--set",
+        "cable.conductor=aster570",
+        "--set",
+        "cable.segments=634",
+    ]);
+    assert_eq!(on_coupled["runs"][1]["shaper"], "zv");
+    close(
+        value("unshaped", coupled),
+        residual(&on_coupled, 0).unwrap(),
+        1e-9,
+        "coupled, unshaped",
+    );
+    close(
+        value("ZV f_r", coupled),
+        residual(&on_coupled, 1).unwrap(),
+        1e-9,
+        "coupled, ZV f_r",
+    );
+    for (kind, row) in [("zv", "ZV f_r"), ("zvd", "ZVD f_r"), ("ei", "EI f_r")] {
+        let on_rigid = simulate(&["--set", &format!("shaper.kind={kind}")]);
+        assert_eq!(on_rigid["runs"][1]["shaper"], kind);
+        close(
+            value("unshaped", rigid),
+            residual(&on_rigid, 0).unwrap(),
+            1e-9,
+            "rigid, unshaped",
+        );
+        close(
+            value(row, rigid),
+            residual(&on_rigid, 1).unwrap(),
+            1e-9,
+            row,
+        );
+    }
+    // Closed forms on the rigid path.
+    let unshaped = value("unshaped", rigid);
+    let floor = value("ZV f_r", rigid);
+    close(
+        value("EI f_r", rigid) / unshaped,
+        0.05,
+        0.001,
+        "EI / unshaped",
+    );
+    let f_r = on_coupled["natural_frequency_hz"].as_f64().unwrap();
+    let modes = common::json(&[
+        "modes",
+        "--set",
+        "cable.conductor=aster570",
+        "--set",
+        "cable.span=300",
+        "--set",
+        "cable.sag=6",
+        "--set",
+        "cable.segments=400",
+        "--at-x",
+        "151.5",
+        "--count",
+        "12",
+        "--json",
+    ]);
+    let robot_mode = modes["in_plane_modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .max_by(|a, b| {
+            let share = |m: &serde_json::Value| m["robot_participation"].as_f64().unwrap();
+            share(a).total_cmp(&share(b))
+        })
+        .unwrap();
+    let f_c = robot_mode["frequency_hz"].as_f64().unwrap();
+    let zv_at_f_c = (std::f64::consts::FRAC_PI_2 * f_r / f_c).cos().abs() * unshaped;
+    close(
+        value("ZV f_c", rigid),
+        zv_at_f_c,
+        2.0 * floor,
+        "rigid, ZV f_c",
+    );
+    // The report's ratio, from the CSV.
+    let best_aware = ["ZV f_c", "scheduled ZV f_c ⊗ ZV f₂"]
+        .iter()
+        .map(|s| value(s, coupled))
+        .fold(f64::INFINITY, f64::min);
+    let ratio = value("ZV f_r", coupled) / best_aware;
+    let report = std::fs::read_to_string(dir.path().join("REPORT.md")).unwrap();
+    let section = report
+        .split("## coupled-shaper-residuals:")
+        .nth(1)
+        .expect("no report section");
+    assert!(
+        section.contains("- **Verdict:** beyond the thesis"),
+        "{section}"
+    );
+    let text = format!("The rigid-path ZV leaves {ratio:.1} × the best coupling-aware");
+    assert!(section.contains(&text), "{text:?} not in {section}");
+}

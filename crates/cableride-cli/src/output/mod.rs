@@ -2,6 +2,7 @@
 
 pub mod animation;
 pub mod atomic;
+pub mod bar_chart;
 pub mod lock;
 #[cfg(feature = "parquet")]
 pub mod parquet;

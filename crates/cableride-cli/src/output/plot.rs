@@ -14,7 +14,7 @@ use std::sync::Once;
 
 static FONT: &[u8] = include_bytes!("../../assets/DejaVuSans.ttf");
 /// Family name the embedded font is registered under.
-const FAMILY: &str = "sans-serif";
+pub(crate) const FAMILY: &str = "sans-serif";
 
 fn register_font() {
     static ONCE: Once = Once::new();
@@ -28,7 +28,7 @@ fn register_font() {
 }
 
 /// Tableau-10 colours: distinguishable, colour-blind-friendlier than the default palette.
-const PALETTE: [RGBColor; 10] = [
+pub(crate) const PALETTE: [RGBColor; 10] = [
     RGBColor(31, 119, 180),
     RGBColor(255, 127, 14),
     RGBColor(44, 160, 44),
@@ -368,7 +368,7 @@ pub fn draw_title<DB: DrawingBackend>(
 
 /// Draws `note` in red centred at the top of `area`, where no line or legend can hide it,
 /// shrunk or broken in two like a title to fit the width; returns the area below it.
-fn draw_note<DB: DrawingBackend>(
+pub(crate) fn draw_note<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     note: &str,
 ) -> anyhow::Result<DrawingArea<DB, Shift>> {
@@ -378,7 +378,10 @@ fn draw_note<DB: DrawingBackend>(
 /// Font size (px of the final image, 18 down to 12) at which the vertical `y_label`, centred
 /// on the plot, fits the height of the chart's `area` (less 8 px): a label too long for a
 /// short panel is shrunk rather than cut at the panel's edges.
-fn axis_desc_size<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, y_label: &str) -> i32 {
+pub(crate) fn axis_desc_size<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    y_label: &str,
+) -> i32 {
     let room = area.dim_in_pixel().1.saturating_sub(upx(8));
     (12..=18)
         .rev()

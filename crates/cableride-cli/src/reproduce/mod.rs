@@ -9,11 +9,13 @@ pub mod ch3;
 pub mod claims;
 pub mod ours;
 pub mod ours_coupled;
+pub mod ours_coupled_shapers;
 pub mod verdict;
 
 pub use verdict::{Assessment, Check, Finding, Tolerance, Verdict};
 
 use crate::output::atomic::write_atomic;
+use crate::output::bar_chart::BarChart;
 use crate::output::plot::{Heatmap, LinePanels, LinePlot};
 use crate::output::table::Table;
 use anyhow::Context;
@@ -30,6 +32,8 @@ pub enum Plot {
     Heat(Heatmap),
     /// Line plots stacked in one image.
     Panels(LinePanels),
+    /// Grouped bar chart.
+    Bars(BarChart),
 }
 
 impl Plot {
@@ -38,6 +42,7 @@ impl Plot {
             Self::Line(p) => p.render(path),
             Self::Heat(h) => h.render(path),
             Self::Panels(p) => p.render(path),
+            Self::Bars(b) => b.render(path),
         }
     }
 }
@@ -81,6 +86,7 @@ pub fn registry() -> Vec<(&'static str, &'static [&'static str], Generator)> {
     all.extend(ch3::figures());
     all.extend(ours::figures());
     all.extend(ours_coupled::figures());
+    all.extend(ours_coupled_shapers::figures());
     all
 }
 

@@ -19,6 +19,7 @@
 //! | [`resolve`] | one resolve per section ([`Scenario::resolve`]) |
 //! | [`ride_sweep`] | the ride as a [`crate::sweep`] model ([`RideSweep`], [`RideRecord`]) |
 //! | [`sweep_file`] | a scenario plus a `[sweep]` table of axes ([`SweepFile`]) |
+//! | [`coupled_shapers`] | the rigid-path and coupling-aware shapers of a coupled ride |
 //!
 //! ```toml
 //! [cable]          # kind = "catenary" (default) or "straight"
@@ -36,6 +37,7 @@
 //! ```
 
 pub mod coupled;
+pub mod coupled_shapers;
 pub mod key_table;
 pub mod keys;
 pub mod modes;
