@@ -296,7 +296,7 @@ mod tests {
             "0.0008",
             "residual (deg)",
         ] {
-            assert!(text.contains(&format!(">{s}<")), "{s} not drawn");
+            assert!(text.contains(&format!("\n{s}\n</text>")), "{s} not drawn");
         }
         let bad = dir.path().join("bad.svg");
         let mut inf = sample();

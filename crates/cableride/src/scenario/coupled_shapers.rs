@@ -247,3 +247,42 @@ pub fn coupled_shaper_commands(
         commands,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The Table 7 ride on the rod, coupled, ending at the far clamp: there the cable holds the
+    /// pivot still, so f_c(end) is the rigid-path f_r and the ZV at f_c(end) is the rigid-path
+    /// ZV, command for command; every shaped command still travels the 3 m (exact distance,
+    /// [`Command::shaped_scheduled`]); the start lies inside the span, so f_c(start) comes from
+    /// the coupled modes: not f_r, but near it (1e-3 relative: the rod is stiff and light
+    /// beside the robot, and the start is 3 m from the clamp).
+    #[test]
+    fn at_the_clamp_the_coupled_design_is_the_rigid_path_one() {
+        let mut raw = Scenario::default();
+        raw.set("cable.model", "coupled").unwrap();
+        raw.set("cable.segments", "100").unwrap();
+        let resolved = raw.resolve().unwrap();
+        let set = coupled_shaper_commands(&raw, &resolved).unwrap();
+        let f_r = resolved.robot.natural_frequency_hz(resolved.robot.l_act);
+        assert_eq!(set.design.coupled_end_hz, f_r);
+        assert_eq!(set.design.second_end_hz, None);
+        let start = set.design.coupled_start_hz;
+        assert!(
+            start != f_r && (start / f_r - 1.0).abs() < 1e-3,
+            "{start} vs {f_r}"
+        );
+        let kinds: Vec<CoupledShaper> = set.commands.iter().map(|(k, _)| *k).collect();
+        assert_eq!(kinds, CoupledShaper::ALL);
+        let command = |kind| &set.commands.iter().find(|(k, _)| *k == kind).unwrap().1;
+        assert_eq!(
+            command(CoupledShaper::ZvCoupledEnd),
+            command(CoupledShaper::ZvRigidPath)
+        );
+        for (kind, c) in &set.commands {
+            let travelled = c.position(c.end_time());
+            assert!((travelled - 3.0).abs() < 1e-12, "{kind:?}: {travelled} m");
+        }
+    }
+}
