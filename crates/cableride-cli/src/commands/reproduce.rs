@@ -20,10 +20,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let started = std::time::Instant::now();
     let figures = reproduce(&args.out, &args.only)?;
     let mut text = String::new();
+    // The id column as wide as the longest id, so the verdicts line up.
+    let width = figures.iter().map(|f| f.id.len()).max().unwrap_or(0);
     for f in &figures {
-        // The same word as the report's, from the same computed verdict; ids up to 21
-        // characters (`coupled-frequency-map`) keep the columns aligned.
-        text += &format!("{:<21} {:<28} {}\n", f.id, f.verdict().label(), f.title);
+        // The same word as the report's, from the same computed verdict.
+        text += &format!("{:<width$} {:<28} {}\n", f.id, f.verdict().label(), f.title);
     }
     text += &format!(
         "\n{} figures in {:.1} s -> {} (open index.html or REPORT.md)",
