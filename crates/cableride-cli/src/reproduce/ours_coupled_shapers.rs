@@ -142,9 +142,9 @@ fn coupled_shaper_residuals() -> anyhow::Result<Figure> {
     ];
     let ours = format!(
         "Residual semi-amplitude after the move, deg. Rigid path: unshaped {}; ZV / ZVD / EI \
-         at f_r = {f_r:.5} Hz {}. Coupled ride ({} segments): unshaped {}; ZV / ZVD / EI at \
-         f_r {}; ZV at the coupled robot mode f_c = {:.5} Hz {}; ZV(f_c) ⊗ ZV(f₂), \
-         f₂ = {second}, {}. The rigid-path ZV leaves {ratio:.1} × the best coupling-aware \
+         at f_r = {f_r:.5} Hz leave {}. Coupled ride ({} segments): unshaped {}; ZV / ZVD / EI \
+         at f_r leave {}; the ZV at the coupled robot mode f_c = {:.5} Hz leaves {}; \
+         ZV(f_c) ⊗ ZV(f₂), f₂ = {second}, leaves {}. The rigid-path ZV leaves {ratio:.1} × the best coupling-aware \
          residual on the coupled ride ({}, {}); of the rigid-path designs the {} does best \
          there ({}). On the rigid path the EI leaves {:.4} of the unshaped residual, V_tol = {} \
          by design (linear).",
