@@ -222,6 +222,8 @@ RUN_FIELDS = [
         ["command.max_velocity=0.4", "shaper.kind=zvd"],
         ["shaper.kind=ei", "robot.damping_ratio=0.02", "command.distance=2.5"],
         ["cable.model=loaded", "cable.conductor=aster570", "shaper.kind=si", "shaper.band_hz=[0.4, 0.55]"],
+        # The coupled ride (physics.md §18), coarse so the debug build stays quick.
+        ["cable.model=coupled", "cable.conductor=drake", "cable.segments=24", "cable.damping_ratio=0.01"],
     ],
 )
 def test_simulate_matches_cli(cli: Cli, sets: list) -> None:  # type: ignore[type-arg]

@@ -88,7 +88,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let base = Scenario::default();
     println!(
         "Coupled ride (physics.md §18), Table 7 robot and move, sag {:.0} % of the span, level, \
-         ζ = 0; residual semi-amplitude max|δ| over 1.5 rigid-path periods after the move, in \
+         ζ = 0; residual semi-amplitude max|δ| over 20 rigid-path periods after the move (42 s; \
+         1.5 periods plus the beat 1/|f_c − f₂| where a second mode shares the rocking), in \
          degrees. f_c: the robot mode of the coupled in-plane modes ({MODES_SEGMENTS} segments) \
          where the move starts / ends. Shapers: ZV, ZVD, EI (V_tol 5 %) at the rigid-path f_r; \
          ZV(f_c end); scheduled ZV: the acceleration's steps at f_c(start), the deceleration's \
@@ -133,10 +134,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 modes_raw.set("cable.segments", "")?;
                 let (fc_start, second_start) = design_at(&modes_raw, start_x, span, f_r)?;
                 let (fc_end, second_end) = design_at(&modes_raw, end_x, span, f_r)?;
+                // The window covers the beat of two modes sharing the rocking (physics.md §18).
+                if let Some(f2) = second_end {
+                    let periods = (1.5 + f_r / (fc_end - f2).abs()).max(20.0).ceil();
+                    raw.set("solver.residual_window_periods", &periods.to_string())?;
+                }
+                let resolved = raw.resolve()?;
                 let t_half = 0.5 * command.end_time();
-                let scheduled = command.shaped_scheduled(|s| {
-                    zv(if s.time_s < t_half { fc_start } else { fc_end })
-                })?;
+                let scheduled = command
+                    .shaped_scheduled(|s| zv(if s.time_s < t_half { fc_start } else { fc_end }))?;
                 let scheduled_two = command.shaped_scheduled(|s| {
                     let (f, second) = if s.time_s < t_half {
                         (fc_start, second_start)
@@ -158,7 +164,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 let mut cells = Vec::new();
                 for c in commands {
                     let run = resolved.simulate_command(c)?;
-                    cells.push(format!("{:.5}", run.metrics.residual_amplitude.to_degrees()));
+                    cells.push(format!(
+                        "{:.5}",
+                        run.metrics.residual_amplitude.to_degrees()
+                    ));
                 }
                 let mut finer = raw.clone();
                 finer.set("cable.segments", &((1.37 * n as f64) as usize).to_string())?;
@@ -178,7 +187,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     } else {
                         "to the clamp"
                     },
-                    second_end.map_or("–".to_string(), |f| format!("{f:.5}")),
+                    second_end.map_or("–".to_string(), |f| format!(
+                        "{f:.5} (window {} periods)",
+                        raw.solver.residual_window_periods
+                    )),
                     cells.join(" | "),
                     again.join(" / ")
                 );

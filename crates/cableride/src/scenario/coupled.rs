@@ -21,9 +21,13 @@
 //!
 //! **Metrics.** The rocking is no longer conservative on its own after the ride (it trades
 //! energy with the cable), so the residual is the largest |δ| over the window of
-//! `solver.residual_window_periods` rigid-path periods after the quiet time (at least 1.5),
-//! sampled every step of [`COUPLED_TIME_STEP`] s and refined by a parabola at each maximum;
-//! the peak-to-peak is max − min over the same window.
+//! `solver.residual_window_periods` rigid-path periods after the quiet time, at least
+//! [`MIN_COUPLED_WINDOW_PERIODS`], sampled every step of [`COUPLED_TIME_STEP`] s and refined by
+//! a parabola at each maximum; the peak-to-peak is max − min over the same window. Where two
+//! modes share the rocking the residual beats with the period 1/|f₁ − f₂|, and the window must
+//! cover it to read the envelope: on ASTER570, 300 m, mid-span (0.47635 / 0.46746 Hz, 112 s)
+//! the rigid-path ZV's largest |δ| is 0.0229° over 1.5 periods and 0.0694° over 20 (physics.md
+//! §18).
 
 use super::resolve::conductor_cable;
 use super::sections::CableSection;
@@ -53,8 +57,10 @@ pub const MAX_COUPLED_SEGMENTS: usize = 100_000;
 /// Time step of the coupled ride, s: the implicit midpoint rule lowers a frequency f by
 /// (2π f Δt)²/12 relative, 7.4e-5 at the rocking's 0.47 Hz.
 pub const COUPLED_TIME_STEP: f64 = 0.01;
-/// Shortest residual window of the coupled ride, rigid-path periods.
-pub const MIN_COUPLED_WINDOW_PERIODS: f64 = 1.5;
+/// Shortest residual window of the coupled ride, rigid-path periods (42 s for Table 7): the
+/// rocking beats with the cable modes that share it, and a short window reads the beat's
+/// phase, not its envelope (module docs).
+pub const MIN_COUPLED_WINDOW_PERIODS: f64 = 20.0;
 
 /// The coupled cable of a resolved scenario.
 #[derive(Debug, Clone, PartialEq)]
