@@ -1056,6 +1056,11 @@ pub(super) fn resolve(raw: &Scenario) -> Result<ResolvedScenario, Error> {
         raw.command.direction,
         raw.command.max_velocity,
     )?;
+    if let Some(c) = &coupled {
+        // The segments and damping the coupled ride used, so the written scenario says them.
+        filled.cable.segments = Some(c.segments);
+        filled.cable.damping_ratio = Some(c.damping_ratio);
+    }
     let path = TravelPath::new(model, raw.command.direction);
     let (start, command) = resolve_command(&raw.command, &path)?;
     let counterweight = resolve_counterweight(&raw.counterweight, &robot)?;
