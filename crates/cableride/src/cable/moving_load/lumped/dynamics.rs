@@ -64,8 +64,10 @@ impl LumpedCable {
         Ok(out)
     }
 
-    /// One implicit step of length `dt` from (q, v) at `t0` (module docs), in place.
+    /// One implicit step of length `dt` from (q, v) at `t0` (module docs), in place; with
+    /// `rocking`, the robot's rocking (δ, δ̇) steps with it (physics.md §18).
     #[inline]
+    #[allow(clippy::too_many_arguments)]
     pub(super) fn step(
         &self,
         q: &mut [f64],
