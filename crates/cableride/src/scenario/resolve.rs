@@ -1073,6 +1073,21 @@ pub(super) fn resolve(raw: &Scenario) -> Result<ResolvedScenario, Error> {
         raw.shaper.v_tol,
     )?;
     let options = resolve_solver(&raw.solver, &raw.counterweight)?;
+    if coupled.is_some() {
+        let moving = [
+            ("counterweight.transition", raw.counterweight.transition),
+            ("counterweight.lowering", raw.counterweight.lowering),
+        ];
+        if let Some((key, _)) = moving.iter().find(|(_, on)| *on) {
+            return Err(Error::InvalidValue {
+                key: (*key).into(),
+                value: "true".into(),
+                reason: "the coupled ride holds the counterweight at robot.l_act (a moving \
+                         counterweight on the coupled cable is not built)"
+                    .into(),
+            });
+        }
+    }
     if coupled.is_some() && raw.solver.method == SolverMethod::Linear {
         return Err(Error::InvalidValue {
             key: "solver.method".into(),
