@@ -372,8 +372,8 @@ const SHAPER_CASE: [&str; 6] = [
 
 /// Issue 17, item 5: the residuals of rigid-path vs coupling-aware shapers (beyond the
 /// thesis). References:
-/// - the coupled column's unshaped and ZV-at-f_r rows are `simulate --set cable.model=coupled`'s
-///   two runs of the same case, run separately (the same computation by another path: the
+/// - the coupled column's ZV-at-f_r row is `simulate --set cable.model=coupled`'s ZV run of the
+///   same case and window, run separately (the same computation by another path: the
 ///   scenario's own ZV design; 1e-9° allows the CSV's and JSON's decimal round trips only);
 /// - the rigid column's unshaped, ZV, ZVD and EI rows are `simulate`'s on the rigid path with
 ///   `shaper.kind` = zv, zvd, ei (1e-9°, likewise);
@@ -439,6 +439,8 @@ fn coupled_shaper_residuals_match_simulate_and_the_closed_forms() {
     };
     let residual =
         |runs: &serde_json::Value, k: usize| runs["runs"][k]["residual_amplitude_deg"].as_f64();
+    // The ZV run alone (a coupled ride takes a minute in a debug build), over the figure's
+    // window: one beat of the split pair and 1.5 periods, 55 periods (physics.md §18).
     let on_coupled = simulate(&[
         "--set",
         "cable.model=coupled",
@@ -446,17 +448,15 @@ fn coupled_shaper_residuals_match_simulate_and_the_closed_forms() {
         "cable.conductor=aster570",
         "--set",
         "cable.segments=634",
+        "--set",
+        "solver.residual_window_periods=55",
+        "--set",
+        "shaper.compare_unshaped=false",
     ]);
-    assert_eq!(on_coupled["runs"][1]["shaper"], "zv");
-    close(
-        value("unshaped", coupled),
-        residual(&on_coupled, 0).unwrap(),
-        1e-9,
-        "coupled, unshaped",
-    );
+    assert_eq!(on_coupled["runs"][0]["shaper"], "zv");
     close(
         value("ZV f_r", coupled),
-        residual(&on_coupled, 1).unwrap(),
+        residual(&on_coupled, 0).unwrap(),
         1e-9,
         "coupled, ZV f_r",
     );
@@ -512,6 +512,21 @@ fn coupled_shaper_residuals_match_simulate_and_the_closed_forms() {
         })
         .unwrap();
     let f_c = robot_mode["frequency_hz"].as_f64().unwrap();
+    // The other mode holding the most rocking: f₂, whose beat with f_c sets the window.
+    let f2 = modes["in_plane_modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|m| m["frequency_hz"] != robot_mode["frequency_hz"])
+        .max_by(|a, b| {
+            let share = |m: &serde_json::Value| m["rocking_share"].as_f64().unwrap();
+            share(a).total_cmp(&share(b))
+        })
+        .unwrap()["frequency_hz"]
+        .as_f64()
+        .unwrap();
+    let window = (1.5 + f_r / (f_c - f2).abs()).max(20.0).ceil();
+    assert_eq!(window, 55.0, "physics.md §18's window");
     let zv_at_f_c = (std::f64::consts::FRAC_PI_2 * f_r / f_c).cos().abs() * unshaped;
     close(
         value("ZV f_c", rigid),
@@ -534,6 +549,10 @@ fn coupled_shaper_residuals_match_simulate_and_the_closed_forms() {
         section.contains("- **Verdict:** beyond the thesis"),
         "{section}"
     );
-    let text = format!("The rigid-path ZV leaves {ratio:.1} × the best coupling-aware");
-    assert!(section.contains(&text), "{text:?} not in {section}");
+    for text in [
+        format!("The rigid-path ZV leaves {ratio:.1} × the best coupling-aware"),
+        format!("over {window} rigid-path periods on the coupled ride"),
+    ] {
+        assert!(section.contains(&text), "{text:?} not in {section}");
+    }
 }

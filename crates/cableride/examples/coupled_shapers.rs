@@ -20,7 +20,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let base = Scenario::default();
     println!(
         "Coupled ride (physics.md §18), Table 7 robot and move, sag {:.0} % of the span, level, \
-         ζ = 0; residual semi-amplitude max|δ| over 1.5 rigid-path periods after the move, in \
+         ζ = 0; residual semi-amplitude max|δ| over 20 rigid-path periods after the move (42 s; \
+         1.5 periods plus the beat 1/|f_c − f₂| where a second mode shares the rocking), in \
          degrees. f_c: the robot mode of the coupled in-plane modes ({DESIGN_MODES_SEGMENTS} segments) \
          where the move starts / ends. Shapers: ZV, ZVD, EI (V_tol 5 %) at the rigid-path f_r; \
          ZV(f_c end); scheduled ZV: the acceleration's steps at f_c(start), the deceleration's \
@@ -43,7 +44,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 raw.set("cable.sag", &(SAG_RATIO * span).to_string())?;
                 raw.set("cable.length", "")?;
                 raw.set("command.placement", placement)?;
-                let resolved = raw.resolve()?;
                 let mut rigid_raw = raw.clone();
                 rigid_raw.set("cable.model", "rigid")?;
                 rigid_raw.set("cable.conductor", "")?;
@@ -55,8 +55,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     rigid.runs[0].metrics.residual_amplitude.to_degrees(),
                     rigid.runs[1].metrics.residual_amplitude.to_degrees()
                 );
+                // The window covers the beat of two modes sharing the rocking (physics.md §18).
+                let set = coupled_shaper_commands(&raw)?;
+                let resolved = &set.scenario;
+                raw.solver.residual_window_periods = set.window_periods;
                 let n = resolved.coupled.as_ref().ok_or("not coupled")?.segments;
-                let set = coupled_shaper_commands(&raw, &resolved)?;
                 let (fc_start, fc_end) = (set.design.coupled_start_hz, set.design.coupled_end_hz);
                 let second_end = set.design.second_end_hz;
                 let command_of = |kind: CoupledShaper| {
@@ -95,7 +98,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     } else {
                         "to the clamp"
                     },
-                    second_end.map_or("–".to_string(), |f| format!("{f:.5}")),
+                    second_end.map_or("–".to_string(), |f| format!(
+                        "{f:.5} (window {} periods)",
+                        raw.solver.residual_window_periods
+                    )),
                     cells.join(" | "),
                     again.join(" / ")
                 );

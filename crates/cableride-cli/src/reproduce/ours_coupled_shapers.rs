@@ -11,7 +11,8 @@ use crate::output::bar_chart::{BarChart, BarSeries};
 use crate::output::human_number;
 use crate::output::table::Table;
 use cableride::scenario::coupled_shapers::{
-    CoupledShaper, DESIGN_MODES_SEGMENTS, SECOND_ROCKING_SHARE, coupled_shaper_commands,
+    BEAT_MARGIN_PERIODS, CoupledShaper, DESIGN_MODES_SEGMENTS, SECOND_ROCKING_SHARE,
+    coupled_shaper_commands,
 };
 use cableride::scenario::{CableModel, ResolvedScenario, Scenario};
 use cableride_shaping::Command;
@@ -82,9 +83,9 @@ fn residuals_deg(scenario: &ResolvedScenario, commands: &[Command]) -> anyhow::R
 
 fn coupled_shaper_residuals() -> anyhow::Result<Figure> {
     let raw = case_scenario()?;
-    let coupled = raw.resolve()?;
+    let set = coupled_shaper_commands(&raw)?;
+    let coupled = &set.scenario;
     let rigid = rigid_scenario(&raw).resolve()?;
-    let set = coupled_shaper_commands(&raw, &coupled)?;
     let commands: Vec<Command> = SHAPERS
         .iter()
         .map(|kind| {
@@ -97,7 +98,7 @@ fn coupled_shaper_residuals() -> anyhow::Result<Figure> {
         .collect::<anyhow::Result<_>>()?;
     let (on_rigid, on_coupled) = rayon::join(
         || residuals_deg(&rigid, &commands),
-        || residuals_deg(&coupled, &commands),
+        || residuals_deg(coupled, &commands),
     );
     let (on_rigid, on_coupled) = (on_rigid?, on_coupled?);
     let cable = coupled
@@ -166,8 +167,10 @@ fn coupled_shaper_residuals() -> anyhow::Result<Figure> {
     let note = format!(
         "The Table 7 robot and move (3 m at 0.3 m/s, 1 m/s², ζ = 0) centred on mid-span \
          (x = {:.1} → {:.1} m) of ASTER570, span {} m, sag {} m, level; residual = max |δ| \
-         over 1.5 rigid-path periods after the move. Rigid path: cable.model = rigid (the \
-         cable does not move). Coupled ride: the two-way lumped cable of physics.md §18, {} \
+         after the move, over {} rigid-path periods on the coupled ride (one beat \
+         1/|f_c − f₂| of the two modes sharing the rocking and {BEAT_MARGIN_PERIODS} more, \
+         physics.md §18) and {} on the rigid path (where the rocking keeps its amplitude). \
+         Rigid path: cable.model = rigid (the cable does not move). Coupled ride: the two-way lumped cable of physics.md §18, {} \
          segments (node passing v/l_r = {:.3} Hz, {:.2} f_r, above the rocking; the default puts \
          it at 2 f_r, 950 segments here, where the example `coupled_shapers` gives this case, \
          and again at 1301). Design frequencies: \
@@ -177,12 +180,14 @@ fn coupled_shaper_residuals() -> anyhow::Result<Figure> {
          {SECOND_ROCKING_SHARE} of the rocking (the ZV ⊗ ZV is scheduled with \
          Command::shaped_scheduled; f_c is the same at both ends, so the scheduled single-mode \
          ZV is the ZV at f_c and is not shown). EI: V_tol = {}. The coupled ZV at f_r is \
-         `cableride simulate{}`'s ZV run; the example `coupled_shapers` prints this case with \
+         `cableride simulate{} --set solver.residual_window_periods={}`'s ZV run; the example `coupled_shapers` prints this case with \
          the other conductors and spans.",
         set.start_x_m,
         set.end_x_m,
         human_number(coupled.cable.span_m),
         human_number(coupled.cable.sag_m),
+        human_number(set.window_periods),
+        human_number(raw.solver.residual_window_periods),
         cable.segments,
         cable.node_passing_frequency_hz,
         cable.node_passing_frequency_hz / f_r,
@@ -193,6 +198,7 @@ fn coupled_shaper_residuals() -> anyhow::Result<Figure> {
             .map(|(k, v)| format!(" --set {k}={v}"))
             .collect::<Vec<_>>()
             .concat(),
+        human_number(set.window_periods),
     );
     let labels: Vec<String> = SHAPERS.iter().map(|k| chart_label(*k)).collect();
     let table = Table::new()

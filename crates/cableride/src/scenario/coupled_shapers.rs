@@ -15,7 +15,13 @@
 //! f_c(start), each of the second half at f_c(end), [`Command::shaped_scheduled`]); and the
 //! scheduled two-mode ZV, ZV(f_c) ⊗ ZV(f₂) scheduled the same way (ZV(f_c) where no second
 //! mode holds enough rocking). All at the shaper mode's damping ratio.
+//!
+//! **Window.** Where a second mode shares the rocking the residual beats with the period
+//! 1/|f_c − f₂| (physics.md §18), so the ride's residual window is widened to cover one beat
+//! and [`BEAT_MARGIN_PERIODS`] more ([`beat_window_periods`]); the commands are to be run on
+//! [`CoupledShaperCommands::scenario`], which has it.
 
+use super::coupled::MIN_COUPLED_WINDOW_PERIODS;
 use super::modes::{ModesRequest, coupled_modes_for_scenario};
 use super::{ResolvedScenario, Scenario};
 use crate::error::Error;
@@ -27,6 +33,17 @@ pub const SECOND_ROCKING_SHARE: f64 = 0.02;
 pub const DESIGN_MODES_SEGMENTS: usize = 400;
 /// Coupled modes computed at each design position.
 const DESIGN_MODES_COUNT: usize = 12;
+/// Rigid-path periods the residual window covers beyond one beat of two modes.
+pub const BEAT_MARGIN_PERIODS: f64 = 1.5;
+
+/// The residual window, in periods of `f_r` (Hz), that covers one beat of modes at `f_c` and
+/// `f2` (Hz) and [`BEAT_MARGIN_PERIODS`] more, at least [`MIN_COUPLED_WINDOW_PERIODS`], rounded
+/// up to whole periods.
+pub fn beat_window_periods(f_r: f64, f_c: f64, f2: f64) -> f64 {
+    (BEAT_MARGIN_PERIODS + f_r / (f_c - f2).abs())
+        .max(MIN_COUPLED_WINDOW_PERIODS)
+        .ceil()
+}
 
 /// One of the compared shapers (module docs).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -103,6 +120,12 @@ pub struct DesignFrequencies {
 /// The compared shapers' commands for one scenario.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CoupledShaperCommands {
+    /// The scenario to run them on: the given one, its residual window widened to
+    /// [`CoupledShaperCommands::window_periods`].
+    pub scenario: ResolvedScenario,
+    /// `solver.residual_window_periods` of [`CoupledShaperCommands::scenario`]: the given one,
+    /// or [`beat_window_periods`] at the move's end if larger.
+    pub window_periods: f64,
     /// The design frequencies.
     pub design: DesignFrequencies,
     /// Horizontal positions where the move starts and ends, m from the left support.
@@ -156,16 +179,15 @@ fn design_at(
     Ok((robot.frequency_hz, second))
 }
 
-/// The commands of every [`CoupledShaper`] for the ride of `raw` (module docs); `resolved` is
-/// `raw.resolve()`. The design frequencies come from the coupled modes of `raw`'s robot on its
-/// conductor whatever `cable.model` says.
+/// The commands of every [`CoupledShaper`] for the ride of `raw`, and the scenario to run
+/// them on (module docs). The design frequencies come from the coupled modes of `raw`'s robot
+/// on its conductor whatever `cable.model` says.
 ///
 /// # Errors
-/// The coupled modes' errors (named by key path), or a shaper that cannot be built.
-pub fn coupled_shaper_commands(
-    raw: &Scenario,
-    resolved: &ResolvedScenario,
-) -> Result<CoupledShaperCommands, Error> {
+/// [`Scenario::resolve`]'s, the coupled modes' errors (named by key path), or a shaper that
+/// cannot be built.
+pub fn coupled_shaper_commands(raw: &Scenario) -> Result<CoupledShaperCommands, Error> {
+    let resolved = raw.resolve()?;
     let mode = resolved.shaper_mode;
     let f_r = mode.frequency_hz();
     let zv = |f: f64| Mode::new(f, mode.damping()).map(Shaper::zv);
@@ -234,7 +256,19 @@ pub fn coupled_shaper_commands(
             command.shaped_scheduled(|s| pick(&two_start, &two_end, s.time_s))?,
         ),
     ];
+    let given = raw.solver.residual_window_periods;
+    let window_periods =
+        second_end.map_or(given, |f2| beat_window_periods(f_r, fc_end, f2).max(given));
+    let scenario = if window_periods == given {
+        resolved
+    } else {
+        let mut widened = raw.clone();
+        widened.solver.residual_window_periods = window_periods;
+        widened.resolve()?
+    };
     Ok(CoupledShaperCommands {
+        scenario,
+        window_periods,
         design: DesignFrequencies {
             rigid_path: mode,
             coupled_start_hz: fc_start,
@@ -263,11 +297,13 @@ mod tests {
         let mut raw = Scenario::default();
         raw.set("cable.model", "coupled").unwrap();
         raw.set("cable.segments", "100").unwrap();
-        let resolved = raw.resolve().unwrap();
-        let set = coupled_shaper_commands(&raw, &resolved).unwrap();
-        let f_r = resolved.robot.natural_frequency_hz(resolved.robot.l_act);
+        let set = coupled_shaper_commands(&raw).unwrap();
+        let robot = set.scenario.robot;
+        let f_r = robot.natural_frequency_hz(robot.l_act);
         assert_eq!(set.design.coupled_end_hz, f_r);
         assert_eq!(set.design.second_end_hz, None);
+        // No second mode: the window is the given one.
+        assert_eq!(set.window_periods, raw.solver.residual_window_periods);
         let start = set.design.coupled_start_hz;
         assert!(
             start != f_r && (start / f_r - 1.0).abs() < 1e-3,
@@ -284,5 +320,17 @@ mod tests {
             let travelled = c.position(c.end_time());
             assert!((travelled - 3.0).abs() < 1e-12, "{kind:?}: {travelled} m");
         }
+    }
+
+    /// The window covers one beat and 1.5 periods: physics.md §18's 55 periods for the
+    /// ASTER570 300 m mid-span pair (f_r 0.47471, 0.47635 / 0.46746 Hz: 1.5 + 53.4 → 55), and
+    /// never less than the coupled ride's shortest window.
+    #[test]
+    fn the_window_covers_one_beat() {
+        assert_eq!(beat_window_periods(0.47471, 0.47635, 0.46746), 55.0);
+        assert_eq!(
+            beat_window_periods(0.47471, 0.47635, 0.2),
+            MIN_COUPLED_WINDOW_PERIODS
+        );
     }
 }

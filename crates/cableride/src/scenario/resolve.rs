@@ -1056,6 +1056,11 @@ pub(super) fn resolve(raw: &Scenario) -> Result<ResolvedScenario, Error> {
         raw.command.direction,
         raw.command.max_velocity,
     )?;
+    if let Some(c) = &coupled {
+        // The segments and damping the coupled ride used, so the written scenario says them.
+        filled.cable.segments = Some(c.segments);
+        filled.cable.damping_ratio = Some(c.damping_ratio);
+    }
     let path = TravelPath::new(model, raw.command.direction);
     let (start, command) = resolve_command(&raw.command, &path)?;
     let counterweight = resolve_counterweight(&raw.counterweight, &robot)?;
@@ -1068,6 +1073,21 @@ pub(super) fn resolve(raw: &Scenario) -> Result<ResolvedScenario, Error> {
         raw.shaper.v_tol,
     )?;
     let options = resolve_solver(&raw.solver, &raw.counterweight)?;
+    if coupled.is_some() {
+        let moving = [
+            ("counterweight.transition", raw.counterweight.transition),
+            ("counterweight.lowering", raw.counterweight.lowering),
+        ];
+        if let Some((key, _)) = moving.iter().find(|(_, on)| *on) {
+            return Err(Error::InvalidValue {
+                key: (*key).into(),
+                value: "true".into(),
+                reason: "the coupled ride holds the counterweight at robot.l_act (a moving \
+                         counterweight on the coupled cable is not built)"
+                    .into(),
+            });
+        }
+    }
     if coupled.is_some() && raw.solver.method == SolverMethod::Linear {
         return Err(Error::InvalidValue {
             key: "solver.method".into(),
