@@ -22,9 +22,10 @@ use rayon::prelude::*;
 pub const ID: &str = "coupled-shaper-residuals";
 /// The case, as scenario keys over the defaults (the Table 7 robot and move, 3 m at 0.3 m/s
 /// and 1 m/s²): ASTER570, span 300 m, sag 6 m (2 % of the span), level, the ride centred on
-/// mid-span, on the coupled cable at 634 segments: node passing at 1.33 f_r, still above the
-/// rocking, where the default 950 (2 f_r) would make the debug golden test of `reproduce` a
-/// minute slower; the example `coupled_shapers` has the case at 950 and 1301 segments.
+/// mid-span, on the coupled cable at 634 segments: node passing at 1.34 f_r, still above the
+/// rocking. The default, 950 (2 f_r), costs 1.6× as much, and the six coupled rides over the
+/// 55-period window already take about 5 CPU minutes in a debug build at 634 (the golden test
+/// runs `reproduce` so); the example `coupled_shapers` has the case at 950 and 1301 segments.
 pub const CASE: [(&str, &str); 6] = [
     ("cable.model", "coupled"),
     ("cable.conductor", "aster570"),
