@@ -182,7 +182,15 @@ const FILE_CASES: &[(&str, &[&str], &str)] = &[
     ),
     (
         "reproduce",
-        &["reproduce", "--out", "OUT/reproduction"],
+        // The coupled shaper figure takes minutes in a debug build; its numbers are checked
+        // against `simulate` by tests/reproduce_cli.rs instead.
+        &[
+            "reproduce",
+            "--skip",
+            "coupled-shaper-residuals",
+            "--out",
+            "OUT/reproduction",
+        ],
         "reproduction",
     ),
 ];

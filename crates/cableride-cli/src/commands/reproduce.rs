@@ -13,12 +13,16 @@ pub struct Args {
     /// Only these figures or families (repeatable), e.g. --only fig65 --only ch2.
     #[arg(long, value_name = "NAME")]
     only: Vec<String>,
+    /// Leave out these figures or families (repeatable), e.g. --skip coupled-shaper-residuals
+    /// (about 20 s in a release build, minutes in a debug one).
+    #[arg(long, value_name = "NAME")]
+    skip: Vec<String>,
 }
 
 /// Runs `cableride reproduce`.
 pub fn run(args: Args) -> anyhow::Result<()> {
     let started = std::time::Instant::now();
-    let figures = reproduce(&args.out, &args.only)?;
+    let figures = reproduce(&args.out, &args.only, &args.skip)?;
     let mut text = String::new();
     // The id column as wide as the longest id, so the verdicts line up.
     let width = figures.iter().map(|f| f.id.len()).max().unwrap_or(0);

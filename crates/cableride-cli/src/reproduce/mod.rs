@@ -92,22 +92,34 @@ pub fn registry() -> Vec<(&'static str, &'static [&'static str], Generator)> {
 
 /// Runs the selected figures in parallel and writes everything into `dir`. Returns the
 /// figures written.
-pub fn reproduce(dir: &Path, only: &[String]) -> anyhow::Result<Vec<Figure>> {
+pub fn reproduce(dir: &Path, only: &[String], skip: &[String]) -> anyhow::Result<Vec<Figure>> {
     let registry = registry();
+    let names: Vec<&str> = registry.iter().map(|(id, _, _)| *id).collect();
+    let matches =
+        |o: &String, id: &str, families: &[&str]| o == id || families.contains(&o.as_str());
+    for s in skip {
+        if !registry
+            .iter()
+            .any(|(id, families, _)| matches(s, id, families))
+        {
+            anyhow::bail!(
+                "--skip {s:?} matches no figure; known figures: {}",
+                names.join(", ")
+            );
+        }
+    }
     let selected: Vec<_> = registry
         .iter()
         .filter(|(id, families, _)| {
-            only.is_empty()
-                || only
-                    .iter()
-                    .any(|o| o == id || families.contains(&o.as_str()))
+            (only.is_empty() || only.iter().any(|o| matches(o, id, families)))
+                && !skip.iter().any(|s| matches(s, id, families))
         })
         .collect();
     if selected.is_empty() {
-        let names: Vec<&str> = registry.iter().map(|(id, _, _)| *id).collect();
         anyhow::bail!(
-            "--only {:?} matches no figure; known figures: {}",
+            "--only {:?} with --skip {:?} selects no figure; known figures: {}",
             only,
+            skip,
             names.join(", ")
         );
     }
