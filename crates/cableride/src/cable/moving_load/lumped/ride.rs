@@ -117,6 +117,19 @@ pub(super) struct RideRocking {
     pub(super) schur: f64,
 }
 
+/// −∂V/∂δ between δ₀ and δ₁ (rad) as the discrete gradient of V = −g D cos δ, `gd` = g D
+/// (N m): g D (cos δ₁ − cos δ₀)/(δ₁ − δ₀), by its series when the two are within 1e-7 rad
+/// (physics.md §16).
+#[inline]
+pub(super) fn gravity_moment(gd: f64, delta0: f64, delta1: f64) -> f64 {
+    let jump = delta1 - delta0;
+    if jump.abs() > 1e-7 {
+        gd * (delta1.cos() - delta0.cos()) / jump
+    } else {
+        -gd * (0.5 * (delta0 + delta1)).sin() * (1.0 - jump * jump / 24.0)
+    }
+}
+
 /// Σ a_i b_i.
 #[inline]
 pub(super) fn dot(a: &[f64], b: &[f64]) -> f64 {
@@ -215,13 +228,8 @@ impl LumpedCable {
             self.load_velocity(q0, v0, l, 0),
             self.load_velocity(q1, v1, l, 2),
         );
-        let jump = delta1 - rk.delta;
-        let gravity_moment = if jump.abs() > 1e-7 {
-            g * d * (delta1.cos() - rk.delta.cos()) / jump
-        } else {
-            -g * d * sin_m * (1.0 - jump * jump / 24.0)
-        };
-        d * wm * (-vp[0] * sin_m + vp[1] * cos_m) + gravity_moment - rk.damping * wm
+        d * wm * (-vp[0] * sin_m + vp[1] * cos_m) + gravity_moment(g * d, rk.delta, delta1)
+            - rk.damping * wm
     }
 
     /// The budget check of a moving-load run before its first step: segments × steps ≤

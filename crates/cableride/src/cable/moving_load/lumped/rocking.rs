@@ -13,6 +13,7 @@
 use super::chain::{Layout, LoadSlot};
 use super::dynamics::MAX_NODE_STEPS;
 use super::exact::RockingBody;
+use super::ride::gravity_moment;
 use super::{
     BandedMatrix, CableState, Error, LumpedCable, MAX_SETTLE_TIME_S, MAX_TIME_STEP_S,
     MIN_TIME_STEP_S, REFRESH_RATIO, ROUNDOFF_TOLERANCE, STEP_TOLERANCE, StationaryMass,
@@ -423,14 +424,8 @@ impl LumpedCable {
                 let (a, b) = (body.pivot_velocity(v), body.pivot_velocity(v1));
                 let vp = [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])];
                 let (sin_m, cos_m) = dm.sin_cos();
-                // −∂V/∂δ as a discrete gradient of V = −g D cos δ.
-                let jump = delta1 - *delta;
-                let gravity_moment = if jump.abs() > 1e-7 {
-                    g * d * (delta1.cos() - delta.cos()) / jump
-                } else {
-                    -g * d * sin_m * (1.0 - jump * jump / 24.0)
-                };
-                let q_delta = d * wm * (-vp[0] * sin_m + vp[1] * cos_m) + gravity_moment;
+                let q_delta = d * wm * (-vp[0] * sin_m + vp[1] * cos_m)
+                    + gravity_moment(g * d, *delta, delta1);
                 r_delta = pd1 - pd0 - dt * q_delta;
             }
             if r.iter().any(|x| !x.is_finite()) || !r_delta.is_finite() {
