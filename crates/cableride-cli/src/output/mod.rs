@@ -4,6 +4,7 @@ pub mod animation;
 pub mod atomic;
 pub mod bar_chart;
 pub mod lock;
+pub mod modes_plot;
 #[cfg(feature = "parquet")]
 pub mod parquet;
 pub mod plot;

@@ -6,7 +6,7 @@
 
 use super::ch3::{TABLE7_RIDE, scenario};
 use super::{Assessment, Figure, Generator, Plot};
-use crate::commands::modes::map_plot;
+use crate::output::modes_plot::map_plot;
 use crate::output::plot::{Decor, LinePanels, LinePlot, Series};
 use crate::output::table::Table;
 use cableride::cable::lumped::CoupledMode;

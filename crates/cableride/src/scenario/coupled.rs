@@ -29,7 +29,6 @@
 //! the rigid-path ZV's largest |δ| is 0.0229° over 1.5 periods and 0.0694° over 20 (physics.md
 //! §18).
 
-use super::resolve::conductor_cable;
 use super::sections::CableSection;
 use crate::cable::lumped::{
     CoupledRide, CoupledRideSettings, LoadMotion, LumpedCable, RockingBody,
@@ -81,15 +80,16 @@ pub struct CoupledCable {
     pub node_passing_frequency_hz: f64,
 }
 
-/// The coupled cable for `c` on the rigid path `cat`, travelled in `direction`.
+/// The coupled cable for `c` on the rigid path `cat`, travelled in `direction`: `elastic` is
+/// the conductor's elastic cable on the rigid path's supports and sag (§13).
 pub(super) fn resolve_coupled(
     c: &CableSection,
     robot: &RobotParameters,
     cat: &Catenary,
+    elastic: ElasticCatenary,
     direction: Direction,
     max_velocity: f64,
 ) -> Result<CoupledCable, Error> {
-    let (_, elastic) = conductor_cable(c, robot, cat)?;
     let rocking_hz = robot.natural_frequency_hz(robot.l_act);
     let default_segments =
         (NODE_PASSING_RATIO * rocking_hz * elastic.unstretched_length() / max_velocity).ceil();

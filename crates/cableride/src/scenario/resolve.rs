@@ -964,7 +964,8 @@ fn resolve_cable_model(
             ),
         })?;
     if c.model == CableModel::Coupled {
-        let coupled = super::coupled::resolve_coupled(c, robot, &cat, direction, max_velocity)?;
+        let coupled =
+            super::coupled::resolve_coupled(c, robot, &cat, elastic, direction, max_velocity)?;
         return Ok((*rigid, Some(coupled)));
     }
     Ok((PathModel::Loaded(path), None))

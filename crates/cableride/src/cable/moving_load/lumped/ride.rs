@@ -5,13 +5,11 @@
 //! the same implicit step (`LumpedCable::step`), whose Newton matrix gains one row and column
 //! (solved by its Schur complement, as in §16).
 
-use super::dynamics::MAX_NODE_STEPS;
 use super::exact::RockingBody;
 use super::{
     BandedMatrix, CableState, Error, LoadMotion, LumpedCable, SegmentLoad, SimulationSettings,
     StationaryMass, StepWork, mid, require_non_negative,
 };
-use crate::error::{ParameterError, format_approx, format_value};
 
 /// Settings of [`LumpedCable::coupled_ride`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -230,75 +228,6 @@ impl LumpedCable {
         );
         d * wm * (-vp[0] * sin_m + vp[1] * cos_m) + gravity_moment(g * d, rk.delta, delta1)
             - rk.damping * wm
-    }
-
-    /// The budget check of a moving-load run before its first step: segments × steps ≤
-    /// [`MAX_NODE_STEPS`] (named `segments`), steps ≤ `max_steps`.
-    pub(super) fn check_run_budget(
-        &self,
-        t_end: f64,
-        max_step: f64,
-        max_steps: usize,
-    ) -> Result<(), Error> {
-        let estimate = t_end / max_step + self.params.segments as f64;
-        // Each step costs a banded solve over every node, so steps × segments is bounded too
-        // (a million segments fit the step limit and ran for days).
-        let segments = self.params.segments as f64;
-        if estimate <= max_steps as f64 && estimate * segments > MAX_NODE_STEPS {
-            let most = (MAX_NODE_STEPS / estimate).floor().max(2.0);
-            return Err(ParameterError::new(
-                "segments",
-                segments,
-                "",
-                format!(
-                    "[2, {}] for this run of about {} steps (segments × steps ≤ {MAX_NODE_STEPS:e})",
-                    format_value(most),
-                    format_approx(estimate)
-                ),
-            )
-            .into());
-        }
-        if estimate > max_steps as f64 {
-            return Err(Error::LumpedTooManySteps {
-                steps: estimate,
-                limit: max_steps,
-            });
-        }
-        Ok(())
-    }
-
-    /// The load of the step [t0, t1] in `cell`: its material positions and speeds at the
-    /// start, midpoint and end (one-sided speeds at the ends, so a jump of the command stays
-    /// out of the step) and the sub-grid kink's scale from the step's start `q`.
-    pub(super) fn segment_load(
-        &self,
-        motion: &LoadMotion,
-        q: &[f64],
-        (t0, t1): (f64, f64),
-        cell: usize,
-        mass: f64,
-    ) -> SegmentLoad {
-        let clamp_s = |s: f64| s.clamp(0.0, self.params.unstretched_length);
-        let dt = t1 - t0;
-        let times = [t0, 0.5 * (t0 + t1), t1];
-        let mut s_pos = [0.0; 3];
-        let mut s_dot = [0.0; 3];
-        for c in 0..3 {
-            s_pos[c] = clamp_s(motion.position(times[c]));
-            let tc = match c {
-                0 => times[0] + 1e-9 * dt,
-                2 => times[2] - 1e-9 * dt,
-                _ => times[1],
-            };
-            s_dot[c] = motion.velocity(tc);
-        }
-        SegmentLoad {
-            mass,
-            cell,
-            s: s_pos,
-            s_dot,
-            kink_scale: self.kink_scale(q, s_pos[0], mass * self.params.gravity),
-        }
     }
 
     /// The robot `body` riding this cable by `motion` (material coordinate), rocking: the
