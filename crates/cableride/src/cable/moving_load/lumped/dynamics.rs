@@ -468,7 +468,12 @@ impl LumpedCable {
         max_step: f64,
         max_steps: usize,
     ) -> Result<(), Error> {
-        let estimate = t_end / max_step + self.params.segments as f64;
+        self.check_step_budget(t_end / max_step + self.params.segments as f64, max_steps)
+    }
+
+    /// The budget check of a run of about `estimate` steps: segments × steps ≤
+    /// [`MAX_NODE_STEPS`] (named `segments`), steps ≤ `max_steps`.
+    pub(super) fn check_step_budget(&self, estimate: f64, max_steps: usize) -> Result<(), Error> {
         // Each step costs a banded solve over every node, so steps × segments is bounded too
         // (a million segments fit the step limit and ran for days).
         let segments = self.params.segments as f64;

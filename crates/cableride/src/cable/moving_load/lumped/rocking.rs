@@ -11,14 +11,13 @@
 //! `coupled_energy_error_falls_at_second_order`).
 
 use super::chain::{Layout, LoadSlot};
-use super::dynamics::MAX_NODE_STEPS;
 use super::exact::RockingBody;
 use super::ride::gravity_moment;
 use super::{
     BandedMatrix, CableState, Error, LumpedCable, MAX_SETTLE_TIME_S, MAX_TIME_STEP_S,
     MIN_TIME_STEP_S, REFRESH_RATIO, ROUNDOFF_TOLERANCE, STEP_TOLERANCE, StationaryMass,
 };
-use crate::error::{ParameterError, format_approx, format_value, require_finite};
+use crate::error::{ParameterError, format_value, require_finite};
 
 /// How the coupled free response starts: the static equilibrium with the robot standing
 /// (§12), perturbed.
@@ -178,26 +177,7 @@ impl LumpedCable {
             .into());
         }
         let steps = (settings.duration / settings.max_step).ceil().max(1.0);
-        let segments = self.params.segments as f64;
-        if steps <= settings.max_steps as f64 && steps * segments > MAX_NODE_STEPS {
-            return Err(ParameterError::new(
-                "segments",
-                segments,
-                "",
-                format!(
-                    "[2, {}] for this run of about {} steps (segments × steps ≤ {MAX_NODE_STEPS:e})",
-                    format_value((MAX_NODE_STEPS / steps).floor().max(2.0)),
-                    format_approx(steps)
-                ),
-            )
-            .into());
-        }
-        if steps > settings.max_steps as f64 {
-            return Err(Error::LumpedTooManySteps {
-                steps,
-                limit: settings.max_steps,
-            });
-        }
+        self.check_step_budget(steps, settings.max_steps)?;
         let steps = steps as usize;
         let dt = settings.duration / steps as f64;
 
